@@ -37,7 +37,8 @@ class CheckContext:
             file-level rules run).
         text: the (expanded, for xacro) XML text, or the table text for DH input.
         dh_table: the raw DH table mapping for DH input (None otherwise).
-        problems: value-level problems the lenient parser recorded (bad numbers and the like).
+        error: the ParseError when the file could not be read at all (then ``robot`` is None).
+        problems: value-level problems the lenient parser recorded (robokin.io.problems.ParseProblem).
         package_paths: extra package search roots from ``--package-path``.
         options: the rule's options (defaults merged with configuration).
         target: the consumer whose severities apply (``mujoco``, ``gazebo``, ...) or None.
@@ -48,6 +49,7 @@ class CheckContext:
     robot: Robot | None
     text: str | None = None
     dh_table: Any = None
+    error: Exception | None = None
     problems: list[Any] = field(default_factory=list)
     package_paths: tuple[str, ...] = ()
     options: dict[str, Any] = field(default_factory=dict)

@@ -1,0 +1,61 @@
+"""The typer application: one module per command, each exposing ``register(app)``.
+
+Commands import the library lazily inside their functions so that ``robokin --help`` stays fast.
+A :class:`robokin.RobokinError` becomes one line on stderr and exit code 2; never a traceback.
+"""
+
+from __future__ import annotations
+
+import importlib
+import sys
+
+import typer
+
+from ..errors import RobokinError
+
+app = typer.Typer(
+    name="robokin",
+    help="Read, check and convert robot descriptions (URDF, xacro, DH); forward and inverse kinematics.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+    context_settings={"help_option_names": ["-h", "--help"]},
+)
+
+#: Command modules under robokin.cli, each with ``register(app)``; order is the --help order.
+COMMAND_MODULES = [
+    "check", "rules", "tree", "info", "fk", "ik", "solvers", "convert", "dh2urdf", "urdf2dh", "dh",
+    "workspace",
+]
+
+
+def _register_all() -> None:
+    for name in COMMAND_MODULES:
+        try:
+            module = importlib.import_module(f"{__package__}.{name}")
+        except ModuleNotFoundError as exc:
+            if exc.name == f"{__package__}.{name}":
+                continue  # a command that is not built yet
+            raise
+        module.register(app)
+
+
+_register_all()
+
+
+def fail(message: str) -> typer.Exit:
+    """Print ``robokin: error: message`` on stderr and return the Exit(2) to raise."""
+    typer.echo(f"robokin: error: {message}", err=True)
+    return typer.Exit(2)
+
+
+def main(argv: list[str] | None = None) -> None:
+    """Console entry point."""
+    try:
+        app(args=argv, prog_name="robokin", standalone_mode=True)
+    except RobokinError as exc:
+        typer.echo(f"robokin: error: {exc}", err=True)
+        sys.exit(2)
+    except KeyboardInterrupt:
+        typer.echo("robokin: interrupted", err=True)
+        sys.exit(2)
