@@ -105,6 +105,9 @@ class Robot(_Element):
     def has_link(self, name: str) -> bool:
         return name in self._links_by_name
 
+    def has_joint(self, name: str) -> bool:
+        return name in self._joints_by_name
+
     # -- the tree -------------------------------------------------------------------------------
 
     @cached_property

@@ -1,0 +1,189 @@
+"""Straight-line FK code generated per robot, with every constant folded in.
+
+A URDF chain is mostly constants: joint origins, axes along +-x, +-y or +-z, zero offsets. The
+generator walks the compiled tree symbolically. Each matrix entry is either a float constant or
+the name of a local variable; products with 0 vanish, products with 1 are free, products of
+constants are computed once here. What remains is emitted as Python source, one assignment per
+non-trivial entry, and compiled with :func:`exec`.
+
+The same source serves two paths: with ``cos``/``sin`` bound to :mod:`math` and q unpacked into
+floats it is the single-configuration path (no numpy call per joint); with them bound to numpy and
+q unpacked into (N,) arrays it is the batched path, a structure-of-arrays FK with no Python loop
+over configurations.
+
+For link L with parent P, joint origin (R_o, p_o) and motions M_1..M_k:
+
+    R_L = R_P @ R_o @ M_1 ... M_k,      p_L = p_P + R_P @ p_o (+ R_cur @ axis * value for each P motion)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from .compiled import CompiledRobot
+
+__all__ = ["generate_fk"]
+
+Sym = float | str   # a constant or the name of a generated local
+_SNAP = 4 * np.finfo(float).eps
+
+
+def _snap(x: float) -> float:
+    """Round rotation constants within 4 eps of 0 or +-1 to them (cos(pi/2) = 6e-17 -> 0)."""
+    if abs(x) < _SNAP:
+        return 0.0
+    if abs(abs(x) - 1.0) < _SNAP:
+        return 1.0 if x > 0 else -1.0
+    return float(x)
+
+
+class _Emitter:
+    """Collects assignments; folds constants; names every non-trivial expression."""
+
+    def __init__(self) -> None:
+        self.lines: list[str] = []
+        self._count = 0
+
+    def name(self, expr: str) -> str:
+        self._count += 1
+        var = f"t{self._count}"
+        self.lines.append(f"    {var} = {expr}")
+        return var
+
+    @staticmethod
+    def neg(a: Sym) -> Sym:
+        """-a without emitting code: a name may carry one leading minus sign."""
+        if isinstance(a, float):
+            return -a
+        return a[1:] if a.startswith("-") else f"-{a}"
+
+    def dot(self, pairs: list[tuple[Sym, Sym]], const: float = 0.0) -> Sym:
+        """sum(a * b for a, b in pairs) + const, folded; the result is a constant or a name."""
+        terms: list[tuple[float, str]] = []  # coefficient, product of names
+        for a, b in pairs:
+            coef = 1.0
+            names = []
+            for f in (a, b):
+                if isinstance(f, float):
+                    coef *= f
+                elif f.startswith("-"):
+                    coef, names = -coef, names + [f[1:]]
+                else:
+                    names.append(f)
+            if coef == 0.0:
+                continue
+            if not names:
+                const += coef
+            else:
+                terms.append((coef, "*".join(names)))
+        if not terms:
+            return const
+        if const == 0.0 and len(terms) == 1 and abs(terms[0][0]) == 1.0 and "*" not in terms[0][1]:
+            return terms[0][1] if terms[0][0] > 0 else f"-{terms[0][1]}"
+        parts = []
+        for coef, prod in terms:
+            mag = "" if abs(coef) == 1.0 else f"{abs(coef)!r}*"
+            parts.append(("- " if coef < 0 else "+ ") + mag + prod)
+        if const != 0.0:
+            parts.append(("- " if const < 0 else "+ ") + repr(abs(const)))
+        expr = " ".join(parts)
+        return self.name(expr[2:] if expr.startswith("+ ") else "-" + expr[2:])
+
+
+def _matmul(em: _Emitter, A: list[list[Sym]], B: list[list[Sym]]) -> list[list[Sym]]:
+    return [[em.dot([(A[i][j], B[j][k]) for j in range(3)]) for k in range(3)] for i in range(3)]
+
+
+def _matvec(em: _Emitter, A: list[list[Sym]], v: list[Sym], add: list[Sym]) -> list[Sym]:
+    return [em.dot([(A[i][j], v[j]) for j in range(3)] + [(add[i], 1.0)]) for i in range(3)]
+
+
+def _rotation(em: _Emitter, axis: tuple[float, float, float], c: str, s: str) -> list[list[Sym]]:
+    """Rotation about a unit axis by the angle whose cos and sin are the locals c, s."""
+    k = [i for i, a in enumerate(axis) if a != 0.0]
+    if len(k) == 1:  # +-x, +-y or +-z: place cos and sin (Rodrigues with a one-hot axis)
+        i = k[0]
+        j, l = (i + 1) % 3, (i + 2) % 3  # (i, j, l) cyclic
+        sin, minus_sin = (s, em.neg(s)) if axis[i] > 0 else (em.neg(s), s)
+        R: list[list[Sym]] = [[0.0] * 3 for _ in range(3)]
+        R[i][i] = 1.0
+        R[j][j] = R[l][l] = c
+        R[l][j], R[j][l] = sin, minus_sin
+        return R
+    omc = em.name(f"1.0 - {c}")
+    x, y, z = axis
+    K = [[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]]
+    return [[em.dot([(c, 1.0 if r == q else 0.0), (s, K[r][q]), (omc, axis[r] * axis[q])])
+             for q in range(3)] for r in range(3)]
+
+
+def generate_fk(cr: CompiledRobot, targets: tuple[int, ...] | None, *, batch: bool,
+                with_motions: bool = False) -> Callable:
+    """Generate ``f(q) -> list`` for the target links (None: all links, in order).
+
+    The function takes the unpacked q (floats, or (N,) arrays when ``batch``) as one sequence and
+    returns, per target link, a tuple of the 12 entries of the top 3x4 of T_world_link,
+    row-major, and, with
+    ``with_motions``, per motion of the targets' ancestry: (axis_world (3), point_world (3)).
+    """
+    wanted = range(len(cr.links)) if targets is None else targets
+    needed = sorted({a for t in wanted for a in cr.ancestors(t)})
+    em = _Emitter()
+    # unpack q
+    args = ", ".join(f"q{i}" for i in range(cr.dof))
+    if cr.dof:
+        em.lines.append(f"    {args}{',' if cr.dof == 1 else ''} = q")
+    identity: list[list[Sym]] = [[1.0 if i == j else 0.0 for j in range(3)] for i in range(3)]
+    frames: dict[int, tuple[list[list[Sym]], list[Sym]]] = {0: (identity, [0.0, 0.0, 0.0])}
+    motion_frames: dict[int, tuple[list[Sym], list[Sym]]] = {}
+    for index in needed[1:]:
+        link = cr.links[index]
+        R_p, p_p = frames[link.parent]
+        T_o = link.T_parent_joint
+        R_o = [[_snap(T_o[i, j]) for j in range(3)] for i in range(3)]
+        p_o = [float(T_o[i, 3]) for i in range(3)]
+        p = _matvec(em, R_p, p_o, p_p)
+        R = _matmul(em, R_p, R_o)
+        for m in link.motions:
+            motion = cr.motions[m]
+            value = f"q{motion.variable}"
+            if motion.multiplier != 1.0 or motion.offset != 0.0:
+                value = em.name(f"{motion.multiplier!r}*q{motion.variable} + {motion.offset!r}")
+            if with_motions:
+                axis_world = [em.dot([(R[i][j], motion.axis[j]) for j in range(3)]) for i in range(3)]
+                motion_frames[m] = (axis_world, list(p))
+            if motion.kind == "R":
+                c, s = em.name(f"cos({value})"), em.name(f"sin({value})")
+                R = _matmul(em, R, _rotation(em, motion.axis, c, s))
+            else:
+                step = [em.dot([(R[i][j], motion.axis[j]) for j in range(3)]) for i in range(3)]
+                p = [em.dot([(step[i], value), (p[i], 1.0)]) for i in range(3)]
+        frames[index] = (R, p)
+
+    def fmt(v: Sym) -> str:
+        return repr(v) if isinstance(v, float) else v
+
+    outs = []
+    for t in wanted:
+        R, p = frames[t]
+        outs.append("(" + ", ".join(fmt(v) for v in [*R[0], p[0], *R[1], p[1], *R[2], p[2]]) + ")")
+    if with_motions:
+        for m in sorted(motion_frames):
+            w, pt = motion_frames[m]
+            outs.append("(" + ", ".join(fmt(v) for v in [*w, *pt]) + ")")
+    source = "def _fk(q):\n" + "\n".join(em.lines) + "\n    return [" + ", ".join(outs) + "]\n"
+    if batch:
+        namespace = {"cos": np.cos, "sin": np.sin}
+    else:
+        import math
+
+        namespace = {"cos": math.cos, "sin": math.sin}
+    exec(compile(source, f"<robokin fk {cr.name}>", "exec"), namespace)  # noqa: S102 - our own generated code
+    fn = namespace["_fk"]
+    fn.source = source  # type: ignore[attr-defined]
+    fn.motion_indices = tuple(sorted(motion_frames))  # type: ignore[attr-defined]
+    return fn

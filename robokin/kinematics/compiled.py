@@ -1,0 +1,244 @@
+"""The robot compiled once into arrays: topological order, parents, elementary motions, limits.
+
+Every joint becomes zero or more *elementary motions*, each a rotation about or a translation
+along a unit axis in the frame reached after the joint's origin and the joint's earlier motions:
+
+    revolute / continuous   R(axis)
+    prismatic               P(axis)
+    planar (normal n)       P(e1), P(e2), R(n)      e1, e2 an orthonormal basis of the plane
+    floating                P(x), P(y), P(z), R(z), R(y), R(x)   (translation, then yaw-pitch-roll)
+
+A motion's value is ``multiplier * q[variable] + offset``; a mimic joint's motion uses its
+source joint's variable, so mimic joints add no variables. This is what the generated FK code
+(:mod:`robokin.kinematics.codegen`) and the Jacobian read.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from ..errors import ModelError
+from ..model import Joint, variable_names_of
+
+if TYPE_CHECKING:
+    from ..model import Robot
+
+__all__ = ["Motion", "CompiledRobot", "compile_robot", "plane_basis"]
+
+_AXIS_TOL = 1e-12
+
+
+@dataclass(frozen=True)
+class Motion:
+    """One elementary motion.
+
+    Attributes:
+        kind: ``"R"`` (rotation about ``axis``) or ``"P"`` (translation along ``axis``).
+        axis: unit axis in the motion's frame, shape (3,).
+        variable: index of the joint variable in q that drives it.
+        multiplier, offset: value = multiplier * q[variable] + offset ([rad] or [m]).
+        link: index of the link whose frame the joint's last motion produces.
+        joint: name of the URDF joint.
+    """
+
+    kind: str
+    axis: tuple[float, float, float]
+    variable: int
+    multiplier: float
+    offset: float
+    link: int
+    joint: str
+
+
+@dataclass(frozen=True)
+class CompiledLink:
+    """A link in topological order: its parent link, the joint that carries it, its motions."""
+
+    name: str
+    parent: int                 # index of the parent link, -1 for the root
+    joint: Joint | None         # the joint whose child this link is (None for the root)
+    T_parent_joint: np.ndarray  # the joint origin, shape (4, 4)
+    motions: tuple[int, ...]    # indices into CompiledRobot.motions, in order of application
+
+
+@dataclass(frozen=True, eq=False)
+class CompiledRobot:
+    """The kinematic tree as arrays. Build with :func:`compile_robot`; immutable afterwards.
+
+    Attributes:
+        name: the robot's name.
+        links: in topological order (root first, depth first).
+        link_index: link name -> index into ``links``.
+        joint_names: the joint variables, shape-defining for q: ``q.shape[-1] == dof``.
+        motions: every elementary motion in topological order.
+        lower, upper: variable limits, shape (dof,), [rad] or [m]; +-inf where unbounded.
+        selection: shape (n_motions, dof); ``selection[m, v]`` is motion m's multiplier on q[v].
+    """
+
+    name: str
+    links: tuple[CompiledLink, ...]
+    link_index: dict[str, int]
+    joint_names: tuple[str, ...]
+    motions: tuple[Motion, ...]
+    lower: np.ndarray
+    upper: np.ndarray
+    selection: np.ndarray
+    _functions: dict = field(default_factory=dict, repr=False)
+
+    @property
+    def dof(self) -> int:
+        return len(self.joint_names)
+
+    @property
+    def link_names(self) -> tuple[str, ...]:
+        return tuple(link.name for link in self.links)
+
+    def ancestors(self, index: int) -> list[int]:
+        """Link indices from the root to ``index`` inclusive."""
+        chain = []
+        while index >= 0:
+            chain.append(index)
+            index = self.links[index].parent
+        return chain[::-1]
+
+    def function(self, targets: tuple[int, ...] | None, batch: bool, motions: bool = False):
+        """The generated FK function for these target links (None: all), cached."""
+        key = (targets, batch, motions)
+        fn = self._functions.get(key)
+        if fn is None:
+            from .codegen import generate_fk
+
+            fn = self._functions[key] = generate_fk(self, targets, batch=batch, with_motions=motions)
+        return fn
+
+
+def plane_basis(normal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """An orthonormal basis (e1, e2) of the plane with unit ``normal``; e1 x e2 = normal.
+
+    e1 is x projected into the plane (y when x is within ~25 deg of the normal); for normal z
+    this gives e1 = x, e2 = y.
+    """
+    ref = np.array([1.0, 0.0, 0.0]) if abs(normal[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    e1 = ref - ref.dot(normal) * normal
+    e1 /= np.linalg.norm(e1)
+    return e1, np.cross(normal, e1)
+
+
+def _unit_axis(joint: Joint) -> tuple[float, float, float]:
+    axis = np.asarray(joint.effective_axis, dtype=float)
+    norm = float(np.linalg.norm(axis))
+    if not math.isfinite(norm) or norm < _AXIS_TOL:
+        raise ModelError(f"joint {joint.name!r}: axis {tuple(joint.effective_axis)} has zero length; "
+                         "a movable joint needs a direction")
+    unit = axis / norm
+    # keep exact components exact: a (0, 0, 1) axis must stay (0, 0, 1)
+    return tuple(float(c) for c in unit)  # type: ignore[return-value]
+
+
+_X, _Y, _Z = (1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)
+
+
+def _joint_motions(joint: Joint, first_variable: int, source: tuple[int, float, float] | None,
+                   link: int) -> list[Motion]:
+    """The motions of one joint; ``source`` = (variable, multiplier, offset) for a mimic joint."""
+    name = joint.name or ""
+    if joint.type == "fixed":
+        return []
+    if joint.type in ("revolute", "continuous", "prismatic"):
+        var, mult, off = source if source is not None else (first_variable, 1.0, 0.0)
+        kind = "P" if joint.type == "prismatic" else "R"
+        return [Motion(kind, _unit_axis(joint), var, mult, off, link, name)]
+    if source is not None:
+        raise ModelError(f"joint {name!r}: a {joint.type} joint cannot mimic another joint")
+    if joint.type == "planar":
+        n = np.asarray(_unit_axis(joint))
+        e1, e2 = plane_basis(n)
+        axes = [("P", tuple(map(float, e1))), ("P", tuple(map(float, e2))), ("R", tuple(map(float, n)))]
+    elif joint.type == "floating":
+        axes = [("P", _X), ("P", _Y), ("P", _Z), ("R", _Z), ("R", _Y), ("R", _X)]
+    else:
+        raise ModelError(f"joint {name!r}: unknown joint type {joint.type!r}")
+    return [Motion(k, a, first_variable + i, 1.0, 0.0, link, name) for i, (k, a) in enumerate(axes)]  # type: ignore[arg-type]
+
+
+def _limits(joint: Joint, count: int) -> list[tuple[float, float]]:
+    lim = joint.limit
+    if joint.type in ("revolute", "prismatic") and lim is not None:
+        lo = -math.inf if lim.lower is None else lim.lower
+        hi = math.inf if lim.upper is None else lim.upper
+        return [(lo, hi)]
+    return [(-math.inf, math.inf)] * count
+
+
+def compile_robot(robot: Robot) -> CompiledRobot:
+    """Compile a robot's tree (from its single root) into a :class:`CompiledRobot`.
+
+    Raises:
+        ModelError: no single root, a zero axis on a movable joint, a mimic of a missing or
+            non-1-dof joint, a mimic cycle, or an unknown joint type in the tree.
+    """
+    if robot.root is None:
+        roots = ", ".join(robot.roots) or "none"
+        raise ModelError(f"robot {robot.name!r} needs exactly one root link for kinematics (roots: {roots})")
+    tree = robot.tree_joints
+    names = robot.joint_names
+    variable_of: dict[str, int] = {}
+    for joint in tree:
+        vs = variable_names_of(joint)
+        if len(vs) == 1:
+            variable_of[joint.name or ""] = names.index(vs[0])
+
+    links = [CompiledLink(robot.root, -1, None, np.eye(4), ())]
+    link_index = {robot.root: 0}
+    motions: list[Motion] = []
+    bounds: list[tuple[float, float]] = []
+    next_variable = 0
+    for joint in tree:
+        index = len(links)
+        source = _mimic_source(robot, joint, variable_of)
+        own = len(variable_names_of(joint))
+        new = _joint_motions(joint, next_variable, source, index)
+        if source is None:
+            bounds += _limits(joint, own)
+            next_variable += own
+        first = len(motions)
+        motions += new
+        origin = joint.origin.matrix if joint.origin is not None else np.eye(4)
+        links.append(CompiledLink(joint.child or "", link_index[joint.parent or ""], joint, origin,
+                                  tuple(range(first, len(motions)))))
+        link_index[joint.child or ""] = index
+
+    dof = len(names)
+    selection = np.zeros((len(motions), dof))
+    for m, motion in enumerate(motions):
+        selection[m, motion.variable] = motion.multiplier
+    lower = np.array([b[0] for b in bounds], dtype=float).reshape(dof)
+    upper = np.array([b[1] for b in bounds], dtype=float).reshape(dof)
+    return CompiledRobot(robot.name or "", tuple(links), link_index, names, tuple(motions), lower, upper, selection)
+
+
+def _mimic_source(robot: Robot, joint: Joint, variable_of: dict[str, int]) -> tuple[int, float, float] | None:
+    """(variable, multiplier, offset) a mimic joint follows, resolving chains of mimics."""
+    if joint.mimic is None:
+        return None
+    mult, off = 1.0, 0.0
+    seen = {joint.name}
+    current = joint
+    while current.mimic is not None:
+        m = current.mimic
+        # value = m * value(target) + o, composed along the chain
+        mult, off = mult * m.effective_multiplier, off + mult * m.effective_offset
+        target = m.joint
+        if target in seen:
+            raise ModelError(f"joint {joint.name!r}: mimic cycle through {target!r}")
+        if target is None or not robot.has_joint(target):
+            raise ModelError(f"joint {joint.name!r} mimics {target!r}, which does not exist")
+        seen.add(target)
+        current = robot.joint(target)
+    if current.name not in variable_of:
+        raise ModelError(f"joint {joint.name!r} mimics {current.name!r}, which is not a 1-dof joint of the tree")
+    return variable_of[current.name], mult, off

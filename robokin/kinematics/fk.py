@@ -1,0 +1,104 @@
+"""Forward kinematics: the pose of every link, or of one, for one or N configurations."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from ..errors import ModelError, UnknownNameError
+from .transforms import invert_transform
+
+if TYPE_CHECKING:
+    from ..model import Robot
+    from .compiled import CompiledRobot
+
+__all__ = ["fk", "as_configuration"]
+
+_BOTTOM = (0.0, 0.0, 0.0, 1.0)
+
+
+def as_configuration(cr: CompiledRobot, q: Any) -> np.ndarray:
+    """q as a float array of shape (dof,) or (N, dof).
+
+    Accepts None (all zeros), a sequence or array, or a mapping joint-variable name -> value
+    (variables not given are 0).
+    """
+    if q is None:
+        return np.zeros(cr.dof)
+    if isinstance(q, Mapping):
+        out = np.zeros(cr.dof)
+        index = {n: i for i, n in enumerate(cr.joint_names)}
+        for name, value in q.items():
+            if name not in index:
+                raise UnknownNameError("joint variable", name, cr.joint_names)
+            out[index[name]] = float(value)
+        return out
+    arr = np.asarray(q, dtype=float)
+    if arr.ndim not in (1, 2) or arr.shape[-1] != cr.dof:
+        raise ModelError(f"q has shape {arr.shape}; robot {cr.name!r} has {cr.dof} joint variables "
+                         f"({', '.join(cr.joint_names)}), so q must be ({cr.dof},) or (N, {cr.dof})")
+    if not np.all(np.isfinite(arr)):
+        raise ModelError("q holds a value that is not finite")
+    return arr
+
+
+def _index(cr: CompiledRobot, link: str) -> int:
+    try:
+        return cr.link_index[link]
+    except KeyError:
+        raise UnknownNameError("link", link, cr.link_index) from None
+
+
+def _world_poses(cr: CompiledRobot, q: np.ndarray, targets: tuple[int, ...] | None) -> np.ndarray:
+    """T_world_link for the targets: shape (L, 4, 4) for q (dof,), (L, N, 4, 4) for q (N, dof)."""
+    if q.ndim == 1:
+        rows = cr.function(targets, batch=False)(q.tolist())
+        return np.array([r + _BOTTOM for r in rows]).reshape(len(rows), 4, 4)
+    n = q.shape[0]
+    rows = cr.function(targets, batch=True)(np.ascontiguousarray(q.T))
+    buf = np.empty((len(rows), 12, n))
+    for k, row in enumerate(rows):
+        for e, value in enumerate(row):
+            buf[k, e] = value
+    out = np.zeros((len(rows), n, 4, 4))
+    out[:, :, :3, :] = buf.reshape(len(rows), 3, 4, n).transpose(0, 3, 1, 2)
+    out[:, :, 3, 3] = 1.0
+    return out
+
+
+def fk(robot: Robot | CompiledRobot, q: Any = None, link: str | None = None,
+       base: str | None = None) -> np.ndarray | dict[str, np.ndarray]:
+    """Poses of links, T_base_link.
+
+    Args:
+        robot: a Robot (compiled on first use) or a CompiledRobot.
+        q: joint variables in ``robot.joint_names`` order, shape (dof,) or (N, dof) [rad, m];
+            a mapping name -> value; or None for the zero configuration.
+        link: one link name; None for every link of the tree.
+        base: the frame the poses are expressed in; None for the root link.
+
+    Returns:
+        For ``link``: T_base_link, shape (4, 4), or (N, 4, 4) for batched q.
+        Without ``link``: a dict link name -> that array, in tree order.
+
+    The maths: T_world_child = T_world_parent @ T_origin @ M_1(q) ... M_k(q) per joint (see
+    :mod:`robokin.kinematics.compiled`), computed by generated straight-line code.
+    """
+    cr = robot.compiled if hasattr(robot, "compiled") else robot  # type: ignore[union-attr]
+    q = as_configuration(cr, q)
+    if link is not None:
+        targets: tuple[int, ...] | None = (_index(cr, link),)
+    else:
+        targets = None
+    base_index = _index(cr, base) if base is not None else 0
+    if base_index != 0 and targets is not None:
+        targets = (*targets, base_index)
+    poses = _world_poses(cr, q, targets)
+    if base_index != 0:
+        T_base_world = invert_transform(poses[-1] if targets is not None else poses[base_index])
+        poses = np.matmul(T_base_world, poses)
+    if link is not None:
+        return poses[0]
+    return {name: poses[i] for i, name in enumerate(cr.link_names)}
