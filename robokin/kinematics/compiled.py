@@ -77,6 +77,7 @@ class CompiledRobot:
         motions: every elementary motion in topological order.
         lower, upper: variable limits, shape (dof,), [rad] or [m]; +-inf where unbounded.
         selection: shape (n_motions, dof); ``selection[m, v]`` is motion m's multiplier on q[v].
+        angular: shape (dof,), True where the variable is an angle [rad] (else a length [m]).
     """
 
     name: str
@@ -87,6 +88,7 @@ class CompiledRobot:
     lower: np.ndarray
     upper: np.ndarray
     selection: np.ndarray
+    angular: np.ndarray
     _functions: dict = field(default_factory=dict, repr=False)
 
     @property
@@ -196,6 +198,7 @@ def compile_robot(robot: Robot) -> CompiledRobot:
     link_index = {robot.root: 0}
     motions: list[Motion] = []
     bounds: list[tuple[float, float]] = []
+    angular: list[bool] = []
     next_variable = 0
     for joint in tree:
         index = len(links)
@@ -204,6 +207,7 @@ def compile_robot(robot: Robot) -> CompiledRobot:
         new = _joint_motions(joint, next_variable, source, index)
         if source is None:
             bounds += _limits(joint, own)
+            angular += [m.kind == "R" for m in new]
             next_variable += own
         first = len(motions)
         motions += new
@@ -218,7 +222,8 @@ def compile_robot(robot: Robot) -> CompiledRobot:
         selection[m, motion.variable] = motion.multiplier
     lower = np.array([b[0] for b in bounds], dtype=float).reshape(dof)
     upper = np.array([b[1] for b in bounds], dtype=float).reshape(dof)
-    return CompiledRobot(robot.name or "", tuple(links), link_index, names, tuple(motions), lower, upper, selection)
+    return CompiledRobot(robot.name or "", tuple(links), link_index, names, tuple(motions), lower, upper,
+                         selection, np.array(angular, dtype=bool).reshape(dof))
 
 
 def _mimic_source(robot: Robot, joint: Joint, variable_of: dict[str, int]) -> tuple[int, float, float] | None:

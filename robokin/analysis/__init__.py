@@ -1,0 +1,1 @@
+"""Analysis over a Robot: tree and summary data, workspace, manipulability maps."""

@@ -1,0 +1,32 @@
+"""``robokin convert FILE -o OUT.urdf``: write the model as URDF."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from ._common import FileArg, PackagePathOpt, UsageError, XacroArgOpt, load_robot
+
+
+def convert(
+    file: FileArg,
+    output: Annotated[Path, typer.Option("--output", "-o", help="The URDF to write (atomically).")],
+    package_path: PackagePathOpt = None,
+    arg: XacroArgOpt = None,
+) -> None:
+    """Write FILE as URDF: a lossless round trip of a URDF, the safe expansion of a xacro file, or
+    the URDF of a DH table. On failure OUT is left untouched."""
+    from ..io import urdf_from_robot
+    from ..io.atomic import atomic_write_text
+
+    if output.suffix not in (".urdf", ".xml"):
+        raise UsageError(f"-o {output}: expected a .urdf file")
+    robot = load_robot(file, package_path, arg)
+    atomic_write_text(output, urdf_from_robot(robot), protect=[file])
+    typer.echo(f"wrote {output}", err=True)
+
+
+def register(app: typer.Typer) -> None:
+    app.command("convert")(convert)

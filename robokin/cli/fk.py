@@ -1,0 +1,129 @@
+"""``robokin fk FILE [VALUE...]``: poses of links for one configuration, or a file of them."""
+
+from __future__ import annotations
+
+import math
+from enum import Enum
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated
+
+import typer
+
+from ._common import FileArg, PackagePathOpt, UsageError, XacroArgOpt, console, fmt_num, load_robot, print_json
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from ..kinematics import CompiledRobot
+
+
+class FkFormat(str, Enum):
+    text = "text"
+    json = "json"
+
+
+def configuration(cr: CompiledRobot, values: list[float], joints: list[str], deg: bool) -> np.ndarray:
+    """Positional values, then --joint NAME=VALUE overrides; missing are 0; --deg converts angles."""
+    import numpy as np
+
+    if len(values) > cr.dof:
+        raise UsageError(f"{len(values)} joint values given; {cr.name} has {cr.dof} "
+                         f"({', '.join(cr.joint_names)})")
+    q = np.zeros(cr.dof)
+    q[: len(values)] = values
+    index = {n: i for i, n in enumerate(cr.joint_names)}
+    for item in joints:
+        name, sep, value = item.partition("=")
+        if not sep:
+            raise UsageError(f"--joint {item!r}: expected NAME=VALUE")
+        if name not in index:
+            from ..errors import UnknownNameError
+
+            raise UnknownNameError("joint variable", name, cr.joint_names)
+        try:
+            q[index[name]] = float(value)
+        except ValueError:
+            raise UsageError(f"--joint {item!r}: {value!r} is not a number") from None
+    if not np.all(np.isfinite(q)):
+        raise UsageError("joint values must be finite numbers")
+    if deg:
+        q = np.where(cr.angular, np.radians(q), q)
+    return q
+
+
+def pose_dict(T: np.ndarray, deg: bool) -> dict:
+    from ..kinematics.transforms import quat_xyzw_from_matrix, rpy_from_matrix
+
+    rpy = rpy_from_matrix(T)
+    return {"matrix": T.tolist(), "xyz": T[:3, 3].tolist(),
+            "rpy": (rpy * (180 / math.pi) if deg else rpy).tolist(), "quat_xyzw": quat_xyzw_from_matrix(T).tolist()}
+
+
+def fk(
+    file: FileArg,
+    values: Annotated[list[float] | None, typer.Argument(help="Joint values in tree order; missing ones are 0.", show_default=False)] = None,
+    joint: Annotated[list[str] | None, typer.Option("--joint", "-j", help="NAME=VALUE (repeatable).")] = None,
+    deg: Annotated[bool, typer.Option("--deg", help="Angles in degrees: input joint angles and output rpy.")] = False,
+    link: Annotated[list[str] | None, typer.Option("--link", "-l", help="Link to report (repeatable); default all.")] = None,
+    base: Annotated[str | None, typer.Option("--base", help="Express poses in this link's frame.")] = None,
+    format: Annotated[FkFormat, typer.Option("--format", "-f")] = FkFormat.text,
+    input: Annotated[Path | None, typer.Option("--input", help="Batch: q.csv or q.npy, one configuration a row.")] = None,
+    output: Annotated[Path | None, typer.Option("--output", "-o", help="Batch output: poses.jsonl or poses.csv.")] = None,
+    package_path: PackagePathOpt = None,
+    arg: XacroArgOpt = None,
+) -> None:
+    """Forward kinematics: the pose of every link (or --link) relative to the root (or --base)."""
+    robot = load_robot(file, package_path, arg)
+    cr = robot.compiled
+    links = list(link or cr.link_names)
+    for name in [*links, *([base] if base else [])]:
+        if name not in cr.link_index:
+            from ..errors import UnknownNameError
+
+            raise UnknownNameError("link", name, cr.link_names)
+    if input is not None or output is not None:
+        from ._fk_batch import run_batch
+
+        if values or joint:
+            raise UsageError("give joint values either on the command line or with --input, not both")
+        run_batch(robot, input, output, links, base, deg)
+        return
+    q = configuration(cr, list(values or []), list(joint or []), deg)
+    poses = {name: robot.fk(q, link=name, base=base) for name in links}
+    scale = [180 / math.pi if a and deg else 1.0 for a in cr.angular]
+    if format is FkFormat.json:
+        print_json({"robot": robot.name, "base": base or cr.link_names[0],
+                    "joints": {n: float(v * s) for n, v, s in zip(cr.joint_names, q, scale)},
+                    "poses": {name: pose_dict(T, deg) for name, T in poses.items()}})
+        return
+    _print_text(poses, deg, base or cr.link_names[0], len(links) == 1)
+
+
+def _print_text(poses: dict, deg: bool, base: str, single: bool) -> None:
+    from rich.markup import escape
+    from rich.table import Table
+
+    out = console()
+    unit = "deg" if deg else "rad"
+    if single:
+        (name, T), = poses.items()
+        d = pose_dict(T, deg)
+        out.print(f"T_{escape(base)}_{escape(name)} =")
+        for row in T:
+            out.print("  [" + "  ".join(f"{fmt_num(v, 9):>12}" for v in row) + " ]")
+        out.print(f"xyz [m]  {'  '.join(fmt_num(v, 9) for v in d['xyz'])}")
+        out.print(f"rpy [{unit}]  {'  '.join(fmt_num(v, 9) for v in d['rpy'])}")
+        out.print(f"quat_xyzw  {'  '.join(fmt_num(v, 9) for v in d['quat_xyzw'])}")
+        return
+    table = Table(title=f"poses relative to {escape(base)}", title_justify="left")
+    for col in ("link", "x [m]", "y [m]", "z [m]", f"roll [{unit}]", f"pitch [{unit}]", f"yaw [{unit}]",
+                "qx", "qy", "qz", "qw"):
+        table.add_column(col, justify="left" if col == "link" else "right")
+    for name, T in poses.items():
+        d = pose_dict(T, deg)
+        table.add_row(escape(name), *(fmt_num(v) for v in [*d["xyz"], *d["rpy"], *d["quat_xyzw"]]))
+    out.print(table)
+
+
+def register(app: typer.Typer) -> None:
+    app.command("fk")(fk)

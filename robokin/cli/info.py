@@ -1,0 +1,56 @@
+"""``robokin info FILE``: a summary of the description."""
+
+from __future__ import annotations
+
+from enum import Enum
+from typing import Annotated
+
+import typer
+
+from ._common import FileArg, PackagePathOpt, XacroArgOpt, console, fmt_num, load_robot, print_json
+
+
+class InfoFormat(str, Enum):
+    text = "text"
+    json = "json"
+
+
+def info(
+    file: FileArg,
+    format: Annotated[InfoFormat, typer.Option("--format", "-f")] = InfoFormat.text,
+    package_path: PackagePathOpt = None,
+    arg: XacroArgOpt = None,
+) -> None:
+    """Name, root, links and joints by type, dof, total mass, leaves, serial chains, mimic joints."""
+    from ..analysis.tree import info_dict
+
+    data = info_dict(load_robot(file, package_path, arg))
+    if format is InfoFormat.json:
+        print_json(data)
+        return
+    from rich.markup import escape
+    from rich.table import Table
+
+    out = console()
+    types = ", ".join(f"{n} {k}" for k, n in data["joints_by_type"].items()) or "none"
+    out.print(f"[bold]{escape(str(data['robot']))}[/]  ({data['format']}: {escape(str(data['source']))})")
+    out.print(f"  root        {escape(data['root'])}")
+    out.print(f"  links       {data['links']}")
+    out.print(f"  joints      {data['joints']} ({types})")
+    out.print(f"  dof         {data['dof']}")
+    out.print(f"  total mass  {fmt_num(data['total_mass'])} kg")
+    if data["mimic_joints"]:
+        for m in data["mimic_joints"]:
+            out.print(f"  mimic       {escape(m['joint'])} = {m['multiplier']:g} * {escape(str(m['follows']))} "
+                      f"{m['offset']:+g}")
+    table = Table(title="serial chains (root to leaf)", title_justify="left")
+    table.add_column("leaf link")
+    table.add_column("joints", justify="right")
+    table.add_column("dof", justify="right")
+    for chain in data["chains"]:
+        table.add_row(escape(chain["tip"]), str(chain["joints"]), str(chain["dof"]))
+    out.print(table)
+
+
+def register(app: typer.Typer) -> None:
+    app.command("info")(info)

@@ -1,0 +1,53 @@
+"""``robokin tree FILE``: the link/joint tree."""
+
+from __future__ import annotations
+
+import sys
+from enum import Enum
+from typing import Annotated
+
+import typer
+
+from ._common import FileArg, PackagePathOpt, XacroArgOpt, console, load_robot, print_json
+
+
+class TreeFormat(str, Enum):
+    text = "text"
+    json = "json"
+    dot = "dot"
+    mermaid = "mermaid"
+    urdfdom = "urdfdom"
+
+
+def tree(
+    file: FileArg,
+    format: Annotated[TreeFormat, typer.Option("--format", "-f", help="Output format; urdfdom = check_urdf's tree.")] = TreeFormat.text,
+    package_path: PackagePathOpt = None,
+    arg: XacroArgOpt = None,
+) -> None:
+    """Print the link/joint tree: joint names, types, axes and limits."""
+    from ..analysis import tree as t
+
+    robot = load_robot(file, package_path, arg)
+    if format is TreeFormat.json:
+        print_json(t.tree_dict(robot))
+        return
+    if format in (TreeFormat.dot, TreeFormat.mermaid, TreeFormat.urdfdom):
+        render = {TreeFormat.dot: t.dot_tree, TreeFormat.mermaid: t.mermaid_tree, TreeFormat.urdfdom: t.urdfdom_tree}
+        sys.stdout.write(render[format](robot))
+        return
+    from rich.markup import escape
+    from rich.tree import Tree
+
+    root = t.require_root(robot)
+    top = Tree(f"[bold]{escape(robot.name or '?')}[/]  {robot.dof} dof   [bold cyan]{escape(root)}[/]")
+    nodes = {root: top}
+    for j in robot.tree_joints:
+        label = (f"[green]{escape(j.name or '?')}[/] [dim]{escape(t.joint_summary(j))}[/]"
+                 f" -> [bold cyan]{escape(j.child or '?')}[/]")
+        nodes[j.child or ""] = nodes[j.parent or ""].add(label)
+    console().print(top)
+
+
+def register(app: typer.Typer) -> None:
+    app.command("tree")(tree)
