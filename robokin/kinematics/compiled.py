@@ -159,12 +159,13 @@ def _joint_motions(joint: Joint, first_variable: int, source: tuple[int, float, 
     if joint.type == "planar":
         n = np.asarray(_unit_axis(joint))
         e1, e2 = plane_basis(n)
-        axes = [("P", tuple(map(float, e1))), ("P", tuple(map(float, e2))), ("R", tuple(map(float, n)))]
+        axes = [("P", tuple(map(float, e1)), 0), ("P", tuple(map(float, e2)), 1), ("R", tuple(map(float, n)), 2)]
     elif joint.type == "floating":
-        axes = [("P", _X), ("P", _Y), ("P", _Z), ("R", _Z), ("R", _Y), ("R", _X)]
+        # variables x, y, z, roll, pitch, yaw; applied as Trans(x, y, z) Rz(yaw) Ry(pitch) Rx(roll)
+        axes = [("P", _X, 0), ("P", _Y, 1), ("P", _Z, 2), ("R", _Z, 5), ("R", _Y, 4), ("R", _X, 3)]
     else:
         raise ModelError(f"joint {name!r}: unknown joint type {joint.type!r}")
-    return [Motion(k, a, first_variable + i, 1.0, 0.0, link, name) for i, (k, a) in enumerate(axes)]  # type: ignore[arg-type]
+    return [Motion(k, a, first_variable + v, 1.0, 0.0, link, name) for k, a, v in axes]  # type: ignore[arg-type]
 
 
 def _limits(joint: Joint, count: int) -> list[tuple[float, float]]:
@@ -207,7 +208,8 @@ def compile_robot(robot: Robot) -> CompiledRobot:
         new = _joint_motions(joint, next_variable, source, index)
         if source is None:
             bounds += _limits(joint, own)
-            angular += [m.kind == "R" for m in new]
+            angular += [any(m.kind == "R" for m in new if m.variable == v)
+                        for v in range(next_variable, next_variable + own)]
             next_variable += own
         first = len(motions)
         motions += new
