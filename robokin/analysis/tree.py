@@ -144,6 +144,7 @@ def joint_summary(joint: Joint) -> str:
     if lim is not None and joint.type in ("revolute", "prismatic") and (lim.lower is not None or lim.upper is not None):
         parts.append(f"[{lim.lower if lim.lower is not None else '-'}, {lim.upper if lim.upper is not None else '-'}] {unit}")
     if joint.mimic is not None:
-        parts.append(f"mimics {joint.mimic.joint} x{joint.mimic.effective_multiplier:g}"
-                     f"{joint.mimic.effective_offset:+g}")
+        m = joint.mimic
+        offset = f" {'-' if m.effective_offset < 0 else '+'} {abs(m.effective_offset):g}" if m.effective_offset else ""
+        parts.append(f"= {m.effective_multiplier:g} * {m.joint}{offset}")
     return "  ".join(parts)

@@ -48,14 +48,19 @@ def load_robot(path: Path, package_paths: list[Path] | None = None, xacro_args: 
 
 
 def console() -> Console:
+    """stdout console; when stdout is not a terminal (and COLUMNS is unset) wide enough that
+    tables are never truncated in a pipe or a file."""
+    import os
+
     from rich.console import Console
 
-    return Console(highlight=False, soft_wrap=False)
+    width = None if sys.stdout.isatty() or os.environ.get("COLUMNS") else 200
+    return Console(highlight=False, soft_wrap=False, width=width)
 
 
 def _jsonable(value: Any) -> Any:
     if isinstance(value, float):
-        return value if math.isfinite(value) else None
+        return value + 0.0 if math.isfinite(value) else None  # + 0.0: no "-0.0" in output
     if isinstance(value, dict):
         return {k: _jsonable(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
@@ -65,9 +70,25 @@ def _jsonable(value: Any) -> Any:
     return value
 
 
+def dumps(obj: Any, indent: int = 0) -> str:
+    """JSON with objects indented and lists of scalars (vectors, matrix rows) on one line."""
+    pad, inner = "  " * indent, "  " * (indent + 1)
+    if isinstance(obj, dict):
+        if not obj:
+            return "{}"
+        items = [f"{inner}{json.dumps(str(k))}: {dumps(v, indent + 1)}" for k, v in obj.items()]
+        return "{\n" + ",\n".join(items) + "\n" + pad + "}"
+    if isinstance(obj, list):
+        if all(not isinstance(v, (dict, list)) for v in obj) or all(
+                isinstance(v, list) and all(not isinstance(x, (dict, list)) for x in v) for v in obj):
+            return json.dumps(obj)
+        return "[\n" + ",\n".join(inner + dumps(v, indent + 1) for v in obj) + "\n" + pad + "]"
+    return json.dumps(obj)
+
+
 def print_json(obj: Any) -> None:
     """Print one JSON document (non-finite floats become null) on stdout."""
-    sys.stdout.write(json.dumps(_jsonable(obj), indent=2) + "\n")
+    sys.stdout.write(dumps(_jsonable(obj)) + "\n")
 
 
 def fmt_num(x: float | None, digits: int = 6) -> str:

@@ -50,12 +50,25 @@ def fail(message: str) -> typer.Exit:
 
 
 def main(argv: list[str] | None = None) -> None:
-    """Console entry point."""
+    """Console entry point: exit 0/1 from the command, 2 with one line on stderr for any user error."""
     try:
-        app(args=argv, prog_name="robokin", standalone_mode=True)
+        code = app(args=argv, prog_name="robokin", standalone_mode=False)
+    except typer.TyperException as exc:  # typer's (vendored click's) usage errors
+        ctx = getattr(exc, "ctx", None)
+        if type(exc).__name__ == "NoArgsIsHelpError" and ctx is not None:
+            typer.echo(ctx.get_help())
+            sys.exit(2)
+        where = f" {ctx.info_name}" if ctx is not None and ctx.parent is not None else ""
+        message = exc.format_message() if hasattr(exc, "format_message") else str(exc)
+        typer.echo(f"robokin{where}: error: {message} (see robokin{where} --help)", err=True)
+        sys.exit(2)
     except RobokinError as exc:
         typer.echo(f"robokin: error: {exc}", err=True)
         sys.exit(2)
-    except KeyboardInterrupt:
+    except (typer.Abort, KeyboardInterrupt):
         typer.echo("robokin: interrupted", err=True)
         sys.exit(2)
+    except BrokenPipeError:  # `robokin fk ... | head`
+        sys.stderr.close()
+        sys.exit(0)
+    sys.exit(code if isinstance(code, int) else 0)

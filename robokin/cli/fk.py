@@ -22,7 +22,18 @@ class FkFormat(str, Enum):
     json = "json"
 
 
-def configuration(cr: CompiledRobot, values: list[float], joints: list[str], deg: bool) -> np.ndarray:
+def _number(text: str, what: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        hint = " (an unknown option?)" if text.startswith("--") else ""
+        raise UsageError(f"{what} {text!r} is not a number{hint}") from None
+    if value != value or value in (float("inf"), float("-inf")):
+        raise UsageError(f"{what} {text!r} is not a finite number")
+    return value
+
+
+def configuration(cr: CompiledRobot, values: list[str], joints: list[str], deg: bool) -> np.ndarray:
     """Positional values, then --joint NAME=VALUE overrides; missing are 0; --deg converts angles."""
     import numpy as np
 
@@ -30,7 +41,7 @@ def configuration(cr: CompiledRobot, values: list[float], joints: list[str], deg
         raise UsageError(f"{len(values)} joint values given; {cr.name} has {cr.dof} "
                          f"({', '.join(cr.joint_names)})")
     q = np.zeros(cr.dof)
-    q[: len(values)] = values
+    q[: len(values)] = [_number(v, "joint value") for v in values]
     index = {n: i for i, n in enumerate(cr.joint_names)}
     for item in joints:
         name, sep, value = item.partition("=")
@@ -40,12 +51,7 @@ def configuration(cr: CompiledRobot, values: list[float], joints: list[str], deg
             from ..errors import UnknownNameError
 
             raise UnknownNameError("joint variable", name, cr.joint_names)
-        try:
-            q[index[name]] = float(value)
-        except ValueError:
-            raise UsageError(f"--joint {item!r}: {value!r} is not a number") from None
-    if not np.all(np.isfinite(q)):
-        raise UsageError("joint values must be finite numbers")
+        q[index[name]] = _number(value, f"--joint {name}:")
     if deg:
         q = np.where(cr.angular, np.radians(q), q)
     return q
@@ -61,7 +67,7 @@ def pose_dict(T: np.ndarray, deg: bool) -> dict:
 
 def fk(
     file: FileArg,
-    values: Annotated[list[float] | None, typer.Argument(help="Joint values in tree order; missing ones are 0.", show_default=False)] = None,
+    values: Annotated[list[str] | None, typer.Argument(help="Joint values in tree order; missing ones are 0.", show_default=False)] = None,
     joint: Annotated[list[str] | None, typer.Option("--joint", "-j", help="NAME=VALUE (repeatable).")] = None,
     deg: Annotated[bool, typer.Option("--deg", help="Angles in degrees: input joint angles and output rpy.")] = False,
     link: Annotated[list[str] | None, typer.Option("--link", "-l", help="Link to report (repeatable); default all.")] = None,
@@ -111,13 +117,13 @@ def _print_text(poses: dict, deg: bool, base: str, single: bool) -> None:
         out.print(f"T_{escape(base)}_{escape(name)} =")
         for row in T:
             out.print("  [" + "  ".join(f"{fmt_num(v, 9):>12}" for v in row) + " ]")
-        out.print(f"xyz [m]  {'  '.join(fmt_num(v, 9) for v in d['xyz'])}")
-        out.print(f"rpy [{unit}]  {'  '.join(fmt_num(v, 9) for v in d['rpy'])}")
+        out.print(f"xyz \\[m]  {'  '.join(fmt_num(v, 9) for v in d['xyz'])}")
+        out.print(f"rpy \\[{unit}]  {'  '.join(fmt_num(v, 9) for v in d['rpy'])}")
         out.print(f"quat_xyzw  {'  '.join(fmt_num(v, 9) for v in d['quat_xyzw'])}")
         return
-    table = Table(title=f"poses relative to {escape(base)}", title_justify="left")
-    for col in ("link", "x [m]", "y [m]", "z [m]", f"roll [{unit}]", f"pitch [{unit}]", f"yaw [{unit}]",
-                "qx", "qy", "qz", "qw"):
+    table = Table(title=escape(f"poses relative to {base}: xyz [m], rpy [{unit}], quaternion xyzw"),
+                  title_justify="left")
+    for col in ("link", "x", "y", "z", "roll", "pitch", "yaw", "qx", "qy", "qz", "qw"):
         table.add_column(col, justify="left" if col == "link" else "right")
     for name, T in poses.items():
         d = pose_dict(T, deg)
@@ -126,4 +132,5 @@ def _print_text(poses: dict, deg: bool, base: str, single: bool) -> None:
 
 
 def register(app: typer.Typer) -> None:
-    app.command("fk")(fk)
+    # negative joint values are values, not options
+    app.command("fk", context_settings={"ignore_unknown_options": True})(fk)

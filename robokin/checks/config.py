@@ -1,0 +1,323 @@
+"""Configuration of ``robokin check``: ``[tool.robokin.check]`` in pyproject.toml or ``[check]`` in robokin.toml.
+
+The configuration of a file is the nearest one walking up from its folder; in one folder
+``robokin.toml`` beats ``pyproject.toml``, and a ``pyproject.toml`` without ``[tool.robokin]`` is
+skipped. Keys::
+
+    select = ["IN", "JL02"]          # codes, code prefixes (groups) or rule names
+    ignore = ["JL05"]
+    strict = false                   # warnings fail the check too
+    target = "mujoco"                # mujoco, gazebo, drake or pinocchio
+    [per-file-ignores]               # glob relative to the config file's folder -> selectors
+    "robots/legacy/*.urdf" = ["IN"]
+    [severity]                       # selector -> error, warning or info
+    VI01 = "warning"
+    [options.IN06]                   # a rule's options, typed by the rule's defaults
+    factor = 10.0
+
+Unknown keys, wrong types, unknown selectors and unknown targets raise :class:`ConfigError` naming
+the file and the key. Selection: without ``select`` the default-enabled rules run; a rule is on
+when the most specific selector naming it is in ``select`` (an exact code or name beats a group,
+a longer prefix beats a shorter one, and ``ignore`` wins a tie).
+"""
+
+from __future__ import annotations
+
+import fnmatch
+import os
+import tomllib
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from ..errors import ConfigError
+from .registry import TARGETS, all_rules
+from .rule import Rule
+
+__all__ = [
+    "CheckConfig", "load_config", "find_config", "match_selector", "validate_selectors",
+    "select_rules", "resolve_severity_override",
+]
+
+_KEYS = {"select", "ignore", "strict", "target", "per-file-ignores", "severity", "options"}
+_SEVERITIES = ("error", "warning", "info")
+_EXACT = 1000  # specificity of a selector that names one rule exactly
+
+
+@dataclass(frozen=True)
+class CheckConfig:
+    """One configuration file's ``check`` table, validated.
+
+    Attributes:
+        path: the file it was read from (None for the built-in defaults).
+        select, ignore: selectors; ``select`` None means the default-enabled rules.
+        strict, target: None where the file does not say.
+        per_file_ignores: (glob relative to ``path``'s folder, selectors) pairs.
+        severity: selector -> severity overrides.
+        options: rule code -> option name -> value.
+    """
+
+    path: Path | None = None
+    select: tuple[str, ...] | None = None
+    ignore: tuple[str, ...] = ()
+    strict: bool | None = None
+    target: str | None = None
+    per_file_ignores: tuple[tuple[str, tuple[str, ...]], ...] = ()
+    severity: dict[str, str] = field(default_factory=dict)
+    options: dict[str, dict[str, Any]] = field(default_factory=dict)
+
+    def ignores_for(self, file: str | os.PathLike[str]) -> tuple[str, ...]:
+        """The selectors that ``per-file-ignores`` ignores for this file."""
+        if not self.per_file_ignores:
+            return ()
+        root = self.path.parent if self.path is not None else Path.cwd()
+        rel = Path(os.path.relpath(Path(file).resolve(), root.resolve())).as_posix()
+        out: list[str] = []
+        for pattern, selectors in self.per_file_ignores:
+            if _glob_match(rel, pattern):
+                out.extend(selectors)
+        return tuple(out)
+
+
+def _glob_match(rel: str, pattern: str) -> bool:
+    pattern = pattern.removeprefix("./")
+    candidates = {pattern, pattern.replace("**/", "")}
+    if "/" not in pattern:
+        candidates.add("**/" + pattern)
+        if fnmatch.fnmatchcase(rel.rsplit("/", 1)[-1], pattern):
+            return True
+    return any(fnmatch.fnmatchcase(rel, p) for p in candidates)
+
+
+# --- selectors -------------------------------------------------------------------------------
+
+def match_selector(selector: str, rule: type[Rule]) -> int:
+    """How specifically ``selector`` names ``rule``: 0 not at all, else larger is more specific.
+
+    A selector is a code (``IN02``, any case), a rule name (``inertia-not-positive-definite``),
+    a code prefix (``IN`` or ``IN0``), or ``ALL``.
+    """
+    s = selector.strip()
+    if s.upper() == rule.code or s.lower() == rule.name:
+        return _EXACT
+    if s.upper() == "ALL":
+        return 1
+    if s.isalnum() and rule.code.startswith(s.upper()):
+        return 1 + len(s)
+    return 0
+
+
+def validate_selectors(selectors: Iterable[str], where: str,
+                       rules: Sequence[type[Rule]] | None = None) -> tuple[str, ...]:
+    """Check that every selector names at least one rule; ConfigError names ``where`` otherwise."""
+    rules = all_rules() if rules is None else rules
+    out = []
+    for s in selectors:
+        if not isinstance(s, str) or not s.strip():
+            raise ConfigError(f"{where}: {s!r} is not a rule code, group or name")
+        if not any(match_selector(s, r) for r in rules):
+            raise ConfigError(f"{where}: unknown rule code, group or name {s!r} "
+                              "(see `robokin rules` for the list)")
+        out.append(s.strip())
+    return tuple(out)
+
+
+def _best(selectors: Iterable[str], rule: type[Rule]) -> int:
+    return max((match_selector(s, rule) for s in selectors), default=0)
+
+
+def select_rules(rules: Sequence[type[Rule]], select: Sequence[str] | None,
+                 ignore: Sequence[str]) -> list[type[Rule]]:
+    """The rules that run: the most specific selector wins, ``ignore`` wins a tie.
+
+    Without ``select`` each default-enabled rule counts as selected at the lowest specificity, so
+    any ``ignore`` naming it turns it off.
+    """
+    out = []
+    for rule in rules:
+        chosen = _best(select, rule) if select is not None else (1 if rule.default_enabled else 0)
+        dropped = _best(ignore, rule)
+        if chosen and chosen > dropped:
+            out.append(rule)
+    return out
+
+
+def resolve_severity_override(overrides: dict[str, str], rule: type[Rule]) -> str | None:
+    """The severity the most specific matching selector of ``overrides`` gives, or None."""
+    best, sev = 0, None
+    for selector, value in overrides.items():
+        score = match_selector(selector, rule)
+        if score > best:
+            best, sev = score, value
+    return sev
+
+
+# --- reading ---------------------------------------------------------------------------------
+
+def _str_list(value: Any, where: str) -> list[str]:
+    if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+        raise ConfigError(f"{where}: expected a list of strings, got {value!r}")
+    return value
+
+
+def _typed_option(default: Any, value: Any, where: str) -> Any:
+    if default is None:
+        return value
+    if isinstance(default, bool):
+        ok = isinstance(value, bool)
+    elif isinstance(default, int):
+        ok = isinstance(value, int) and not isinstance(value, bool)
+    elif isinstance(default, float):
+        ok = isinstance(value, (int, float)) and not isinstance(value, bool)
+        value = float(value) if ok else value
+    elif isinstance(default, (list, tuple)):
+        ok = isinstance(value, list)
+        value = type(default)(value) if ok else value
+    else:
+        ok = isinstance(value, type(default))
+    if not ok:
+        raise ConfigError(f"{where}: expected {type(default).__name__} like the default "
+                          f"{default!r}, got {value!r}")
+    return value
+
+
+def _parse_options(table: Any, where: str, rules: Sequence[type[Rule]]) -> dict[str, dict[str, Any]]:
+    if not isinstance(table, dict):
+        raise ConfigError(f"{where}: expected a table of rule codes")
+    out: dict[str, dict[str, Any]] = {}
+    for key, opts in table.items():
+        rule = next((r for r in rules if match_selector(key, r) == _EXACT), None)
+        if rule is None:
+            raise ConfigError(f"{where}.{key}: unknown rule {key!r} (options are set per rule code or name)")
+        if not isinstance(opts, dict):
+            raise ConfigError(f"{where}.{key}: expected a table of options")
+        for name, value in opts.items():
+            if name not in rule.options:
+                known = ", ".join(sorted(rule.options)) or "none"
+                raise ConfigError(f"{where}.{key}: unknown option {name!r} of {rule.code} "
+                                  f"{rule.name} (options: {known})")
+            out.setdefault(rule.code, {})[name] = _typed_option(
+                rule.options[name], value, f"{where}.{key}.{name}")
+    return out
+
+
+def _from_table(table: dict[str, Any], path: Path, prefix: str) -> CheckConfig:
+    rules = all_rules()
+    unknown = sorted(set(table) - _KEYS)
+    if unknown:
+        raise ConfigError(f"{path}: [{prefix}] unknown key {unknown[0]!r} "
+                          f"(known: {', '.join(sorted(_KEYS))})")
+    where = f"{path}: [{prefix}]"
+    kw: dict[str, Any] = {"path": path}
+    if "select" in table:
+        kw["select"] = validate_selectors(_str_list(table["select"], f"{where} select"), f"{where} select", rules)
+    if "ignore" in table:
+        kw["ignore"] = validate_selectors(_str_list(table["ignore"], f"{where} ignore"), f"{where} ignore", rules)
+    if "strict" in table:
+        if not isinstance(table["strict"], bool):
+            raise ConfigError(f"{where} strict: expected true or false, got {table['strict']!r}")
+        kw["strict"] = table["strict"]
+    if "target" in table:
+        if table["target"] not in TARGETS:
+            raise ConfigError(f"{where} target: unknown target {table['target']!r} "
+                              f"(known: {', '.join(TARGETS)})")
+        kw["target"] = table["target"]
+    if "per-file-ignores" in table:
+        pfi = table["per-file-ignores"]
+        if not isinstance(pfi, dict):
+            raise ConfigError(f"{where} per-file-ignores: expected a table of glob = [selectors]")
+        kw["per_file_ignores"] = tuple(
+            (glob, validate_selectors(_str_list(sel, f"{where} per-file-ignores.{glob!r}"),
+                                      f"{where} per-file-ignores.{glob!r}", rules))
+            for glob, sel in pfi.items())
+    if "severity" in table:
+        sev = table["severity"]
+        if not isinstance(sev, dict):
+            raise ConfigError(f"{where} severity: expected a table of selector = severity")
+        validate_selectors(sev, f"{where} severity", rules)
+        for key, value in sev.items():
+            if value not in _SEVERITIES:
+                raise ConfigError(f"{where} severity.{key}: expected one of {', '.join(_SEVERITIES)}, got {value!r}")
+        kw["severity"] = dict(sev)
+    if "options" in table:
+        kw["options"] = _parse_options(table["options"], f"{where} options", rules)
+    return CheckConfig(**kw)
+
+
+def _read_toml(path: Path) -> dict[str, Any]:
+    try:
+        with path.open("rb") as fh:
+            return tomllib.load(fh)
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(f"{path}: not valid TOML: {exc}") from None
+    except OSError as exc:
+        raise ConfigError(f"{path}: cannot read: {exc.strerror or exc}") from None
+
+
+def _table(path: Path) -> tuple[dict[str, Any], str] | None:
+    """The check table of a config file and its displayed name, or None if the file has none."""
+    data = _read_toml(path)
+    if path.name == "pyproject.toml":
+        tool = data.get("tool", {})
+        if not isinstance(tool, dict) or "robokin" not in tool:
+            return None
+        robokin = tool["robokin"]
+        prefix = "tool.robokin.check"
+    else:
+        robokin, prefix = data, "check"
+    if not isinstance(robokin, dict):
+        raise ConfigError(f"{path}: [{prefix.rsplit('.', 1)[0]}] must be a table")
+    check = robokin.get("check", {})
+    if not isinstance(check, dict):
+        raise ConfigError(f"{path}: [{prefix}] must be a table")
+    return check, prefix
+
+
+def load_config(path: str | os.PathLike[str]) -> CheckConfig:
+    """Read and validate one configuration file (robokin.toml or pyproject.toml).
+
+    A pyproject.toml without ``[tool.robokin]`` gives the defaults (with ``path`` set).
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise ConfigError(f"{path}: configuration file not found")
+    found = _table(path)
+    if found is None:
+        return CheckConfig(path=path)
+    return _from_table(found[0], path, found[1])
+
+
+def find_config(start: str | os.PathLike[str], cache: dict[Path, CheckConfig | None] | None = None
+                ) -> CheckConfig | None:
+    """The nearest configuration walking up from ``start`` (a file or a folder), or None.
+
+    ``cache`` maps folders already looked at to their answer; pass one dict for a whole run.
+    """
+    cache = {} if cache is None else cache
+    here = Path(start).resolve()
+    if not here.is_dir():
+        here = here.parent
+    visited: list[Path] = []
+    found: CheckConfig | None = None
+    for folder in (here, *here.parents):
+        if folder in cache:
+            found = cache[folder]
+            break
+        visited.append(folder)
+        config = _config_in(folder)
+        if config is not None:
+            found = config
+            break
+    for folder in visited:
+        cache[folder] = found
+    return found
+
+
+def _config_in(folder: Path) -> CheckConfig | None:
+    toml = folder / "robokin.toml"
+    if toml.is_file():
+        return load_config(toml)
+    pyproject = folder / "pyproject.toml"
+    found = _table(pyproject) if pyproject.is_file() else None
+    return _from_table(found[0], pyproject, found[1]) if found is not None else None

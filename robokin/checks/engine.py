@@ -1,0 +1,340 @@
+"""The check engine: files in, findings out, every file and every rule in one pass, never a crash.
+
+For each file: find its configuration (walking up), choose the rules (select / ignore /
+per-file-ignores), read it leniently (value problems are collected, a file that cannot be read
+keeps the error), run the rules, resolve severities (rule default, then ``--target``, then the
+configuration), apply inline suppressions and report the stale ones. An exception inside a rule
+becomes an ``RK00 internal-error`` finding naming the rule; the other rules still run.
+
+For xacro input the line and column of a finding point into the expanded document; ``path`` is
+the xacro file.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from ..errors import ConfigError, RobokinError
+from .config import (
+    CheckConfig, find_config, load_config, resolve_severity_override, select_rules, validate_selectors,
+)
+from .diagnostic import Diagnostic, Severity
+from .registry import TARGETS, all_rules, load_notes
+from .rule import CheckContext, Finding, Rule
+from .suppressions import MARKER, Suppression, apply_suppressions, covers_code, parse_suppressions
+
+__all__ = ["FileResult", "CheckReport", "check_paths", "discover", "kind_of", "exit_code_of",
+           "INTERNAL_ERROR", "UNUSED_SUPPRESSION", "UNKNOWN_SUPPRESSION_CODE", "FILE_NOT_LOADED"]
+
+INTERNAL_ERROR = "RK00"
+UNUSED_SUPPRESSION = "RK01"
+UNKNOWN_SUPPRESSION_CODE = "RK02"
+FILE_NOT_LOADED = "RK03"
+_ENGINE_CODES = {INTERNAL_ERROR, UNUSED_SUPPRESSION, UNKNOWN_SUPPRESSION_CODE, FILE_NOT_LOADED}
+
+_DH_RE = re.compile(r"\.dh\.[^./\\]+$", re.I)
+#: how much of an unreadable file is searched for ``disable-file`` [bytes]
+_RAW_SCAN_BYTES = 1 << 20
+
+
+@dataclass
+class FileResult:
+    """The findings of one file.
+
+    Attributes:
+        path: the file as given (joined to its folder when found by a folder search).
+        robot_name: ``<robot name>``, or None when the file could not be read.
+        diagnostics: sorted findings.
+        kind: ``"urdf"``, ``"xacro"`` or ``"dh"``.
+        strict: warnings count as failures for this file (``--strict`` or its configuration).
+    """
+
+    path: str
+    robot_name: str | None
+    diagnostics: list[Diagnostic] = field(default_factory=list)
+    kind: str = "urdf"
+    strict: bool = False
+
+    def count(self, severity: str) -> int:
+        return sum(d.severity == severity for d in self.diagnostics)
+
+
+@dataclass
+class CheckReport:
+    """The result of one run: per-file findings and the notes met while loading plugins."""
+
+    files: list[FileResult] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+
+    @property
+    def diagnostics(self) -> list[Diagnostic]:
+        return [d for f in self.files for d in f.diagnostics]
+
+    def summary(self) -> dict[str, int]:
+        """``{"files", "errors", "warnings", "infos"}`` counts."""
+        return {"files": len(self.files),
+                "errors": sum(f.count("error") for f in self.files),
+                "warnings": sum(f.count("warning") for f in self.files),
+                "infos": sum(f.count("info") for f in self.files)}
+
+    @property
+    def exit_code(self) -> int:
+        return exit_code_of(self)
+
+
+def exit_code_of(report: CheckReport) -> int:
+    """0 no errors; 1 errors (or warnings in a strict file); 2 an internal error occurred."""
+    if any(d.code == INTERNAL_ERROR for d in report.diagnostics):
+        return 2
+    for f in report.files:
+        if f.count("error") or (f.strict and f.count("warning")):
+            return 1
+    return 0
+
+
+# --- finding the files -----------------------------------------------------------------------
+
+def kind_of(path: str | os.PathLike[str]) -> str:
+    """``"xacro"`` for ``*.xacro``, ``"dh"`` for ``*.dh.*``, else ``"urdf"``."""
+    name = os.path.basename(os.fspath(path)).lower()
+    if name.endswith(".xacro"):
+        return "xacro"
+    return "dh" if _DH_RE.search(name) else "urdf"
+
+
+def _is_description(name: str) -> bool:
+    low = name.lower()
+    return low.endswith((".urdf", ".xacro")) or bool(_DH_RE.search(low))
+
+
+def discover(paths: Iterable[str | os.PathLike[str]]) -> list[str]:
+    """The files to check: files as given, folders searched (sorted) for ``*.urdf``,
+    ``*.xacro`` and ``*.dh.*`` with hidden folders skipped; each file once.
+
+    Raises:
+        ConfigError: a path that does not exist.
+    """
+    out: list[str] = []
+    seen: set[Path] = set()
+
+    def add(p: str) -> None:
+        key = Path(p).resolve()
+        if key not in seen:
+            seen.add(key)
+            out.append(p)
+
+    for raw in paths:
+        p = os.fspath(raw)
+        if os.path.isdir(p):
+            for folder, dirs, files in os.walk(p):
+                dirs[:] = sorted(d for d in dirs if not d.startswith("."))
+                for name in sorted(files):
+                    if _is_description(name) and not name.startswith("."):
+                        add(os.path.normpath(os.path.join(folder, name)))
+        elif os.path.exists(p):
+            add(p)
+        else:
+            raise ConfigError(f"{p}: no such file or folder")
+    return out
+
+
+# --- settings per file -----------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class _Settings:
+    rules: tuple[type[Rule], ...]
+    target: str | None
+    strict: bool
+    severity: Mapping[str, str]
+    options: Mapping[str, Mapping[str, Any]]
+
+
+def _settings(config: CheckConfig, file: str, rules: Sequence[type[Rule]], select: Sequence[str] | None,
+              ignore: Sequence[str], strict: bool | None, target: str | None) -> _Settings:
+    chosen = select_rules(rules, select if select is not None else config.select,
+                          (*config.ignore, *ignore, *config.ignores_for(file)))
+    return _Settings(rules=tuple(chosen), target=target or config.target,
+                     strict=strict if strict is not None else bool(config.strict),
+                     severity=config.severity, options=config.options)
+
+
+def _severity(rule: type[Rule], finding: Finding, settings: _Settings) -> str:
+    sev = finding.severity or rule.severity
+    raised = rule.target_severity.get(settings.target) if settings.target else None
+    if raised is not None:
+        sev = raised if finding.severity is None else max(sev, raised, key=lambda s: Severity(s).rank)
+    return resolve_severity_override(dict(settings.severity), rule) or sev
+
+
+# --- one file --------------------------------------------------------------------------------
+
+def _load(path: str, package_paths: Sequence[str], xacro_args: Mapping[str, str] | None
+          ) -> tuple[Any, list[Any], Exception | None]:
+    """(robot or None, parse problems, the error that stopped reading or None)."""
+    from ..io import load
+
+    problems: list[Any] = []
+    try:
+        robot = load(path, package_paths=tuple(package_paths), xacro_args=xacro_args, problems=problems)
+    except RobokinError as exc:
+        return None, problems, exc
+    return robot, problems, None
+
+
+def _raw_text(path: str) -> str | None:
+    try:
+        with open(path, "rb") as fh:
+            return fh.read(_RAW_SCAN_BYTES).decode("utf-8", "replace")
+    except OSError:
+        return None
+
+
+def _diag(path: str, rule: type[Rule], finding: Finding, severity: str) -> Diagnostic:
+    span = finding.span
+    return Diagnostic(path=path, line=max(int(span.line or 0), 0) if span else 0,
+                      column=max(int(span.column or 0), 0) if span else 0, code=rule.code,
+                      name=rule.name, severity=severity, message=str(finding.message),
+                      element=(span.element or "") if span else "")
+
+
+def _engine_diag(path: str, code: str, message: str, line: int = 0, column: int = 0,
+                 severity: str | None = None) -> Diagnostic:
+    from .registry import get_rule
+
+    rule = get_rule(code)
+    return Diagnostic(path, line, column, code, rule.name, severity or rule.severity, message)
+
+
+def _run_rule(rule_cls: type[Rule], ctx: CheckContext, settings: _Settings, path: str
+              ) -> list[Diagnostic]:
+    ctx.options = {**rule_cls.options, **settings.options.get(rule_cls.code, {})}
+    out: list[Diagnostic] = []
+    try:
+        for finding in rule_cls().check(ctx):
+            out.append(_diag(path, rule_cls, finding, _severity(rule_cls, finding, settings)))
+    except Exception as exc:  # noqa: BLE001 - one rule's bug must not stop the others
+        out.append(_engine_diag(path, INTERNAL_ERROR, f"rule {rule_cls.code} ({rule_cls.name}) failed: "
+                                f"{type(exc).__name__}: {exc}"))
+    return out
+
+
+def _check_file(path: str, settings: _Settings, all_: Sequence[type[Rule]], package_paths: Sequence[str],
+                xacro_args: Mapping[str, str] | None) -> FileResult:
+    kind = kind_of(path)
+    robot, problems, error = _load(path, package_paths, xacro_args)
+    text = getattr(robot, "source_text", None) if robot is not None else None
+    ctx = CheckContext(path=path, kind=kind, robot=robot, text=text,
+                       dh_table=(getattr(robot, "metadata", None) or {}).get("dh_table"),
+                       error=error, problems=problems, package_paths=tuple(package_paths),
+                       target=settings.target)
+    enabled = {r.code for r in settings.rules}
+    # A file that could not be read: every rule looks (cheap, there is no model) so that the
+    # fallback RK03 fires only when no rule at all explains the failure.
+    candidates = all_ if error is not None else settings.rules
+    diags: list[Diagnostic] = []
+    explained = False
+    for rule_cls in candidates:
+        if kind not in rule_cls.kinds or rule_cls.code in _ENGINE_CODES:
+            continue
+        found = _run_rule(rule_cls, ctx, settings, path)
+        explained = explained or any(d.code != INTERNAL_ERROR for d in found)
+        diags.extend(d for d in found if d.code in enabled or d.code == INTERNAL_ERROR)
+    if error is not None and not explained and FILE_NOT_LOADED in enabled:
+        diags.append(_engine_diag(path, FILE_NOT_LOADED, f"cannot be read: {getattr(error, 'reason', error)}",
+                                  getattr(error, "line", None) or 0, getattr(error, "column", None) or 0))
+    if text is None and error is not None:
+        raw = _raw_text(path)
+        text = raw if raw and MARKER in raw else None
+        sups = [s for s in parse_suppressions(text, kind) if s.file_level] if text else []
+    else:
+        sups = parse_suppressions(text, kind)
+    diags = apply_suppressions(diags, sups)
+    diags.extend(_suppression_findings(path, sups, settings, all_))
+    return FileResult(path=path, robot_name=getattr(robot, "name", None), diagnostics=sorted(diags),
+                      kind=kind, strict=settings.strict)
+
+
+def _suppression_findings(path: str, sups: Sequence[Suppression], settings: _Settings,
+                          all_: Sequence[type[Rule]]) -> list[Diagnostic]:
+    codes = {r.code for r in settings.rules}
+    out = []
+    for sup in sups:
+        known = [c for c in sup.codes if any(covers_code(c, r.code, r.name) for r in all_)]
+        if UNKNOWN_SUPPRESSION_CODE in codes:
+            for c in sup.codes:
+                if c not in known:
+                    out.append(_engine_diag(path, UNKNOWN_SUPPRESSION_CODE,
+                                            f"suppression names {c!r}, which is no rule code, group or name",
+                                            sup.line, sup.column))
+        meant = not sup.codes or any(covers_code(c, r.code, r.name) for c in known for r in settings.rules)
+        if not sup.used and meant and UNUSED_SUPPRESSION in codes:
+            what = ", ".join(sup.codes) or "every rule"
+            where = ("this file" if sup.file_level else
+                     f"<{sup.element}>" if sup.element else "the element after it")
+            out.append(_engine_diag(path, UNUSED_SUPPRESSION,
+                                    f"suppression of {what} matches no finding in {where}; remove it",
+                                    sup.line, sup.column))
+    return out
+
+
+def _internal(path: str, exc: BaseException) -> FileResult:
+    diag = Diagnostic(path, 0, 0, INTERNAL_ERROR, "internal-error", "error",
+                      f"robokin failed on this file: {type(exc).__name__}: {exc}")
+    return FileResult(path=path, robot_name=None, diagnostics=[diag], kind=kind_of(path))
+
+
+# --- the run ---------------------------------------------------------------------------------
+
+def check_paths(paths: Iterable[str | os.PathLike[str]], *, select: Sequence[str] | None = None,
+                ignore: Sequence[str] | None = None, strict: bool | None = None,
+                target: str | None = None, package_paths: Sequence[str | os.PathLike[str]] = (),
+                xacro_args: Mapping[str, str] | None = None,
+                config: str | os.PathLike[str] | None = None) -> CheckReport:
+    """Check files and folders; every problem of every file in one pass.
+
+    Args:
+        paths: files and folders (searched for ``*.urdf``, ``*.xacro``, ``*.dh.*``).
+        select, ignore: selectors (codes, groups, rule names) that override / extend the
+            configuration's.
+        strict: warnings fail too (None: as configured).
+        target: ``mujoco``, ``gazebo``, ``drake`` or ``pinocchio`` (None: as configured).
+        package_paths: ``--package-path`` roots.
+        xacro_args: ``--arg name:=value`` for xacro files.
+        config: one configuration file for every path instead of the search upward.
+
+    Raises:
+        ConfigError: a path that does not exist, an unknown selector or target, a bad
+            configuration file.
+    """
+    rules = all_rules()
+    if select is not None:
+        select = validate_selectors(select, "--select", rules)
+    ignore = validate_selectors(ignore or (), "--ignore", rules)
+    if target is not None and target not in TARGETS:
+        raise ConfigError(f"--target: unknown target {target!r} (known: {', '.join(TARGETS)})")
+    explicit = load_config(config) if config is not None else None
+    files = discover(paths)
+    cache: dict[Path, CheckConfig | None] = {}
+    pkgs = tuple(os.fspath(p) for p in package_paths)
+    report = CheckReport(notes=load_notes())
+    for path in files:
+        cfg = explicit or find_config(path, cache) or CheckConfig()
+        settings = _settings(cfg, path, rules, select, ignore, strict, target)
+        try:
+            report.files.append(_check_file(path, settings, rules, pkgs, xacro_args))
+        except Exception as exc:  # noqa: BLE001 - never a traceback: the file gets RK00
+            report.files.append(_internal(path, exc))
+    return report
+
+
+def check(path_or_paths: str | os.PathLike[str] | Iterable[str | os.PathLike[str]],
+          **kwargs: Any) -> list[Diagnostic]:
+    """Check one path or several and return every finding, sorted; keywords as :func:`check_paths`."""
+    if isinstance(path_or_paths, (str, os.PathLike)):
+        path_or_paths = [path_or_paths]
+    return check_paths(path_or_paths, **kwargs).diagnostics

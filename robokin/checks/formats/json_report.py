@@ -1,0 +1,41 @@
+"""The json format: one object, exactly the contract's schema (plus ``kind`` per file).
+
+::
+
+    {"files": [{"path": ..., "robot": ..., "kind": "urdf",
+                "diagnostics": [{"code", "name", "severity", "message", "line", "column",
+                                 "element"}]}],
+     "summary": {"files": 1, "errors": 1, "warnings": 0, "infos": 0}}
+
+``line`` and ``column`` are 1-based (0: the whole file); for xacro input they point into the
+expanded document while ``path`` names the xacro file.
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Any
+
+from ..engine import CheckReport
+
+__all__ = ["format_json", "report_to_dict"]
+
+
+def report_to_dict(report: CheckReport) -> dict[str, Any]:
+    """The contract's JSON object as Python data."""
+    files = []
+    for f in report.files:
+        files.append({
+            "path": f.path,
+            "robot": f.robot_name,
+            "kind": f.kind,
+            "diagnostics": [{"code": d.code, "name": d.name, "severity": d.severity,
+                             "message": d.message, "line": d.line, "column": d.column,
+                             "element": d.element} for d in f.diagnostics],
+        })
+    return {"files": files, "summary": report.summary()}
+
+
+def format_json(report: CheckReport) -> str:
+    """The contract's JSON object, indented, with a final newline."""
+    return json.dumps(report_to_dict(report), indent=2, ensure_ascii=False) + "\n"

@@ -1,0 +1,49 @@
+"""GE01 geometry-size-not-positive."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+from ...model import Box, Cylinder, Sphere
+from ..rule import CheckContext, Finding, Rule
+from ._util import iter_geometries, num, q, span_of
+
+__all__ = ["GeometrySizeNotPositive"]
+
+
+class GeometrySizeNotPositive(Rule):
+    """A box, cylinder or sphere with a size, radius or length that is zero or negative.
+
+    Why: a solid of no (or negative) extent has no volume to draw or collide with; collision
+    checkers (FCL, Bullet, MuJoCo) reject it or produce NaN contacts, and inertia computed from
+    it is zero or negative.
+
+    Fails:
+        <collision><geometry><box size="0.1 0 0.3"/></geometry></collision>
+
+    Passes:
+        <collision><geometry><box size="0.1 0.02 0.3"/></geometry></collision>
+
+    Options: none
+    """
+
+    code = "GE01"
+    name = "geometry-size-not-positive"
+    severity = "error"
+
+    def check(self, ctx: CheckContext) -> Iterator[Finding]:
+        if ctx.robot is None:
+            return
+        for link, kind, item in iter_geometries(ctx.robot):
+            for shape in (item.geometry.shapes if item.geometry is not None else ()) or ():
+                where = f"link {q(link.name)} {kind}"
+                if isinstance(shape, Box) and shape.size is not None and any(s <= 0 for s in shape.size):
+                    size = " ".join(num(s) for s in shape.size)
+                    yield Finding(f"{where}: box size ({size}) m has a side that is not positive", span_of(shape, item))
+                elif isinstance(shape, Cylinder):
+                    for attr in ("radius", "length"):
+                        v = getattr(shape, attr)
+                        if v is not None and v <= 0:
+                            yield Finding(f"{where}: cylinder {attr} {num(v)} m is not positive", span_of(shape, item))
+                elif isinstance(shape, Sphere) and shape.radius is not None and shape.radius <= 0:
+                    yield Finding(f"{where}: sphere radius {num(shape.radius)} m is not positive", span_of(shape, item))

@@ -1,0 +1,52 @@
+"""IN01 inertia-triangle-inequality."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+from .._geometry import drake_tolerance, principal_moments
+from ..rule import CheckContext, Finding, Rule
+from ._util import inertial_tensor, moments_text, q, span_of
+
+__all__ = ["InertiaTriangleInequality"]
+
+
+class InertiaTriangleInequality(Rule):
+    """A positive semidefinite inertia whose principal moments break the triangle inequality
+    (the largest exceeds the sum of the other two).
+
+    Why: for any real mass distribution the principal moments satisfy ``a + b >= c``; a tensor
+    that does not corresponds to no body. Drake refuses it (``CouldBePhysicallyValid``), MuJoCo
+    refuses it ("inertia must satisfy A + B >= C"), Gazebo's solvers go unstable. Typical cause:
+    a value typed in the wrong attribute, or the tensor of another link. Tolerance as Drake's:
+    10 * eps * max(1, trace / 2).
+
+    Fails:
+        <inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.05"/></inertial>
+
+    Passes:
+        <inertial><mass value="1"/><inertia ixx="0.03" ixy="0" ixz="0" iyy="0.03" iyz="0" izz="0.05"/></inertial>
+
+    Options: none
+    """
+
+    code = "IN01"
+    name = "inertia-triangle-inequality"
+    severity = "error"
+
+    def check(self, ctx: CheckContext) -> Iterator[Finding]:
+        if ctx.robot is None:
+            return
+        for link in ctx.robot.links or ():
+            got = inertial_tensor(link)
+            if got is None:
+                continue
+            _, I = got
+            tol = drake_tolerance(I)
+            a, b, c = principal_moments(I)
+            if a < -tol:
+                continue  # not even semidefinite: IN02's finding
+            if a + b < c - tol:
+                yield Finding(f"link {q(link.name)}: principal moments {moments_text((a, b, c))} break the "
+                              f"triangle inequality ({a:.4g} + {b:.4g} < {c:.4g})",
+                              span_of(link.inertial.inertia, link.inertial, link))

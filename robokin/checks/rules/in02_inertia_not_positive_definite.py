@@ -1,0 +1,48 @@
+"""IN02 inertia-not-positive-definite."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+from .._geometry import drake_tolerance, principal_moments
+from ..rule import CheckContext, Finding, Rule
+from ._util import inertial_tensor, moments_text, q, span_of
+
+__all__ = ["InertiaNotPositiveDefinite"]
+
+
+class InertiaNotPositiveDefinite(Rule):
+    """A link with mass whose inertia tensor has a negative principal moment (it is not
+    positive semidefinite).
+
+    Why: a negative moment means negative kinetic energy for some rotation; the mass matrix
+    loses definiteness and every simulator (Gazebo, MuJoCo, Drake) refuses or blows up, while
+    urdfdom's ``check_urdf`` accepts it. Common causes: a negative diagonal, or off-diagonal
+    products of inertia copied with the wrong sign convention (URDF wants the tensor's entries,
+    i.e. ixy = -integral(x y dm)). Tolerance as Drake's: 10 * eps * max(1, trace / 2).
+
+    Fails:
+        <inertial><mass value="1"/><inertia ixx="0.01" ixy="0.05" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+
+    Passes:
+        <inertial><mass value="1"/><inertia ixx="0.01" ixy="0.001" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+
+    Options: none
+    """
+
+    code = "IN02"
+    name = "inertia-not-positive-definite"
+    severity = "error"
+
+    def check(self, ctx: CheckContext) -> Iterator[Finding]:
+        if ctx.robot is None:
+            return
+        for link in ctx.robot.links or ():
+            got = inertial_tensor(link)
+            if got is None:
+                continue
+            _, I = got
+            moments = principal_moments(I)
+            if moments[0] < -drake_tolerance(I):
+                yield Finding(f"link {q(link.name)}: inertia is not positive semidefinite: principal moments "
+                              f"{moments_text(moments)}", span_of(link.inertial.inertia, link.inertial, link))

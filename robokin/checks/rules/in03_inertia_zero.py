@@ -1,0 +1,46 @@
+"""IN03 inertia-zero-with-mass."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import numpy as np
+
+from ..rule import CheckContext, Finding, Rule
+from ._util import inertial_tensor, num, q, span_of
+
+__all__ = ["InertiaZeroWithMass"]
+
+
+class InertiaZeroWithMass(Rule):
+    """A link with mass whose inertia tensor is all zeros.
+
+    Why: a point mass cannot be rotated by a torque without infinite angular acceleration.
+    MuJoCo refuses moving bodies with zero inertia, Gazebo's solvers go unstable, ODE divides by
+    zero. Usually the tensor was left as a placeholder: compute it from the geometry.
+
+    Fails:
+        <inertial><mass value="2"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>
+
+    Passes:
+        <inertial><mass value="2"/><inertia ixx="0.02" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.01"/></inertial>
+
+    Options: none
+    """
+
+    code = "IN03"
+    name = "inertia-zero-with-mass"
+    severity = "warning"
+    target_severity = {"mujoco": "error", "gazebo": "error"}
+
+    def check(self, ctx: CheckContext) -> Iterator[Finding]:
+        if ctx.robot is None:
+            return
+        for link in ctx.robot.links or ():
+            got = inertial_tensor(link)
+            if got is None:
+                continue
+            mass, I = got
+            if not np.any(I):
+                yield Finding(f"link {q(link.name)}: mass {num(mass)} kg but the inertia tensor is all zero",
+                              span_of(link.inertial.inertia, link.inertial, link))

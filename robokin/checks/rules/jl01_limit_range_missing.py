@@ -1,0 +1,50 @@
+"""JL01 joint-limit-range-missing."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+from ..rule import CheckContext, Finding, Rule
+from ._util import joint_units, num, q, span_of
+
+__all__ = ["JointLimitRangeMissing"]
+
+
+class JointLimitRangeMissing(Rule):
+    """A revolute or prismatic ``<limit>`` without ``lower`` or ``upper``.
+
+    Why: URDF's default for an absent bound is 0, so ``<limit effort="5" velocity="1"/>`` on a
+    revolute joint means the range [0, 0]: the joint cannot move. That is rarely meant; write
+    both bounds (or use a continuous joint for an unbounded rotation).
+
+    Fails:
+        <joint name="elbow" type="revolute">...<limit effort="5" velocity="1"/></joint>
+
+    Passes:
+        <joint name="elbow" type="revolute">...<limit lower="-2" upper="2" effort="5" velocity="1"/></joint>
+
+    Options: none
+    """
+
+    code = "JL01"
+    name = "joint-limit-range-missing"
+    severity = "warning"
+
+    def check(self, ctx: CheckContext) -> Iterator[Finding]:
+        if ctx.robot is None:
+            return
+        for joint in ctx.robot.joints or ():
+            limit = joint.limit
+            if joint.type not in ("revolute", "prismatic") or limit is None:
+                continue
+            missing = [a for a in ("lower", "upper") if getattr(limit, a) is None]
+            if not missing:
+                continue
+            unit = joint_units(joint.type)[0]
+            if len(missing) == 2:
+                what = f"has neither lower nor upper: both default to 0 {unit}, so the joint cannot move"
+            else:
+                other = "upper" if missing[0] == "lower" else "lower"
+                what = (f"has no {missing[0]} (defaults to 0 {unit}; {other} is "
+                        f"{num(getattr(limit, other))} {unit})")
+            yield Finding(f"{joint.type} joint {q(joint.name)}: <limit> {what}", span_of(limit, joint))

@@ -1,0 +1,50 @@
+"""JL02 joint-limits-inverted."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+from ..rule import CheckContext, Finding, Rule
+from ._util import is_finite, joint_units, num, q, span_of
+
+__all__ = ["JointLimitsInverted"]
+
+
+class JointLimitsInverted(Rule):
+    """A joint whose lower limit is above its upper limit.
+
+    Why: the range is empty, so no position is valid: IK and planners (MoveIt, TRAC-IK) find no
+    solution, Gazebo clamps to an arbitrary bound, Drake and Pinocchio reject the model. Usually
+    the two values were swapped, or a sign was lost. An absent bound counts as 0, as in URDF.
+
+    Fails:
+        <joint name="elbow" type="revolute">...<limit lower="1.2" upper="0.5" effort="10" velocity="1"/></joint>
+
+    Passes:
+        <joint name="elbow" type="revolute">...<limit lower="0.5" upper="1.2" effort="10" velocity="1"/></joint>
+
+    Options: none
+    """
+
+    code = "JL02"
+    name = "joint-limits-inverted"
+    severity = "error"
+
+    def check(self, ctx: CheckContext) -> Iterator[Finding]:
+        if ctx.robot is None:
+            return
+        for joint in ctx.robot.joints or ():
+            limit = joint.limit
+            if joint.type not in ("revolute", "prismatic") or limit is None:
+                continue
+            if limit.lower is None and limit.upper is None:
+                continue
+            lower = 0.0 if limit.lower is None else limit.lower
+            upper = 0.0 if limit.upper is None else limit.upper
+            if not is_finite(lower, upper) or lower <= upper:
+                continue
+            unit = joint_units(joint.type)[0]
+            lo = num(lower) + ("" if limit.lower is not None else " (absent, default)")
+            hi = num(upper) + ("" if limit.upper is not None else " (absent, default)")
+            yield Finding(f"joint {q(joint.name)}: lower {lo} {unit} > upper {hi} {unit}",
+                          span_of(limit, joint))

@@ -1,0 +1,49 @@
+"""KN02 joint-axis-not-unit."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+
+from ..rule import CheckContext, Finding, Rule
+from ._util import is_finite, num, opt, q, span_of
+from .kn01_axis_zero import MOVING_AXIS_TYPES
+
+__all__ = ["JointAxisNotUnit"]
+
+
+class JointAxisNotUnit(Rule):
+    """A movable joint whose ``<axis xyz>`` is not a unit vector.
+
+    Why: consumers disagree on what a non-unit axis means. Drake, Gazebo and MuJoCo normalize
+    it; KDL and code that uses the URDF axis directly scale the motion by its length (a
+    prismatic joint with axis "0 0 2" moves twice as far as its variable says).
+
+    Fails:
+        <joint name="slide" type="prismatic">...<axis xyz="0 0 2"/></joint>
+
+    Passes:
+        <joint name="slide" type="prismatic">...<axis xyz="0 0 1"/></joint>
+
+    Options: tolerance (float, 1e-3): allowed deviation of the axis length from 1
+    """
+
+    code = "KN02"
+    name = "joint-axis-not-unit"
+    severity = "warning"
+    options = {"tolerance": 1e-3}
+
+    def check(self, ctx: CheckContext) -> Iterator[Finding]:
+        if ctx.robot is None:
+            return
+        tol = float(opt(self, ctx, "tolerance"))
+        for joint in ctx.robot.joints or ():
+            axis = joint.axis
+            if joint.type not in MOVING_AXIS_TYPES or axis is None or not is_finite(*axis):
+                continue
+            norm = math.sqrt(sum(float(c) ** 2 for c in axis))
+            if norm >= 1e-12 and abs(norm - 1.0) > tol:
+                shown = " ".join(num(c) for c in axis)
+                unit = " ".join(num(float(c) / norm) for c in axis)
+                yield Finding(f"{joint.type} joint {q(joint.name)}: axis ({shown}) has length {num(norm)}, "
+                              f"not 1; write ({unit})", span_of(joint.axis_span, joint))

@@ -1,0 +1,60 @@
+"""MS02 moving-link-massless."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+from ..rule import CheckContext, Finding, Rule
+from ._util import q, span_of, topology
+
+__all__ = ["MovingLinkMassless"]
+
+
+class MovingLinkMassless(Rule):
+    """A link moved by a joint that has no mass: no ``<inertial>``, or mass 0, counting the
+    links fixed to it (which simulators merge into it).
+
+    Why: a simulator must accelerate every moving body. Gazebo drops a massless link *and every
+    link below it* (with a console warning nobody reads); MuJoCo refuses the model ("mass and
+    inertia of moving bodies must be larger than mjMINVAL"); Drake and Pinocchio give singular
+    mass matrices. Zero-mass links on fixed joints (tool frames, sensor mounts) are ordinary
+    frames and not reported.
+
+    Fails:
+        <link name="forearm"/>
+        <joint name="elbow" type="revolute"><parent link="upper_arm"/><child link="forearm"/>...</joint>
+
+    Passes:
+        <link name="forearm"><inertial><mass value="0.8"/>
+          <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.002"/></inertial></link>
+        <joint name="elbow" type="revolute"><parent link="upper_arm"/><child link="forearm"/>...</joint>
+
+    Options: none
+    """
+
+    code = "MS02"
+    name = "moving-link-massless"
+    severity = "warning"
+    target_severity = {"mujoco": "error", "gazebo": "error"}
+
+    def check(self, ctx: CheckContext) -> Iterator[Finding]:
+        if ctx.robot is None:
+            return
+        topo = topology(ctx.robot)
+        for name, links in topo.links_by_name.items():
+            movers = [j for j in topo.parent_joints.get(name, ()) if j.is_movable]
+            if not movers or topo.lumped_mass.get(name, 0.0) > 0:
+                continue
+            link, joint = links[0], movers[0]
+            if link.inertial is None:
+                what = "has no <inertial>"
+            elif link.inertial.mass is None:
+                what = "has no mass"
+            else:
+                what = "has mass 0 kg"
+            fixed_note = " (nor do the links fixed to it)" if any(
+                j.type == "fixed" for j in topo.child_joints.get(name, ())) else ""
+            yield Finding(f"link {q(name)} moves ({joint.type} joint {q(joint.name)}) but {what}{fixed_note}; "
+                          "Gazebo drops it and every link below, MuJoCo refuses it",
+                          span_of(link.inertial.mass_span if link.inertial is not None else None,
+                                  link.inertial, link))

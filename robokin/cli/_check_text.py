@@ -1,0 +1,53 @@
+"""The rich text format of ``robokin check``: findings grouped by file, then a summary line."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from rich.text import Text
+
+if TYPE_CHECKING:
+    from rich.console import Console
+
+    from ..checks.engine import CheckReport
+
+__all__ = ["render_text"]
+
+_STYLE = {"error": "bold red", "warning": "yellow", "info": "cyan"}
+
+
+def _plural(n: int, word: str) -> str:
+    return f"{n} {word}{'' if n == 1 else 's'}"
+
+
+def render_text(report: CheckReport, console: Console) -> None:
+    """Print each file with findings (its robot name, and for xacro a note that positions are in
+    the expansion), one finding a line as ``line:col  severity  CODE  message  [name]``, then the
+    totals."""
+    for f in report.files:
+        if not f.diagnostics:
+            continue
+        head = Text(f.path, style="bold underline")
+        if f.robot_name:
+            head.append(f"  robot {f.robot_name!r}", style="dim")
+        if f.kind == "xacro":
+            head.append("  (positions in the xacro expansion)", style="dim italic")
+        console.print(head)
+        width = max(len(f"{d.line}:{d.column}") for d in f.diagnostics)
+        for d in f.diagnostics:
+            line = Text("  ")
+            line.append(f"{d.line}:{d.column}".ljust(width), style="dim")
+            line.append("  ")
+            line.append(d.severity.ljust(7), style=_STYLE.get(d.severity, ""))
+            line.append(" ")
+            line.append(d.code.ljust(5), style="bold")
+            line.append(" ")
+            line.append(d.message)
+            line.append(f"  [{d.name}]", style="dim")
+            console.print(line)
+        console.print()
+    s = report.summary()
+    counts = f"{_plural(s['errors'], 'error')}, {_plural(s['warnings'], 'warning')}, {_plural(s['infos'], 'info')}"
+    style = "bold red" if s["errors"] else "yellow" if s["warnings"] else "green"
+    verdict = "no problems" if not (s["errors"] or s["warnings"] or s["infos"]) else counts
+    console.print(Text(f"Checked {_plural(s['files'], 'file')}: {verdict}", style=style))

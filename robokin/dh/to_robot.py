@@ -1,0 +1,206 @@
+"""A DH table as a :class:`robokin.model.Robot` (what ``dh2urdf`` writes).
+
+The chain is built from the table's modified (Craig) form (:func:`convert_convention`), in which
+every row ends with the joint's motion: ``A_i = [Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i) Tz(d_i)]
+Rz(q_i)`` (or ``Tz(q_i)``), which is exactly a URDF joint: the bracket is its ``<origin>`` (the base
+folded into the first one) and z is its axis. So:
+
+* ``link_0`` (or ``base_link`` from the table) is the table's base frame (before ``base``);
+* ``link_i`` is the frame on joint axis i with z along it and x along the common normal to axis
+  i+1: the modified DH frame i. For a standard table this is DH frame i-1 moved by joint i
+  (``F_{i-1} Rz(theta_i) Tz(d_i)``); standard DH frame i is ``link_i @ Tx(a_i) Rx(alpha_i)``;
+* ``tool`` hangs off ``link_n`` by a fixed joint carrying the table's ``tool`` transform.
+
+Where a row gives no limits, robokin chooses (and ``dh2urdf`` says so in the file's header):
+a revolute joint gets [-pi, pi] rad, which reaches every orientation while keeping the joint
+``revolute`` (a ``continuous`` joint has two configuration variables in Pinocchio and no bounds
+for IK); a prismatic joint [-1, 1] m. Velocity and effort default to 1 rad/s or 1 m/s and
+100 N m or 100 N. Inertials exist only where a row gives a mass: a solid cylinder of that mass
+from the link's frame to the next one (radius a tenth of its length, at least 0.02 m).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..model import (
+    Cylinder, Geometry, Inertia, Inertial, Joint, JointLimit, Link, Material, Pose, Robot, Sphere, Visual,
+)
+from .convert import convert_convention
+from .table import DHConvention, DHRow, DHTable, default_limits
+
+__all__ = ["robot_from_dh", "DHDefaults", "DEFAULT_VELOCITY", "DEFAULT_EFFORT", "dh_names"]
+
+#: velocity limit where a row gives none: [rad/s] revolute, [m/s] prismatic
+DEFAULT_VELOCITY = 1.0
+#: effort limit where a row gives none: [N m] revolute, [N] prismatic
+DEFAULT_EFFORT = 100.0
+_MIN_RADIUS = 0.02  # [m] of an inertial cylinder
+_SNAP = 1e-14
+
+
+@dataclass(frozen=True)
+class DHDefaults:
+    """Which rows (1-based) got which chosen value, for the header of the written URDF."""
+
+    limits: tuple[int, ...] = ()
+    velocity: tuple[int, ...] = ()
+    effort: tuple[int, ...] = ()
+
+
+def _unique(name: str, taken: set[str]) -> str:
+    out = name
+    while out in taken:
+        out += "_dh"
+    taken.add(out)
+    return out
+
+
+def dh_names(table: DHTable) -> tuple[str, list[str], str, list[str], str]:
+    """(root link, [link_1..link_n], tool link, [joint_1..joint_n], tool joint) of the URDF.
+
+    Names given in the table are kept; the generated ones (``link_<i>``, ``joint_<i>``, ``tool``,
+    ``tool_joint``) get a ``_dh`` suffix where they would clash with a given name.
+    """
+    given = {x for x in (table.base_link, table.tool_link) if x}
+    given |= {r.link for r in table.rows if r.link} | {r.name for r in table.rows if r.name}
+    taken = set(given)
+
+    def pick(explicit: str | None, default: str) -> str:
+        return explicit if explicit else _unique(default, taken)
+
+    root = pick(table.base_link, "link_0")
+    links = [pick(r.link, f"link_{i}") for i, r in enumerate(table.rows, 1)]
+    tool = pick(table.tool_link, "tool")
+    joints = [pick(r.name, f"joint_{i}") for i, r in enumerate(table.rows, 1)]
+    tool_joint = _unique(f"{tool}_joint" if table.tool_link else "tool_joint", taken)
+    return root, links, tool, joints, tool_joint
+
+
+def _snap(x: float) -> float:
+    return 0.0 if abs(x) < _SNAP else float(x)
+
+
+def pose_from_matrix(T: np.ndarray) -> Pose:
+    """A URDF origin (xyz [m], rpy [rad]) of a rigid transform, tiny round-off set to 0."""
+    from ..kinematics.transforms import rpy_from_matrix
+
+    rpy = rpy_from_matrix(T)
+    return Pose(xyz=tuple(_snap(v) for v in T[:3, 3]), rpy=tuple(_snap(v) for v in rpy))  # type: ignore[arg-type]
+
+
+def _fixed_part(row: DHRow) -> np.ndarray:
+    """Rx(alpha) Tx(a) Rz(theta) Tz(d) of a modified row at q = 0, shape (4, 4)."""
+    ca, sa, ct, st = math.cos(row.alpha), math.sin(row.alpha), math.cos(row.theta), math.sin(row.theta)
+    return np.array([[ct, -st, 0.0, row.a],
+                     [st * ca, ct * ca, -sa, -sa * row.d],
+                     [st * sa, ct * sa, ca, ca * row.d],
+                     [0.0, 0.0, 0.0, 1.0]])
+
+
+def _frame_with_z(u: np.ndarray) -> np.ndarray:
+    """A rotation whose z column is the unit vector u, shape (3, 3)."""
+    helper = np.array([1.0, 0, 0]) if abs(u[0]) < 0.9 else np.array([0, 1.0, 0])
+    x = np.cross(helper, u)
+    x /= np.linalg.norm(x)
+    return np.column_stack([x, np.cross(u, x), u])
+
+
+def _segment_pose(p: np.ndarray) -> tuple[Pose, float]:
+    """Origin of a cylinder from 0 to p (its z along p, centred), and its length [m]."""
+    length = float(np.linalg.norm(p))
+    T = np.eye(4)
+    if length > 1e-12:
+        T[:3, :3] = _frame_with_z(p / length)
+    T[:3, 3] = p / 2
+    return pose_from_matrix(T), length
+
+
+def _cylinder_inertial(mass: float, p: np.ndarray) -> Inertial:
+    """A solid cylinder of ``mass`` [kg] from the link frame to point p [m]; inertia about its
+    centre: Izz = m r^2 / 2 (axial), Ixx = Iyy = m (3 r^2 + L^2) / 12."""
+    origin, length = _segment_pose(p)
+    r = max(length / 10, _MIN_RADIUS)
+    ixx = mass * (3 * r * r + length * length) / 12
+    izz = mass * r * r / 2
+    return Inertial(origin=origin, mass=mass,
+                    inertia=Inertia(ixx=ixx, ixy=0.0, ixz=0.0, iyy=ixx, iyz=0.0, izz=izz))
+
+
+def _visuals(p_next: np.ndarray, scale: float, joint_axis: bool) -> tuple[Visual, ...]:
+    out = []
+    if joint_axis:
+        out.append(Visual(name="joint_axis", origin=Pose(xyz=(0.0, 0.0, 0.0), rpy=(0.0, 0.0, 0.0)),
+                          geometry=Geometry(shapes=(Cylinder(radius=0.05 * scale, length=0.25 * scale),)),
+                          material=Material(name="dh_joint")))
+    origin, length = _segment_pose(p_next)
+    if length > 1e-9:
+        out.append(Visual(name="link_body", origin=origin,
+                          geometry=Geometry(shapes=(Cylinder(radius=0.02 * scale, length=length),)),
+                          material=Material(name="dh_link")))
+    return tuple(out)
+
+
+def robot_from_dh(table: DHTable, *, visual: bool = False, source: str | None = None) -> Robot:
+    """The URDF model of a DH table: FK root -> tool equals :func:`fk_dh` for every q.
+
+    Args:
+        table: the table (either convention).
+        visual: add a cylinder along each joint axis and one between consecutive frames.
+        source: the file it was read from (``Robot.source``).
+
+    Returns:
+        A Robot with ``source_format == "dh"``, the table on ``metadata["dh_table"]`` and the
+        defaulted rows on ``metadata["dh_defaults"]`` (a :class:`DHDefaults`).
+    """
+    if not table.rows:
+        raise ValueError("a DH table needs at least one joint")
+    mod = convert_convention(table, DHConvention.MODIFIED)
+    root, link_names, tool, joint_names, tool_joint = dh_names(table)
+    # joint i's <origin>: the fixed part of modified row i, the base folded into the first
+    origins = [_fixed_part(r) for r in mod.rows]
+    origins[0] = mod.base @ origins[0]
+    after = origins[1:] + [mod.tool]
+    # the next frame's origin in each link: link_0 -> joint_1, link_i -> joint_{i+1} or the tool
+    next_points = [T[:3, 3] for T in [origins[0], *after]]
+    lengths = [float(np.linalg.norm(p)) for p in next_points]
+    scale = max(max(lengths, default=0.0), 0.1)
+
+    d_lim, d_vel, d_eff = [], [], []
+    links = [Link(name=root, visuals=_visuals(next_points[0], scale, False) if visual else ())]
+    joints = []
+    parent = root
+    for i, row in enumerate(table.rows, 1):
+        lower, upper = default_limits(row)
+        if row.lower is None or row.upper is None:
+            d_lim.append(i)
+        if row.velocity is None:
+            d_vel.append(i)
+        if row.effort is None:
+            d_eff.append(i)
+        limit = JointLimit(lower=_snap(lower), upper=_snap(upper),
+                           effort=DEFAULT_EFFORT if row.effort is None else row.effort,
+                           velocity=DEFAULT_VELOCITY if row.velocity is None else row.velocity)
+        name = link_names[i - 1]
+        joints.append(Joint(name=joint_names[i - 1], type=row.type.value, parent=parent, child=name,
+                            origin=pose_from_matrix(origins[i - 1]), axis=(0.0, 0.0, 1.0), limit=limit))
+        p_next = next_points[i]
+        inertial = _cylinder_inertial(row.mass, p_next) if row.mass is not None else None
+        links.append(Link(name=name, inertial=inertial,
+                          visuals=_visuals(p_next, scale, True) if visual else ()))
+        parent = name
+    links.append(Link(name=tool, visuals=(Visual(
+        name="tool", origin=Pose(xyz=(0.0, 0.0, 0.0), rpy=(0.0, 0.0, 0.0)),
+        geometry=Geometry(shapes=(Sphere(radius=0.03 * scale),)), material=Material(name="dh_joint")),)
+        if visual else ()))
+    joints.append(Joint(name=tool_joint, type="fixed", parent=parent, child=tool,
+                        origin=pose_from_matrix(mod.tool)))
+    materials = (Material(name="dh_joint", color=(0.2, 0.4, 0.8, 1.0)),
+                 Material(name="dh_link", color=(0.7, 0.7, 0.7, 1.0))) if visual else ()
+    return Robot(name=table.name or "dh_robot", links=tuple(links), joints=tuple(joints),
+                 materials=materials, source=source, source_format="dh",
+                 metadata={"dh_table": table,
+                           "dh_defaults": DHDefaults(tuple(d_lim), tuple(d_vel), tuple(d_eff))})

@@ -1,0 +1,179 @@
+"""Read URDF into a :class:`robokin.model.Robot`: the whole element set, with source positions.
+
+Lenient about meaning, strict about syntax. Dangling references, duplicate names, an unknown joint
+type or a missing name are kept as written for ``robokin check`` to report. Malformed XML always
+raises :class:`robokin.errors.ParseError`. A value outside URDF's grammar (``1_000``, ``0,5``,
+``nan``, ``1e999``, a vector with the wrong count), xacro markup in a plain URDF, or a DOCTYPE with
+declarations is a :class:`ParseProblem`: appended to ``problems`` when a list is given (the value
+becomes None), raised as a ParseError with file:line:column otherwise. A bare ``<!DOCTYPE robot>``
+is only recorded.
+
+Transmissions, gazebo and sensor elements and anything unknown at the top level are kept verbatim
+in ``Robot.other``; see :mod:`robokin.io._urdf_elements` for how the rest is kept.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any
+
+from ..errors import ParseError
+from ..model import Robot, SourceSpan
+from ._urdf_elements import Context, local_tag, read_joint, read_link, read_material, read_raw, top_order_key
+from .problems import ParseProblem
+from .xml import MAX_BYTES, XmlDocument, parse_xml
+
+__all__ = ["robot_from_urdf_string", "read_urdf"]
+
+_XACRO_SUBSTITUTIONS = ("$(arg ", "$(find ", "$(env ", "$(optenv ", "$(eval ", "$(dirname")
+
+
+def read_urdf(path: str | os.PathLike[str], *, problems: list[ParseProblem] | None = None) -> Robot:
+    """Read the URDF file at ``path``; see :func:`robot_from_urdf_string`.
+
+    Raises:
+        ParseError: no such file, unreadable, over the size cap (checked before reading), or as
+            robot_from_urdf_string.
+    """
+    name = os.fspath(path)
+    data = _read_capped(name)
+    return robot_from_urdf_string(data, name, problems=problems)
+
+
+def robot_from_urdf_string(text: str | bytes, path: str | None = None, *,
+                           problems: list[ParseProblem] | None = None,
+                           source_format: str = "urdf") -> Robot:
+    """Parse URDF text into a Robot.
+
+    Args:
+        text: the document (bytes in any encoding XML allows, or text).
+        path: the file it came from, used in spans and errors (None: ``<string>``).
+        problems: a list to record value-level problems in (lenient), or None to raise on the first.
+        source_format: ``"urdf"``, or ``"xacro"`` for the expansion of a xacro file (then xacro
+            markup is not looked for).
+
+    Returns:
+        The Robot, with ``source_text`` the document text and every element's span.
+    """
+    doc = parse_xml(text, path)
+    root = doc.root
+    if local_tag(root) != "robot":
+        line, column = doc.position(root)
+        raise ParseError(f"the root element is <{local_tag(root)}>, expected <robot>", path, line, column)
+    ctx = Context(doc, problems)
+    span_root = ctx.span(root, "")
+    _note_doctype(doc, ctx, span_root)
+    if source_format == "urdf":
+        _note_xacro_markup(doc, ctx)
+    values, extra_attrs = ctx.attributes(root, span_root, {"name": "str", "version": "str"})
+    links, joints, materials, other, order = [], [], [], [], []
+    for tag, el, el_path in ctx.children(root, ""):
+        if tag == "link":
+            item: Any = read_link(ctx, el, el_path)
+            links.append(item)
+        elif tag == "joint":
+            item = read_joint(ctx, el, el_path)
+            joints.append(item)
+        elif tag == "material":
+            item = read_material(ctx, el, el_path)
+            materials.append(item)
+        else:
+            item = read_raw(ctx, el, el_path)
+            other.append(item)
+            order.append(top_order_key(item.tag, None))
+            continue
+        order.append(top_order_key(tag, item.name))
+    metadata: dict[str, Any] = {}
+    if doc.doctype is not None:
+        metadata["doctype"] = doc.doctype
+        metadata["entities"] = doc.entities
+    return Robot(
+        name=values.get("name"), version=values.get("version"), links=tuple(links),
+        joints=tuple(joints), materials=tuple(materials), other=tuple(other),
+        extra_attrs=tuple(extra_attrs), span=span_root, span_root=span_root,
+        source=path, source_format=source_format, source_text=doc.text,
+        namespaces=tuple(root.nsmap.items()), top_order=tuple(order), metadata=metadata,
+    )
+
+
+# --- helpers --------------------------------------------------------------------------------
+
+
+def _read_capped(name: str) -> bytes:
+    try:
+        size = os.stat(name).st_size
+    except FileNotFoundError:
+        raise ParseError("no such file", name) from None
+    except OSError as exc:
+        raise ParseError(f"cannot read: {exc.strerror}", name) from None
+    if Path(name).is_dir():
+        raise ParseError("is a directory, not a file", name)
+    if size > MAX_BYTES:
+        raise ParseError(f"file is {size:,} bytes, over the {MAX_BYTES:,}-byte limit", name)
+    try:
+        with open(name, "rb") as fh:
+            return fh.read(MAX_BYTES + 1)
+    except OSError as exc:
+        raise ParseError(f"cannot read: {exc.strerror}", name) from None
+
+
+def _report(ctx: Context, problem: ParseProblem, reason_if_raised: str) -> None:
+    if ctx.problems is not None:
+        ctx.problems.append(problem)
+        return
+    sp = problem.span
+    raise ParseError(reason_if_raised, ctx.path, sp.line if sp else None, sp.column if sp else None)
+
+
+def _note_doctype(doc: XmlDocument, ctx: Context, span_root: SourceSpan) -> None:
+    """A DOCTYPE is recorded; one with an internal subset (entity declarations) raises without a list."""
+    if doc.doctype is None:
+        return
+    offset = doc.text.find(doc.doctype)
+    line = doc.text.count("\n", 0, offset) + 1
+    column = offset - (doc.text.rfind("\n", 0, offset) + 1) + 1
+    span = SourceSpan(ctx.path, line, column, "")
+    entities = f" declaring entities {', '.join(doc.entities)}" if doc.entities else ""
+    message = f"DOCTYPE{entities} ignored: URDF has no DTD and robokin never resolves entities"
+    problem = ParseProblem("doctype", message, span)
+    if "[" in doc.doctype:
+        _report(ctx, problem, message + "; remove the DOCTYPE")
+    elif ctx.problems is not None:
+        ctx.problems.append(problem)
+
+
+def _note_xacro_markup(doc: XmlDocument, ctx: Context) -> None:
+    found = _find_xacro_markup(doc)
+    if found is None:
+        return
+    el, what = found
+    span = ctx.span(el, _path_of(el))
+    message = f"xacro markup ({what}) in a URDF file; it is not expanded"
+    _report(ctx, ParseProblem("xacro-markup", message, span),
+            message + ": give the file a .xacro extension to expand it")
+
+
+def _find_xacro_markup(doc: XmlDocument) -> tuple[Any, str] | None:
+    """The first element showing xacro markup and what it is, or None."""
+    root = doc.root
+    for prefix, uri in root.nsmap.items():
+        if prefix == "xacro" or "xacro" in uri:
+            return root, f"xmlns:{prefix}" if prefix else "xmlns"
+    for el in root.iter():
+        if not isinstance(el.tag, str):
+            continue
+        if el.prefix == "xacro" or "/xacro" in el.tag.partition("}")[0]:
+            return el, f"<{el.prefix}:{el.tag.rpartition('}')[2]}>"
+        for key, value in el.attrib.items():
+            if "${" in value or any(s in value for s in _XACRO_SUBSTITUTIONS):
+                return el, f"{key}={value!r}"
+        if el.text and "${" in el.text:
+            return el, f"text {el.text.strip()[:40]!r}"
+    return None
+
+
+def _path_of(el: Any) -> str:
+    from .xml import element_path
+
+    return element_path(el)
