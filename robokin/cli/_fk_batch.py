@@ -120,10 +120,11 @@ def run_batch(robot: Robot, input: Path | None, output: Path | None, links: list
     if output is None:
         write_all(sys.stdout)  # type: ignore[arg-type]
         return
-    from ..io.atomic import atomic_writer
+    from ..io.atomic import atomic_write_text
 
-    with atomic_writer(output, protect=[input, robot.source] if robot.source else [input]) as out:
-        write_all(out)
+    buffer = io.StringIO()
+    write_all(buffer)
+    atomic_write_text(output, buffer.getvalue(), protect=[input, *([robot.source] if robot.source else [])])
 
 
 def _progress(chunks: range, total: int):  # type: ignore[no-untyped-def]

@@ -71,4 +71,12 @@ def main(argv: list[str] | None = None) -> None:
     except BrokenPipeError:  # `robokin fk ... | head`
         sys.stderr.close()
         sys.exit(0)
+    except Exception as exc:  # a bug in robokin: one line, exit 2; ROBOKIN_DEBUG=1 for the traceback
+        import os
+
+        if os.environ.get("ROBOKIN_DEBUG"):
+            raise
+        typer.echo(f"robokin: internal error: {type(exc).__name__}: {exc} "
+                   "(set ROBOKIN_DEBUG=1 for the traceback, and please report it)", err=True)
+        sys.exit(2)
     sys.exit(code if isinstance(code, int) else 0)
