@@ -119,7 +119,7 @@ def _dh_suppressions(text: str) -> list[Suppression]:
         target = next((i + 1 for i in range(line, len(lines))
                        if lines[i].strip() and not lines[i].lstrip().startswith("#")), 0)
         own = lines[line - 1][: col - 1].strip() if line <= len(lines) else ""
-        start = line if own else target  # a trailing comment covers its own line
+        start = 0 if file_level else line if own else target  # a trailing comment: its own line
         sups.append(Suppression(line, col, codes, file_level, "", start, start))
     return sups
 

@@ -200,7 +200,10 @@ def robot_from_dh(table: DHTable, *, visual: bool = False, source: str | None = 
                         origin=pose_from_matrix(mod.tool)))
     materials = (Material(name="dh_joint", color=(0.2, 0.4, 0.8, 1.0)),
                  Material(name="dh_link", color=(0.7, 0.7, 0.7, 1.0))) if visual else ()
+    order = [f"material:{m.name}" for m in materials] + [f"link:{root}"]
+    for joint, link in zip(joints, links[1:]):
+        order += [f"joint:{joint.name}", f"link:{link.name}"]
     return Robot(name=table.name or "dh_robot", links=tuple(links), joints=tuple(joints),
-                 materials=materials, source=source, source_format="dh",
+                 materials=materials, source=source, source_format="dh", top_order=tuple(order),
                  metadata={"dh_table": table,
                            "dh_defaults": DHDefaults(tuple(d_lim), tuple(d_vel), tuple(d_eff))})

@@ -155,7 +155,7 @@ def read_material(ctx: Context, el: Any, el_path: str) -> Material:
     for tag, child, cpath in ctx.children(el, el_path):
         if tag == "color" and tag not in seen:
             color, color_span = ctx.value(child, cpath, "rgba", _V4, extra_attrs, extra)
-        elif tag == "texture" and tag not in seen:
+        elif tag == "texture" and tag not in seen and child.get("filename") is not None:
             texture, _ = ctx.value(child, cpath, "filename", _STR, extra_attrs, extra)
         else:
             extra.append(read_raw(ctx, child, cpath))

@@ -48,7 +48,8 @@ _ALLOWED_NODES: tuple[type[ast.AST], ...] = (
     ast.Eq, ast.NotEq, ast.Lt, ast.LtE, ast.Gt, ast.GtE, ast.In, ast.NotIn, ast.Is, ast.IsNot,
 )
 
-_MATH_FUNCTIONS = frozenset(k for k, v in vars(math).items() if not k.startswith("_") and callable(v))
+_MATH_FUNCTIONS = frozenset(k for k, v in vars(math).items()
+                            if not k.startswith("_") and callable(v))
 
 #: Builtins kept in xacro's ``python`` namespace (``type`` and ``vars`` are dropped).
 PYTHON_NAMESPACE = frozenset({

@@ -55,10 +55,15 @@ class SandboxViolation(Exception):
     """A read outside the allowed folders (include, load_yaml)."""
 
 
+class PackageNotFound(LookupError):
+    """``$(find PKG)`` of a package that is nowhere to be found."""
+
+
 def _load_sibling(name: str):  # type: ignore[no-untyped-def]
     import importlib.util
 
-    spec = importlib.util.spec_from_file_location(f"_robokin_{name}", os.path.join(_HERE, f"{name}.py"))
+    file = os.path.join(_HERE, f"{name}.py")
+    spec = importlib.util.spec_from_file_location(f"_robokin_{name}", file)
     assert spec is not None and spec.loader is not None
     module = importlib.util.module_from_spec(spec)
     sys.modules[spec.name] = module
@@ -94,7 +99,8 @@ class _Sandbox:
                 " (add its folder with --package-path to allow it)")
 
     # -- evaluation ------------------------------------------------------------------------
-    def compile_checked(self, source: str, where: str, filename: str):  # type: ignore[no-untyped-def]
+    def compile_checked(self, source: str, where: str, filename: str) -> object:
+        """Check ``source`` on the whitelist, compile it and approve the code for the hook."""
         tree = self.guard.check_expression(source, where)
         code = compile(tree, filename, "eval")
         self.approved_code.add(id(code))
@@ -105,8 +111,8 @@ class _Sandbox:
         folder = self.packages.find_package(name, self.start_dir, self.package_paths,
                                             ros_paths=self.ros_paths)
         if folder is None:
-            raise LookupError(f"$(find {name}): package {name!r} not found (searched the"
-                              " --package-path roots, upward from the file, ROS_PACKAGE_PATH)")
+            raise PackageNotFound(f"$(find {name}): package {name!r} not found (searched the"
+                                  " --package-path roots, upward from the file, ROS_PACKAGE_PATH)")
         if self.packages.package_xml_name(folder) is not None or any(
                 os.path.realpath(folder) == os.path.realpath(p) for p in self.package_paths):
             self.read_roots.append(os.path.realpath(folder))
@@ -231,6 +237,9 @@ def _failure(exc: BaseException, box: _Sandbox | None) -> dict:
         if isinstance(cause, RuntimeError) and str(cause).startswith("sandbox:"):
             answer.update(kind="sandbox", message=_one_line(str(cause)))
             break
+        if isinstance(cause, PackageNotFound):
+            answer.update(message=_one_line(str(cause)))
+            break
         if isinstance(cause, arg_error):
             answer.update(message=f"undefined xacro argument {str(cause)!r} (pass it with"
                                   f" --arg {cause}:=VALUE or declare <xacro:arg> with a default)")
@@ -241,7 +250,8 @@ def _failure(exc: BaseException, box: _Sandbox | None) -> dict:
             answer.update(message=_one_line(str(cause)) + hint)
             break
         if isinstance(cause, xml.parsers.expat.ExpatError):
-            answer.update(kind="xml", message="XML syntax error: " + xml.parsers.expat.ErrorString(cause.code),
+            reason = xml.parsers.expat.ErrorString(cause.code)
+            answer.update(kind="xml", message=f"XML syntax error: {reason}",
                           line=cause.lineno, column=cause.offset + 1)
             break
     return answer
@@ -283,7 +293,10 @@ def main() -> None:
         request = json.loads(sys.stdin.read())
         answer = _run(request)
     except BaseException as exc:  # noqa: BLE001
-        answer = {"ok": False, "kind": "internal", "message": _one_line(f"{type(exc).__name__}: {exc}")}
+        text = f"{type(exc).__name__}: {exc}"
+        out_of_memory = isinstance(exc, MemoryError) or "failed to map segment" in text
+        answer = {"ok": False, "kind": "memory" if out_of_memory else "internal",
+                  "message": _one_line(text)}
     out.write(json.dumps(answer))
     out.flush()
 

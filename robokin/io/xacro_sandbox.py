@@ -61,6 +61,8 @@ def expand_xacro(path: str | Path, args: Mapping[str, str] | None = None,
         ParseError: the file is unreadable, xacro fails, an expression is forbidden, a read
             leaves the allowed folders, or a limit is exceeded; ``reason`` is one line.
     """
+    if not timeout_s > 0 or memory_mb <= 0:
+        raise ValueError(f"timeout_s and memory_mb must be positive, not {timeout_s}, {memory_mb}")
     file = Path(path).absolute()
     if not file.is_file():
         raise ParseError("no such xacro file" if not file.exists() else "not a file", str(path))

@@ -121,14 +121,31 @@ def _rotation(em: _Emitter, axis: tuple[float, float, float], c: str, s: str) ->
              for q in range(3)] for r in range(3)]
 
 
+def _fmt(v: Sym) -> str:
+    return repr(v) if isinstance(v, float) else v
+
+
+def _batch_stores(rows: list[list[Sym]]) -> list[str]:
+    """Statements writing each row's 12 (or 6) entries into ``out[k, e]`` (shape (K, 12, N))."""
+    lines = []
+    for k, row in enumerate(rows):
+        for e, v in enumerate(row):
+            if isinstance(v, str) and v.startswith("-"):
+                lines.append(f"    negative({v[1:]}, out=out[{k}, {e}])")
+            else:
+                lines.append(f"    out[{k}, {e}] = {_fmt(v)}")
+    return lines
+
+
 def generate_fk(cr: CompiledRobot, targets: tuple[int, ...] | None, *, batch: bool,
                 with_motions: bool = False) -> Callable:
-    """Generate ``f(q) -> list`` for the target links (None: all links, in order).
+    """Generate the FK function for the target links (None: all links, in order).
 
-    The function takes the unpacked q (floats, or (N,) arrays when ``batch``) as one sequence and
-    returns, per target link, a tuple of the 12 entries of the top 3x4 of T_world_link,
-    row-major, and, with
+    Scalar: ``f(q) -> list`` takes q as a sequence of floats and returns, per target link, a tuple
+    of the 12 entries of the top 3x4 of T_world_link, row-major, and, with
     ``with_motions``, per motion of the targets' ancestry: (axis_world (3), point_world (3)).
+    Batched: ``f(q, out)`` takes q as a (dof, N) array and writes the same rows into ``out``,
+    shape (rows, 12, N) (motion rows use their first 6 entries).
     """
     wanted = range(len(cr.links)) if targets is None else targets
     needed = sorted({a for t in wanted for a in cr.ancestors(t)})
@@ -164,20 +181,16 @@ def generate_fk(cr: CompiledRobot, targets: tuple[int, ...] | None, *, batch: bo
                 p = [em.dot([(step[i], value), (p[i], 1.0)]) for i in range(3)]
         frames[index] = (R, p)
 
-    def fmt(v: Sym) -> str:
-        return repr(v) if isinstance(v, float) else v
-
-    outs = []
-    for t in wanted:
-        R, p = frames[t]
-        outs.append("(" + ", ".join(fmt(v) for v in [*R[0], p[0], *R[1], p[1], *R[2], p[2]]) + ")")
-    if with_motions:
-        for m in sorted(motion_frames):
-            w, pt = motion_frames[m]
-            outs.append("(" + ", ".join(fmt(v) for v in [*w, *pt]) + ")")
-    source = "def _fk(q):\n" + "\n".join(em.lines) + "\n    return [" + ", ".join(outs) + "]\n"
+    rows = [[*R[0], p[0], *R[1], p[1], *R[2], p[2]] for R, p in (frames[t] for t in wanted)]
+    motion_rows = [[*motion_frames[m][0], *motion_frames[m][1]] for m in sorted(motion_frames)]
     if batch:
-        namespace = {"cos": np.cos, "sin": np.sin}
+        body = _batch_stores(rows + motion_rows)
+        source = "def _fk(q, out):\n" + "\n".join(em.lines + body) + "\n"
+    else:
+        tuples = ", ".join("(" + ", ".join(_fmt(v) for v in row) + ")" for row in rows + motion_rows)
+        source = "def _fk(q):\n" + "\n".join(em.lines) + f"\n    return [{tuples}]\n"
+    if batch:
+        namespace = {"cos": np.cos, "sin": np.sin, "negative": np.negative}
     else:
         import math
 

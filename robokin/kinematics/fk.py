@@ -52,20 +52,28 @@ def _index(cr: CompiledRobot, link: str) -> int:
 
 
 def _world_poses(cr: CompiledRobot, q: np.ndarray, targets: tuple[int, ...] | None) -> np.ndarray:
-    """T_world_link for the targets: shape (L, 4, 4) for q (dof,), (L, N, 4, 4) for q (N, dof)."""
+    """T_world_link for the targets: shape (L, 4, 4) for q (dof,), (L, N, 4, 4) for q (N, dof).
+
+    The batched result is a view of an entry-major buffer (each matrix entry contiguous over N),
+    which is how the generated code writes it fastest.
+    """
     if q.ndim == 1:
         rows = cr.function(targets, batch=False)(q.tolist())
         return np.array([r + _BOTTOM for r in rows]).reshape(len(rows), 4, 4)
-    n = q.shape[0]
-    rows = cr.function(targets, batch=True)(np.ascontiguousarray(q.T))
-    buf = np.empty((len(rows), 12, n))
-    for k, row in enumerate(rows):
-        for e, value in enumerate(row):
-            buf[k, e] = value
-    out = np.zeros((len(rows), n, 4, 4))
-    out[:, :, :3, :] = buf.reshape(len(rows), 3, 4, n).transpose(0, 3, 1, 2)
-    out[:, :, 3, 3] = 1.0
-    return out
+    return batch_rows(cr, q, targets)[0].reshape(-1, 4, 4, q.shape[0]).transpose(0, 3, 1, 2)
+
+
+def batch_rows(cr: CompiledRobot, q: np.ndarray, targets: tuple[int, ...] | None,
+               motions: bool = False) -> tuple[np.ndarray, Any]:
+    """Run the batched generated FK: (rows, 16, N) with each link row a row-major 4x4 (motion
+    rows, with ``motions``, hold axis and point in entries 0..5), and the function used."""
+    fn = cr.function(targets, batch=True, motions=motions)
+    count = (len(cr.links) if targets is None else len(targets)) + (len(fn.motion_indices) if motions else 0)
+    out = np.empty((count, 16, q.shape[0]))
+    out[:, 12:15] = 0.0
+    out[:, 15] = 1.0
+    fn(np.ascontiguousarray(q.T), out)
+    return out, fn
 
 
 def fk(robot: Robot | CompiledRobot, q: Any = None, link: str | None = None,

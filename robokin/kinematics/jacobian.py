@@ -23,7 +23,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from .fk import _index, as_configuration
+from .fk import _index, as_configuration, batch_rows
 
 if TYPE_CHECKING:
     from ..model import Robot
@@ -77,24 +77,11 @@ def jacobian(robot: Robot | CompiledRobot, q: Any, link: str, base: str | None =
     Q = q[None, :] if single else q
     tip = _index(cr, link)
     b = _index(cr, base) if base is not None else 0
-    fn = cr.function((tip, b), batch=True, motions=True)
-    out = fn(np.ascontiguousarray(Q.T))
-    n = Q.shape[0]
-
-    def columns(row) -> np.ndarray:  # type: ignore[no-untyped-def]
-        """A generated row (floats and (N,) arrays) as one (N, len(row)) array."""
-        out = np.empty((n, len(row)))
-        for k, v in enumerate(row):
-            out[:, k] = v
-        return out
-
-    M_tip, M_b = columns(out[0]).reshape(n, 3, 4), columns(out[1]).reshape(n, 3, 4)
-    R_tip, p_tip = M_tip[:, :, :3], M_tip[:, :, 3]
-    R_b, p_b = M_b[:, :, :3], M_b[:, :, 3]
-    motion_rows = {}
-    for m, row in zip(fn.motion_indices, out[2:]):
-        arr = columns(row)
-        motion_rows[m] = (arr[:, :3], arr[:, 3:])
+    out, fn = batch_rows(cr, Q, (tip, b), motions=True)
+    M_tip, M_b = (out[k].reshape(4, 4, -1).transpose(2, 0, 1) for k in (0, 1))
+    R_tip, p_tip = M_tip[:, :3, :3], M_tip[:, :3, 3]
+    R_b, p_b = M_b[:, :3, :3], M_b[:, :3, 3]
+    motion_rows = {m: (out[2 + i, 0:3].T, out[2 + i, 3:6].T) for i, m in enumerate(fn.motion_indices)}
     J = _world_jacobian(cr, tip, motion_rows, p_tip)
     if b != 0:
         J_b = _world_jacobian(cr, b, motion_rows, p_b)

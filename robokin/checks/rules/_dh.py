@@ -1,0 +1,296 @@
+"""The DH table as written (the raw mapping with line numbers), and what the DH rules find in it.
+
+robokin's DH reader stops at the first problem; the rules want all of them, so the file is
+parsed once more here into its raw mapping (cached per file and modification time, shared by
+every DH rule) and inspected without converting anything. Keys, types and units are those of
+:mod:`robokin.dh.parse`.
+"""
+
+from __future__ import annotations
+
+import csv
+import functools
+import io
+import math
+import os
+import re
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+__all__ = ["RawTable", "raw_table", "DHIssue", "dh_issues"]
+
+_TOP_KEYS = ("name", "source", "convention", "units", "base", "tool", "base_link", "tool_link", "joints")
+_ROW_KEYS = ("name", "link", "type", "a", "alpha", "d", "theta", "lower", "upper", "velocity", "effort", "mass")
+_NUMERIC = ("a", "alpha", "d", "theta", "lower", "upper", "velocity", "effort", "mass")
+_REQUIRED = ("type", "a", "alpha", "d", "theta")
+_TYPES = {"revolute": "revolute", "r": "revolute", "prismatic": "prismatic", "p": "prismatic"}
+_CONVENTIONS = ("standard", "distal", "classic", "classical", "dh", "modified", "proximal", "craig", "mdh")
+_LENGTHS, _ANGLES = ("m", "cm", "mm"), ("rad", "deg")
+_PI_EXPR = re.compile(r"^[\s0-9.eE+\-*/()pi]+$")
+
+
+@dataclass
+class RawTable:
+    """A DH table as written.
+
+    Attributes:
+        data: the parsed mapping (CSV: ``{"joints": [row, ...]}``), or None when unreadable.
+        form: ``"yaml"``, ``"toml"`` or ``"csv"``.
+        row_lines: 1-based line of each row, where known (None otherwise).
+        key_lines: top-level key -> 1-based line, where known.
+    """
+
+    data: Any
+    form: str
+    row_lines: list[int | None] = field(default_factory=list)
+    key_lines: dict[str, int] = field(default_factory=dict)
+
+    def row_line(self, i: int) -> int | None:
+        """Line of row ``i`` (0-based), or None."""
+        return self.row_lines[i] if 0 <= i < len(self.row_lines) else None
+
+
+def _form(path: str) -> str | None:
+    low = path.lower()
+    for suffix, form in ((".dh.yaml", "yaml"), (".dh.yml", "yaml"), (".dh.toml", "toml"), (".dh.csv", "csv")):
+        if low.endswith(suffix):
+            return form
+    return None
+
+
+def _parse(text: str, form: str) -> RawTable:
+    if form == "yaml":
+        import yaml
+
+        try:
+            data = yaml.safe_load(text)
+            node = yaml.compose(text, Loader=yaml.SafeLoader)
+        except Exception:  # noqa: BLE001 - unreadable YAML is the reader's error (DH05)
+            return RawTable(None, form)
+        table = RawTable(data, form)
+        if isinstance(node, yaml.MappingNode):
+            for key, value in node.value:
+                if isinstance(getattr(key, "value", None), str):
+                    table.key_lines[key.value] = key.start_mark.line + 1
+                    if key.value == "joints" and isinstance(value, yaml.SequenceNode):
+                        table.row_lines = [item.start_mark.line + 1 for item in value.value]
+        return table
+    if form == "toml":
+        import tomllib
+
+        try:
+            data = tomllib.loads(text)
+        except Exception:  # noqa: BLE001
+            return RawTable(None, form)
+        lines = text.splitlines()
+        table = RawTable(data, form)
+        heads = [i for i, line in enumerate(lines, 1) if re.match(r"\s*\[\[\s*joints\s*\]\]", line)]
+        rows = data.get("joints")
+        if isinstance(rows, list) and len(heads) == len(rows):
+            table.row_lines = heads
+        for i, line in enumerate(lines, 1):
+            m = re.match(r"\s*([A-Za-z_]+)\s*=", line)
+            if m and m.group(1) in _TOP_KEYS and m.group(1) not in table.key_lines:
+                table.key_lines[m.group(1)] = i
+        return table
+    numbered = [(i, line) for i, line in enumerate(text.splitlines(), 1)
+                if line.strip() and not line.lstrip().startswith("#")]
+    if not numbered:
+        return RawTable(None, form)
+    records = list(csv.reader(io.StringIO("\n".join(line for _, line in numbered)), skipinitialspace=True))
+    header = [h.strip() for h in records[0]]
+    rows = [{k: v.strip() for k, v in zip(header, rec)} for rec in records[1:]]
+    return RawTable({"joints": rows}, form, [line for line, _ in numbered[1:]])
+
+
+@functools.lru_cache(maxsize=64)
+def _raw_cached(path: str, _mtime_ns: int, _size: int) -> RawTable | None:
+    form = _form(path)
+    if form is None:
+        return None
+    try:
+        with open(path, encoding="utf-8") as fh:
+            text = fh.read(8 * 1024 * 1024)
+    except (OSError, UnicodeDecodeError):
+        return None
+    return _parse(text, form)
+
+
+def raw_table(ctx: Any) -> RawTable | None:
+    """The raw table of the checked DH file, or None when it cannot be read at all."""
+    path = getattr(ctx, "path", None)
+    try:
+        st = os.stat(path)
+    except (OSError, TypeError, ValueError):
+        return None
+    return _raw_cached(os.fspath(path), st.st_mtime_ns, st.st_size)
+
+
+@dataclass(frozen=True)
+class DHIssue:
+    """One problem of a raw table: which rule reports it, what, where, and an override severity."""
+
+    code: str
+    message: str
+    line: int | None = None
+    severity: str | None = None
+
+
+def _number(value: Any) -> float | None:
+    """The number a cell spells (numbers, or expressions of pi as the reader allows), else None."""
+    if isinstance(value, bool):
+        return None
+    if isinstance(value, (int, float)):
+        return float(value) if math.isfinite(value) else None
+    if isinstance(value, str) and value.strip() and _PI_EXPR.match(value):
+        try:
+            from ...dh.parse import _number as reader_number  # the reader's own grammar
+
+            return reader_number(value)
+        except Exception:  # noqa: BLE001
+            return None
+    return None
+
+
+def _is_variable(value: Any) -> bool:
+    """A cell that names a joint variable (``q1``, ``theta2``, ``d*``) rather than a number."""
+    return isinstance(value, str) and bool(value.strip()) and _number(value) is None
+
+
+def _cache_key(ctx: Any) -> tuple:
+    path = getattr(ctx, "path", None)
+    try:
+        st = os.stat(path)
+        return (os.fspath(path), st.st_mtime_ns, st.st_size)
+    except (OSError, TypeError, ValueError):
+        return (path, 0, 0)
+
+
+_ISSUES: dict[tuple, list[DHIssue]] = {}
+
+
+def dh_issues(ctx: Any) -> list[DHIssue]:
+    """Every problem the DH rules report for the checked file (computed once per file)."""
+    key = _cache_key(ctx)
+    if key not in _ISSUES:
+        if len(_ISSUES) > 64:
+            _ISSUES.clear()
+        table = raw_table(ctx)
+        _ISSUES[key] = [] if table is None or table.data is None else _find(table, getattr(ctx, "path", "") or "")
+    return _ISSUES[key]
+
+
+def _find(t: RawTable, path: str) -> list[DHIssue]:
+    out: list[DHIssue] = []
+    data = t.data
+    if not isinstance(data, Mapping):
+        return out  # not a table at all: the reader's error (DH05)
+    csv_form = t.form == "csv"
+    # DH04: unknown keys
+    for k in data:
+        if k not in _TOP_KEYS:
+            out.append(DHIssue("DH04", f"unknown top-level key {k!r}; a DH table may have {', '.join(_TOP_KEYS)}",
+                               t.key_lines.get(str(k))))
+    # DH01: convention
+    conv = data.get("convention")
+    if conv is None:
+        if csv_form:
+            out.append(DHIssue("DH01", "a CSV table states no DH convention; it is read only with "
+                               "--convention standard|modified", 1, "warning"))
+        else:
+            out.append(DHIssue("DH01", "no DH convention: add `convention: standard` (distal; Paul, Corke) or "
+                               "`convention: modified` (proximal; Craig); the same numbers describe different "
+                               "robots in the two", 1))
+    elif str(conv).strip().lower() not in _CONVENTIONS:
+        out.append(DHIssue("DH01", f"unknown DH convention {conv!r}; use 'standard' or 'modified'",
+                           t.key_lines.get("convention")))
+    # DH02: units
+    units = data.get("units")
+    angle_given, unit_line = False, t.key_lines.get("units")
+    if isinstance(units, Mapping):
+        for k, v in units.items():
+            if k not in ("length", "angle"):
+                out.append(DHIssue("DH04", f"units: unknown key {k!r}; expected 'length' and/or 'angle'", unit_line))
+            elif str(v).lower() not in (_LENGTHS if k == "length" else _ANGLES):
+                known = ", ".join(_LENGTHS if k == "length" else _ANGLES)
+                out.append(DHIssue("DH02", f"units: {k} unit {v!r} is not one of {known}", unit_line, "error"))
+        angle_given = "angle" in units
+    elif isinstance(units, str):
+        angle_given = any(tok.strip().lower() in _ANGLES for tok in re.split(r"[,; ]", units))
+    rows = data.get("joints")
+    rows = rows if isinstance(rows, list) else []
+    looks_deg = []
+    for i, row in enumerate(rows):
+        if not isinstance(row, Mapping):
+            continue
+        revolute = _TYPES.get(str(row.get("type", "")).strip().lower()) == "revolute"
+        for k, limit in (("alpha", 2 * math.pi), ("theta", 2 * math.pi), ("lower", 4 * math.pi), ("upper", 4 * math.pi)):
+            x = _number(row.get(k))
+            if x is not None and abs(x) > limit + 1e-9 and (k in ("alpha", "theta") or revolute):
+                looks_deg.append((i, k, x))
+    if not angle_given and not csv_form:
+        if looks_deg:
+            i, k, x = looks_deg[0]
+            out.append(DHIssue("DH02", f"row {i + 1}: {k} = {x:g} looks like degrees, but the table states no "
+                               "angle unit (radians are assumed); add `units: {angle: deg}`",
+                               t.row_line(i) or unit_line, "error"))
+        elif units is None:
+            out.append(DHIssue("DH02", "the table states no units; it is read as metres and radians "
+                               "(add `units: {length: m, angle: rad}` to say so)", t.key_lines.get("joints") or 1))
+    # DH03 / DH04 / DH06: rows
+    if not rows and not isinstance(data.get("joints"), list):
+        pass  # no joints list: the reader's error (DH05)
+    for i, row in enumerate(rows):
+        out.extend(_row_issues(i, row, t.row_line(i)))
+    return out
+
+
+def _row_issues(i: int, row: Any, line: int | None) -> list[DHIssue]:
+    n = i + 1
+    if not isinstance(row, Mapping):
+        return [DHIssue("DH03", f"row {n}: expected a mapping of {', '.join(_REQUIRED)}, got {row!r}", line)]
+    out: list[DHIssue] = []
+    row = {k: v for k, v in row.items() if v is not None and v != ""}
+    for k in row:
+        if k not in _ROW_KEYS:
+            out.append(DHIssue("DH04", f"row {n}: unknown key {k!r}; a row may have {', '.join(_ROW_KEYS)}", line))
+    raw_type = row.get("type")
+    kind = _TYPES.get(str(raw_type).strip().lower()) if raw_type is not None else None
+    if raw_type is None:
+        out.append(DHIssue("DH03", f"row {n}: no type (revolute or prismatic)", line))
+    elif kind is None:
+        out.append(DHIssue("DH03", f"row {n}: type {raw_type!r} is not revolute or prismatic; a DH row has exactly "
+                           "one revolute or prismatic variable", line))
+    variables = [k for k in ("theta", "d") if _is_variable(row.get(k))]
+    if kind == "prismatic" and "theta" in variables:
+        out.append(DHIssue("DH03", f"row {n}: prismatic row with a variable theta {row['theta']!r}; a prismatic "
+                           "joint moves along z, so theta is a constant (a variable theta makes it revolute)", line))
+    elif kind == "revolute" and variables == ["theta", "d"]:
+        out.append(DHIssue("DH03", f"row {n}: revolute row with both theta {row['theta']!r} and d {row['d']!r} "
+                           "variable; a DH row has one joint variable (split it into two rows)", line))
+    elif kind == "revolute" and variables == ["d"]:
+        out.append(DHIssue("DH03", f"row {n}: revolute row with a variable d {row['d']!r}; for a revolute joint d is "
+                           "a constant offset (a variable d makes it prismatic)", line))
+    elif variables:
+        k = variables[0]
+        out.append(DHIssue("DH03", f"row {n}: {k} = {row[k]!r} is not a number; write the constant offset "
+                           f"(the joint variable is added to {'theta' if kind == 'revolute' else 'd'})", line))
+    for k in _REQUIRED[1:]:
+        if k not in row:
+            out.append(DHIssue("DH03", f"row {n}: missing {k!r}; every row needs {', '.join(_REQUIRED)}", line))
+    for k in _NUMERIC:
+        if k in row and k not in variables and _number(row[k]) is None:
+            out.append(DHIssue("DH03", f"row {n}: {k} = {row[k]!r} is not a number", line))
+    lo, hi = _number(row.get("lower")), _number(row.get("upper"))
+    if ("lower" in row) != ("upper" in row):
+        given = "lower" if "lower" in row else "upper"
+        out.append(DHIssue("DH06", f"row {n}: {given} given without {'upper' if given == 'lower' else 'lower'}; "
+                           "give both limits or neither", line))
+    elif lo is not None and hi is not None and lo > hi:
+        out.append(DHIssue("DH06", f"row {n}: lower {lo:g} > upper {hi:g}", line))
+    for k in ("velocity", "effort", "mass"):
+        x = _number(row.get(k))
+        if x is not None and not x > 0:
+            out.append(DHIssue("DH06", f"row {n}: {k} = {x:g} must be > 0 (leave it out where unknown)", line))
+    return out

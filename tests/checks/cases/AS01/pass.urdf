@@ -1,0 +1,8 @@
+<?xml version="1.0"?>
+<robot name="case">
+  <link name="base">
+    <visual><geometry>
+      <mesh filename="meshes/cube.stl"/>
+    </geometry></visual>
+  </link>
+</robot>

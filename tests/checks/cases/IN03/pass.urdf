@@ -1,0 +1,6 @@
+<?xml version="1.0"?>
+<robot name="case">
+  <link name="base"><inertial><mass value="2"/>
+    <inertia ixx="0.02" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.01"/>
+  </inertial></link>
+</robot>

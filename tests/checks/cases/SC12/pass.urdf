@@ -1,0 +1,7 @@
+<?xml version="1.0"?>
+<robot name="case">
+  <link name="base">
+    <collision><geometry>
+      <box size="1 1 1"/></geometry></collision>
+  </link>
+</robot>

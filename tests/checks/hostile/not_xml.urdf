@@ -1,0 +1,2 @@
+robot: this is YAML, not a URDF
+links: [base]

@@ -1,0 +1,4 @@
+<robot name="unclosed">
+  <link name="base">
+    <visual>
+</robot>

@@ -1,0 +1,132 @@
+"""Inline suppressions: an element and its children, disable-file, stale and unknown ones reported."""
+
+from __future__ import annotations
+
+import importlib.util
+import sys
+from pathlib import Path
+
+import pytest
+
+from robokin.checks import check
+from robokin.checks.diagnostic import Diagnostic
+from robokin.checks.suppressions import apply_suppressions, parse_suppressions
+
+DATA = Path(__file__).parent / "data_engine"
+
+
+def _zz_module():
+    name = "robokin_test_zz_rules"
+    if name not in sys.modules:
+        spec = importlib.util.spec_from_file_location(name, DATA / "zz_rules.py")
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[name] = module
+        spec.loader.exec_module(module)
+    return sys.modules[name]
+
+
+@pytest.fixture
+def zz():
+    with _zz_module().registered():
+        yield
+
+
+def by_code(diags) -> dict[str, list[Diagnostic]]:
+    out: dict[str, list[Diagnostic]] = {}
+    for d in diags:
+        out.setdefault(d.code, []).append(d)
+    return out
+
+
+def test_suppression_covers_its_element_only(zz):
+    found = by_code(check(DATA / "suppressed.urdf", select=["ZZ", "RK"]))
+    assert [d.message for d in found["ZZ01"]] == ["link 'bad_reported' is bad"]
+    assert "ZZ02" not in found  # covered by its rule name
+
+
+def test_stale_and_unknown_suppressions_are_reported(zz):
+    found = by_code(check(DATA / "suppressed.urdf", select=["ZZ", "RK"]))
+    [stale] = found["RK01"]
+    assert stale.line == 14 and stale.severity == "warning"
+    assert "ZZ" in stale.message and "good_stale" in stale.message
+    [unknown] = found["RK02"]
+    assert unknown.line == 16 and "QQ77" in unknown.message
+
+
+def test_stale_suppression_of_a_rule_that_did_not_run_is_not_reported(zz):
+    found = by_code(check(DATA / "suppressed.urdf", select=["ZZ02", "RK01"]))
+    assert "RK01" not in [d.code for d in check(DATA / "clean.urdf", select=["ZZ02", "RK01"])]
+    # the ZZ01 comment names a rule that was not selected: not stale; the ZZ one is (ZZ02 ran)
+    assert [d.line for d in found.get("RK01", [])] == [14]
+
+
+def test_suppression_covers_children_by_path_and_by_lines(zz, tmp_path):
+    f = tmp_path / "kids.urdf"
+    f.write_text("""<robot name="k">
+  <link name="base"/>
+  <!-- robokin: disable=ZZ02 -->
+  <joint name="outer" type="fixed">
+    <parent link="base"/>
+    <child link="tool"/>
+  </joint>
+  <link name="tool"/>
+</robot>
+""")
+    sups = parse_suppressions(f.read_text())
+    [sup] = sups
+    assert (sup.element, sup.start_line, sup.end_line) == ("joint[@name='outer']", 4, 6)
+    child = Diagnostic(str(f), 5, 5, "ZZ02", "test-warn-joint", "warning", "m",
+                       "joint[@name='outer']/parent")
+    by_line = Diagnostic(str(f), 6, 5, "ZZ02", "test-warn-joint", "warning", "m", "")
+    sibling = Diagnostic(str(f), 8, 3, "ZZ02", "test-warn-joint", "warning", "m", "link[@name='tool']")
+    other_code = Diagnostic(str(f), 5, 5, "ZZ01", "test-bad-link", "error", "m", "joint[@name='outer']/parent")
+    similar = Diagnostic(str(f), 9, 1, "ZZ02", "test-warn-joint", "warning", "m", "joint[@name='outer2']")
+    kept = apply_suppressions([child, by_line, sibling, other_code, similar], sups)
+    assert kept == [sibling, other_code, similar]
+    assert sup.used
+
+
+def test_disable_file_anywhere_covers_everything(zz, tmp_path):
+    f = tmp_path / "all.urdf"
+    text = (DATA / "findings.urdf").read_text().replace("</robot>", "<!-- robokin: disable-file --></robot>")
+    f.write_text(text)
+    assert check(f, select=["ZZ", "RK"]) == []
+
+
+def test_disable_file_with_codes_covers_only_those(zz, tmp_path):
+    f = tmp_path / "some.urdf"
+    f.write_text((DATA / "findings.urdf").read_text() + "<!-- robokin: disable-file=ZZ01,ZZ05 -->\n")
+    assert {d.code for d in check(f, select=["ZZ", "RK"])} == {"ZZ02"}
+
+
+def test_disable_file_covers_an_unreadable_file(tmp_path):
+    f = tmp_path / "broken.urdf"
+    f.write_text("<!-- robokin: disable-file -->\n<robot name='x'><link name='a'>\n")
+    assert check(f) == []
+    f.write_text("<robot name='x'><link name='a'>\n")
+    assert [d.code for d in check(f)] == ["XML01"]
+
+
+def test_unused_disable_file_is_reported(zz, tmp_path):
+    f = tmp_path / "clean.urdf"
+    f.write_text((DATA / "clean.urdf").read_text() + "<!-- robokin: disable-file -->\n")
+    [diag] = check(f, select=["ZZ", "RK"])
+    assert diag.code == "RK01" and "this file" in diag.message
+
+
+def test_comment_before_the_root_covers_the_document(zz, tmp_path):
+    f = tmp_path / "top.urdf"
+    f.write_text("<?xml version='1.0'?>\n<!-- robokin: disable=ZZ01 -->\n"
+                 + (DATA / "findings.urdf").read_text().split("\n", 1)[1])
+    assert {d.code for d in check(f, select=["ZZ", "RK"])} == {"ZZ02", "ZZ05"}
+
+
+def test_non_directive_comments_and_text_are_ignored():
+    text = "<robot name='r'><!-- robokin rocks --><!-- robokin: enable=X --><link name='a'/></robot>"
+    assert parse_suppressions(text) == []
+    assert parse_suppressions(None) == []
+
+
+def test_dh_table_hash_comments(tmp_path):
+    sups = parse_suppressions("# robokin: disable-file=DH01\nname: x\n# robokin: disable=DH02\njoints: []\n", "dh")
+    assert [(s.file_level, s.codes, s.start_line) for s in sups] == [(True, ("DH01",), 0), (False, ("DH02",), 4)]

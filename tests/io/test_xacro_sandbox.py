@@ -1,0 +1,350 @@
+"""expand_xacro: the real xacro package, run as untrusted code in a limited subprocess."""
+
+from __future__ import annotations
+
+import math
+import os
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+from lxml import etree
+
+from robokin.errors import ParseError
+from robokin.io import packages
+from robokin.io.xacro_sandbox import expand_xacro
+
+DATA = Path(__file__).parent / "data" / "xacro"
+ARM = DATA / "arm.urdf.xacro"
+PKG_ROBOT = DATA / "ws" / "src" / "mypkg_dir" / "urdf" / "robot.urdf.xacro"
+
+
+@pytest.fixture(autouse=True)
+def _no_ros_path(monkeypatch):
+    monkeypatch.delenv("ROS_PACKAGE_PATH", raising=False)
+    packages.clear_cache()
+
+
+def _doc(text: str) -> etree._Element:
+    return etree.fromstring(text.encode())
+
+
+def _xacro(tmp_path: Path, body: str, name: str = "probe.urdf.xacro") -> Path:
+    path = tmp_path / name
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text('<?xml version="1.0"?>\n'
+                    '<robot name="probe" xmlns:xacro="http://www.ros.org/wiki/xacro">\n'
+                    f"{body}\n</robot>\n")
+    return path
+
+
+def _expect_error(path: Path, **kwargs) -> ParseError:
+    with pytest.raises(ParseError) as info:
+        expand_xacro(path, **kwargs)
+    err = info.value
+    assert err.path == str(path)
+    assert "\n" not in err.reason and "Traceback" not in err.reason
+    return err
+
+
+# -- what must keep working ------------------------------------------------------------------
+
+def test_macros_properties_include_yaml_and_math_expand():
+    root = _doc(expand_xacro(ARM))
+    assert root.get("name") == "arm"
+    links = [link.get("name") for link in root.iter("link")]
+    assert links == ["arm_base", "base_link", "link1", "link2", "no_tool"]
+    # the macro from the included parts.xacro, with its default radius and computed mass
+    cyl = root.find("link[@name='link2']/visual/geometry/cylinder")
+    assert (float(cyl.get("length")), float(cyl.get("radius"))) == (0.3, 0.05)  # from dims.yaml
+    assert float(root.find("link[@name='link1']/inertial/mass").get("value")) == pytest.approx(0.8)
+    limit1 = root.find("joint[@name='joint1']/limit")
+    assert float(limit1.get("lower")) == pytest.approx(-math.pi / 2)
+    assert float(limit1.get("upper")) == pytest.approx(math.radians(90))
+    assert float(limit1.get("effort")) == 25.0
+    limit2 = root.find("joint[@name='joint2']/limit")
+    assert float(limit2.get("upper")) == pytest.approx(math.radians(120))
+    origin = root.find("joint[@name='joint2']/origin")
+    assert [float(v) for v in origin.get("rpy").split()] == pytest.approx([0, math.pi / 4, 0])
+
+
+def test_args_override_xacro_arg_defaults():
+    root = _doc(expand_xacro(ARM, {"prefix": "left_", "with_tool": "true"}))
+    links = [link.get("name") for link in root.iter("link")]
+    assert "left_base" in links and "arm_base" not in links
+    assert "tool" in links and "no_tool" not in links  # xacro:if / xacro:unless follow the arg
+
+
+def test_arg_without_default_is_substituted(tmp_path):
+    path = _xacro(tmp_path, '<link name="$(arg name)_link"/>')
+    assert _doc(expand_xacro(path, {"name": "wrist"})).find("link").get("name") == "wrist_link"
+    err = _expect_error(path)
+    assert "undefined xacro argument 'name'" in err.reason and "--arg name:=" in err.reason
+
+
+def test_find_resolves_by_upward_search():
+    root = _doc(expand_xacro(PKG_ROBOT))
+    mesh = root.find("link[@name='marker']/visual/geometry/mesh").get("filename")
+    assert mesh == str(DATA / "ws" / "src" / "mypkg_dir" / "meshes" / "marker.stl")
+    assert float(root.find("joint/limit").get("upper")) == 1.25  # load_yaml via $(find mypkg)
+    assert root.find("link[@name='wheel']") is not None  # macro included via $(find otherpkg)
+
+
+def test_find_resolves_via_package_paths(tmp_path):
+    path = _xacro(tmp_path, '<xacro:include filename="$(find otherpkg)/urdf/wheel.xacro"/>'
+                            '<xacro:wheel name="w"/><link name="$(find mypkg)"/>')
+    err = _expect_error(path)
+    assert err.reason == ("xacro: $(find otherpkg): package 'otherpkg' not found (searched the"
+                          " --package-path roots, upward from the file, ROS_PACKAGE_PATH)")
+    root = _doc(expand_xacro(path, package_paths=[DATA / "ws"]))
+    names = [link.get("name") for link in root.iter("link")]
+    assert names == ["w", str(DATA / "ws" / "src" / "mypkg_dir")]
+
+
+def test_find_uses_the_callers_ros_package_path(tmp_path, monkeypatch):
+    path = _xacro(tmp_path / "robot", '<link name="$(find mypkg)"/>')
+    monkeypatch.setenv("ROS_PACKAGE_PATH", str(DATA / "ws" / "src"))
+    assert _doc(expand_xacro(path)).find("link").get("name") == str(DATA / "ws/src/mypkg_dir")
+
+
+def test_eval_works_with_the_opt_in(tmp_path):
+    # xacro's own lexer ends $(...) at the first ")", so $(eval) expressions hold no parentheses
+    path = _xacro(tmp_path, '<xacro:arg name="k" default="1"/><link name="l$(eval 2 * 3 + k)"/>')
+    assert _doc(expand_xacro(path, allow_eval=True)).find("link").get("name") == "l7"
+    assert _doc(expand_xacro(path, {"k": "4"}, allow_eval=True)).find("link").get("name") == "l10"
+
+
+def test_env_sees_only_what_is_passed_on(tmp_path):
+    path = _xacro(tmp_path, '<link name="$(env ROBOT_COLOR)"/>')
+    assert _doc(expand_xacro(path, env={"ROBOT_COLOR": "blue"})).find("link").get("name") == "blue"
+
+
+def test_one_expansion_is_fast():
+    expand_xacro(ARM)  # warm the file cache
+    best = min(_timed(lambda: expand_xacro(ARM)) for _ in range(3))
+    assert best < 1.0, f"one expansion took {best:.3f} s"
+
+
+def _timed(fn) -> float:
+    t0 = time.perf_counter()
+    fn()
+    return time.perf_counter() - t0
+
+
+# -- attacks ----------------------------------------------------------------------------------
+
+def test_lambda_escape_runs_nothing(tmp_path):
+    marker = tmp_path / "PWNED"
+    expr = f"(lambda: __import__('os').system('touch {marker}'))()"
+    path = _xacro(tmp_path, f'<link name="${{{expr}}}"/>')
+    err = _expect_error(path)
+    assert "lambda is not allowed" in err.reason
+    assert not marker.exists()
+
+
+@pytest.mark.parametrize("expr, construct", [
+    ("''.__class__.__mro__", "dunder attribute"),
+    ("[c for c in 'abc']", "list comprehension"),
+    ("python.type(1)", "python.type"),
+    ("'x'.format(1)", "'format'"),
+    ("max(*[1, 2])", "star unpacking"),
+])
+def test_forbidden_expressions_name_the_construct(tmp_path, expr, construct):
+    err = _expect_error(_xacro(tmp_path, f'<link name="${{{expr}}}"/>'))
+    assert err.reason.startswith("forbidden expression in ${...}") and construct in err.reason
+
+
+def test_eval_is_refused_without_the_opt_in(tmp_path):
+    err = _expect_error(_xacro(tmp_path, '<link name="$(eval 1 + 2)"/>'))
+    assert "$(eval ...) is disabled" in err.reason
+    # with the opt-in it is still checked against the whitelist
+    path = _xacro(tmp_path, '<link name="$(eval [c for c in \'ab\'])"/>', "comp.xacro")
+    assert "$(eval ...) is disabled" in _expect_error(path).reason
+    err = _expect_error(path, allow_eval=True)
+    assert err.reason.startswith("forbidden expression in $(eval ...): list comprehension")
+
+
+def test_parent_environment_does_not_leak(tmp_path, monkeypatch):
+    monkeypatch.setenv("SECRET_TOKEN", "hunter2-do-not-leak")
+    path = _xacro(tmp_path, '<link name="[$(optenv SECRET_TOKEN)]"/>')
+    text = expand_xacro(path)
+    assert "hunter2" not in text
+    assert _doc(text).find("link").get("name") == "[]"
+    err = _expect_error(_xacro(tmp_path, '<link name="$(env HOME)"/>', "home.xacro"))
+    assert "environment variable 'HOME' is not set" in err.reason
+
+
+def test_include_of_a_system_file_is_refused(tmp_path):
+    err = _expect_error(_xacro(tmp_path, '<xacro:include filename="/etc/passwd"/>'))
+    assert "xacro:include of '/etc/passwd' is outside" in err.reason
+
+
+def test_include_and_yaml_outside_the_folder_are_refused(tmp_path):
+    (tmp_path / "outside.xacro").write_text('<robot xmlns:xacro="http://www.ros.org/wiki/xacro">'
+                                            '<link name="outside"/></robot>')
+    (tmp_path / "outside.yaml").write_text("secret: 42\n")
+    err = _expect_error(_xacro(tmp_path / "inner", '<xacro:include filename="../outside.xacro"/>'))
+    assert "outside the file's folder" in err.reason
+    err = _expect_error(_xacro(tmp_path / "inner2",
+                               '<link name="${xacro.load_yaml(\'../outside.yaml\').secret}"/>'))
+    assert "load_yaml of" in err.reason and "outside" in err.reason
+    # the same files are fine once their folder is a package root
+    path = _xacro(tmp_path / "inner3", '<xacro:include filename="../outside.xacro"/>')
+    assert _doc(expand_xacro(path, package_paths=[tmp_path])).find("link").get("name") == "outside"
+
+
+def test_symlink_out_of_the_folder_is_refused(tmp_path):
+    (tmp_path / "outside.xacro").write_text('<robot xmlns:xacro="http://www.ros.org/wiki/xacro">'
+                                            '<link name="outside"/></robot>')
+    inner = tmp_path / "inner"
+    inner.mkdir()
+    (inner / "link.xacro").symlink_to(tmp_path / "outside.xacro")
+    err = _expect_error(_xacro(inner, '<xacro:include filename="link.xacro"/>'))
+    assert "outside the file's folder" in err.reason
+
+
+def test_package_found_only_by_folder_name_is_not_a_read_root(tmp_path):
+    # an ancestor's sibling named like the package: $(find) resolves, but reading from it is
+    # refused (otherwise $(find home) would open the whole home folder to the file)
+    shutil.copytree(DATA / "ws" / "src" / "otherpkg", tmp_path / "nameonly")
+    (tmp_path / "nameonly" / "package.xml").unlink()
+    path = _xacro(tmp_path / "proj", '<link name="$(find nameonly)"/>')
+    assert _doc(expand_xacro(path)).find("link").get("name") == str(tmp_path / "nameonly")
+    err = _expect_error(_xacro(tmp_path / "proj",
+                               '<xacro:include filename="$(find nameonly)/urdf/wheel.xacro"/>',
+                               "inc.xacro"))
+    assert "outside the file's folder" in err.reason
+
+
+def test_external_entities_are_not_resolved(tmp_path):
+    (tmp_path / "secret.txt").write_text("entity-secret-7f3a")
+    path = tmp_path / "xxe.xacro"
+    path.write_text(f'<?xml version="1.0"?>\n<!DOCTYPE robot [<!ENTITY s SYSTEM '
+                    f'"file://{tmp_path}/secret.txt">]>\n<robot name="r"><link name="l">&s;'
+                    "</link></robot>\n")
+    assert "entity-secret-7f3a" not in expand_xacro(path)
+
+
+def test_huge_string_hits_the_memory_limit(tmp_path):
+    t0 = time.perf_counter()
+    err = _expect_error(_xacro(tmp_path, '<link name="${\'a\' * 10**10}"/>'), memory_mb=512)
+    assert "memory limit (512 MiB)" in err.reason
+    assert time.perf_counter() - t0 < 5
+
+
+def test_long_computation_hits_the_time_limit(tmp_path):
+    t0 = time.perf_counter()
+    err = _expect_error(_xacro(tmp_path, '<link name="${9**9**9}"/>'), timeout_s=1.0)
+    assert err.reason == "xacro expansion exceeded 1 s"
+    assert time.perf_counter() - t0 < 4
+
+
+def test_bounded_range(tmp_path):
+    err = _expect_error(_xacro(tmp_path, '<link name="${len(python.range(10**9))}"/>'))
+    assert "larger than the limit" in err.reason
+
+
+def test_recursive_macro_is_a_parse_error(tmp_path):
+    path = _xacro(tmp_path, '<xacro:macro name="loop" params="n"><link name="l${n}"/>'
+                            '<xacro:loop n="${n+1}"/></xacro:macro><xacro:loop n="0"/>')
+    err = _expect_error(path, timeout_s=5)
+    assert "recursion too deep" in err.reason or "exceeded 5 s" in err.reason
+
+
+def test_circular_property_is_a_parse_error(tmp_path):
+    path = _xacro(tmp_path, '<xacro:property name="a" value="${b}"/>'
+                            '<xacro:property name="b" value="${a}"/><link name="${a}"/>')
+    assert "circular variable definition" in _expect_error(path).reason
+
+
+def test_xml_error_has_line_and_column(tmp_path):
+    path = tmp_path / "bad.xacro"
+    path.write_text('<robot name="r">\n  <link name="a">\n</robot>\n')
+    err = _expect_error(path)
+    assert (err.line, err.column) == (3, 3)
+    assert "mismatched tag" in err.reason
+
+
+def test_missing_file(tmp_path):
+    err = _expect_error(tmp_path / "nope.xacro")
+    assert err.reason == "no such xacro file"
+
+
+def test_error_in_an_included_file_names_it(tmp_path):
+    (tmp_path / "part.xacro").write_text('<robot xmlns:xacro="http://www.ros.org/wiki/xacro">'
+                                         '<link name="${undefined_thing}"/></robot>')
+    err = _expect_error(_xacro(tmp_path, '<xacro:include filename="part.xacro"/>'))
+    assert "undefined_thing" in err.reason and "part.xacro" in err.reason
+
+
+# -- the layers below the whitelist ------------------------------------------------------------
+
+_AUDIT_PROBE = r"""
+import json, os, sys
+sys.path[:0] = json.loads(sys.argv[1])
+sys.argv[1:] = []
+import importlib.util
+spec = importlib.util.spec_from_file_location("w", sys.argv[0] if False else {worker!r})
+w = importlib.util.module_from_spec(spec); spec.loader.exec_module(w)
+guard = w._load_sibling("_xacro_guard"); pk = w._load_sibling("packages")
+box = w._Sandbox({{"path": {path!r}, "read_roots": [{root!r}]}}, guard, pk)
+sys.addaudithook(box.audit); box.active = True
+results = {{}}
+def attempt(name, fn):
+    try:
+        fn(); results[name] = "allowed"
+    except RuntimeError as e:
+        results[name] = str(e)
+attempt("system", lambda: os.system("true"))
+attempt("write", lambda: open({marker!r}, "w"))
+attempt("read_out", lambda: open("/etc/hostname"))
+attempt("read_in", lambda: open({path!r}).close())
+attempt("import", lambda: __import__("ctypes"))
+attempt("exec", lambda: eval("1 + 1"))
+box.active = False
+print(json.dumps(results))
+"""
+
+
+def test_audit_hook_blocks_what_the_whitelist_might_miss(tmp_path):
+    from robokin.io import xacro_sandbox
+
+    path = _xacro(tmp_path, "")
+    code = _AUDIT_PROBE.format(worker=str(xacro_sandbox._WORKER), path=str(path),
+                               root=str(tmp_path), marker=str(tmp_path / "written"))
+    out = subprocess.run([sys.executable, "-I", "-S", "-c", code,
+                          __import__("json").dumps(xacro_sandbox._worker_sys_path())],
+                         capture_output=True, text=True, timeout=30, env={})
+    assert out.returncode == 0, out.stderr
+    results = __import__("json").loads(out.stdout)
+    assert results["read_in"] == "allowed"
+    for name in ("system", "write", "read_out", "import", "exec"):
+        assert results[name].startswith("sandbox:"), (name, results[name])
+    assert not (tmp_path / "written").exists()
+
+
+def test_worker_gets_an_empty_environment_and_limits(tmp_path, monkeypatch):
+    monkeypatch.setenv("SECRET_TOKEN", "hunter2")
+    seen = {}
+    real_run = subprocess.run
+
+    def spy(cmd, **kwargs):
+        seen.update(kwargs, cmd=cmd)
+        return real_run(cmd, **kwargs)
+
+    monkeypatch.setattr(subprocess, "run", spy)
+    expand_xacro(_xacro(tmp_path, '<link name="a"/>'), args={"x": "1"})
+    assert seen["env"] == {}
+    assert "-I" in seen["cmd"] and callable(seen["preexec_fn"])
+    assert b"hunter2" not in seen["input"] and b'"x": "1"' in seen["input"]
+
+
+def test_importing_the_sandbox_does_not_import_xacro():
+    code = ("import sys, robokin.io.xacro_sandbox;"
+            " print('xacro' in sys.modules, 'lxml' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=30,
+                         env={**os.environ})
+    assert out.stdout.split() == ["False", "False"]

@@ -1,0 +1,143 @@
+"""The hardened XML layer: caps, entity handling, malformed input, exact positions, element paths."""
+
+from __future__ import annotations
+
+import time
+
+import pytest
+
+from robokin.errors import ParseError
+from robokin.io.xml import element_path, parse_xml
+
+MULTILINE = (
+    '<?xml version="1.0"?>\n'                       # 1
+    "<robot name='r'>\n"                            # 2
+    "  <!-- <link name='commented'/> -->\n"         # 3
+    "\t<link name=\"a\"\n"                          # 4  tab: column 2
+    "        other='x > y'>\n"                      # 5  '>' inside an attribute value
+    "    <visual><geometry><box size='1 1 1'/></geometry></visual>\n"   # 6
+    "    <![CDATA[ <not_an_element/> ]]>\n"         # 7
+    "  </link><?pi <fake/> ?>  <joint\n"            # 8
+    "     name='j' type='fixed'><parent link='a'/>\n"   # 9
+    "     <child link='b'/></joint>\n"              # 10
+    "</robot>\n"
+)
+
+
+def _positions(doc):
+    return {element_path(el): pos for el, pos in doc.positions.items()}
+
+
+def test_every_start_tag_has_its_exact_line_and_column():
+    doc = parse_xml(MULTILINE, "m.urdf")
+    assert doc.exact_columns
+    assert _positions(doc) == {
+        "": (2, 1),
+        "link[@name='a']": (4, 2),
+        "link[@name='a']/visual": (6, 5),
+        "link[@name='a']/visual/geometry": (6, 13),
+        "link[@name='a']/visual/geometry/box": (6, 23),
+        "joint[@name='j']": (8, 27),
+        "joint[@name='j']/parent": (9, 28),
+        "joint[@name='j']/child": (10, 6),
+    }
+
+
+def test_columns_count_characters_not_bytes():
+    doc = parse_xml("<robot name='é'><link name='ü'/>  <link name='ß'/></robot>".encode())
+    assert sorted(doc.positions.values()) == [(1, 1), (1, 17), (1, 35)]
+
+
+def test_element_path_names_and_positions_unnamed_siblings():
+    doc = parse_xml("<robot><link name=\"it's\"><visual/><visual/><collision/></link></robot>")
+    paths = [element_path(el) for el in doc.root.iter()]
+    assert paths == ["", "link[@name=\"it's\"]", "link[@name=\"it's\"]/visual",
+                     "link[@name=\"it's\"]/visual[2]", "link[@name=\"it's\"]/collision"]
+
+
+def test_malformed_xml_reports_lxml_line_and_column():
+    text = "<robot>\n  <link name='a'>\n  </lnk>\n</robot>\n"
+    with pytest.raises(ParseError) as info:
+        parse_xml(text, "bad.urdf")
+    err = info.value
+    assert (err.path, err.line, err.column) == ("bad.urdf", 3, 9)
+    assert "mismatch" in err.reason
+    assert str(err).startswith("bad.urdf:3:9: malformed XML")
+
+
+def test_unclosed_attribute_quote_is_a_parse_error_with_line():
+    with pytest.raises(ParseError) as info:
+        parse_xml("<robot>\n<link name='a/>\n</robot>", "q.urdf")
+    assert info.value.line is not None and info.value.line >= 2
+
+
+def test_empty_file_is_a_clear_error():
+    with pytest.raises(ParseError, match="empty file"):
+        parse_xml(b"", "e.urdf")
+    with pytest.raises(ParseError, match="empty file"):
+        parse_xml(b"  \n\t ", "e.urdf")
+
+
+def test_binary_garbage_is_a_clear_error():
+    with pytest.raises(ParseError, match="binary data"):
+        parse_xml(bytes(range(256)) * 4, "g.urdf")
+    with pytest.raises(ParseError, match="does not start with '<'"):
+        parse_xml(b"\x89PNG\r\n\x1a\n garbage", "g.urdf")
+
+
+def test_xxe_probe_reads_nothing(tmp_path):
+    secret = tmp_path / "secret.txt"
+    secret.write_text("TOP-SECRET-CONTENT")
+    text = (f'<?xml version="1.0"?>\n<!DOCTYPE r [<!ENTITY x SYSTEM "file://{secret}">]>\n'
+            "<robot name='r'><link name='a'>&x;</link></robot>")
+    doc = parse_xml(text, "x.urdf")
+    from lxml import etree
+    assert "TOP-SECRET" not in etree.tostring(doc.root, encoding="unicode")
+    assert doc.doctype is not None and doc.entities == ("x",)
+
+
+def test_xxe_in_attribute_is_refused_without_reading():
+    text = '<!DOCTYPE r [<!ENTITY x SYSTEM "file:///etc/passwd">]><robot name="&x;"/>'
+    with pytest.raises(ParseError, match="external entity"):
+        parse_xml(text)
+
+
+def test_entity_bomb_fails_fast():
+    decls = '<!ENTITY a0 "lol">' + "".join(
+        f'<!ENTITY a{i} "{("&a%d;" % (i - 1)) * 10}">' for i in range(1, 12))
+    text = f'<?xml version="1.0"?><!DOCTYPE r [{decls}]><robot name="&a11;"><link>&a11;</link></robot>'
+    start = time.perf_counter()
+    with pytest.raises(ParseError, match="amplification"):
+        parse_xml(text)
+    assert time.perf_counter() - start < 1.0
+
+
+def test_size_cap_rejects_before_parsing():
+    data = b"<robot>" + b" " * (33 * 1024 * 1024) + b"</robot>"
+    start = time.perf_counter()
+    with pytest.raises(ParseError, match="over the 33,554,432-byte limit"):
+        parse_xml(data)
+    assert time.perf_counter() - start < 0.5
+
+
+def test_depth_cap():
+    deep = "<robot>" + "<a>" * 70 + "</a>" * 70 + "</robot>"
+    with pytest.raises(ParseError, match="deeper than 64"):
+        parse_xml(deep)
+    ok = "<robot>" + "<a>" * 62 + "</a>" * 62 + "</robot>"
+    assert parse_xml(ok).root.tag == "robot"
+
+
+def test_element_count_cap():
+    text = "<robot>" + "<a/>" * 50 + "</robot>"
+    with pytest.raises(ParseError, match="51 elements"):
+        parse_xml(text, max_elements=50)
+
+
+def test_declared_encoding_is_honoured():
+    text = "<?xml version='1.0' encoding='ISO-8859-1'?>\n<robot name='caf\u00e9'><link/></robot>"
+    doc = parse_xml(text.encode("latin-1"))
+    assert doc.root.get("name") == "café"
+    assert doc.position(doc.root[0]) == (2, 20)
+    # and text with such a declaration is accepted too
+    assert parse_xml(text).root.get("name") == "café"
