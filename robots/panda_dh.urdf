@@ -26,7 +26,13 @@
     <axis xyz="0 0 1"/>
     <limit lower="-2.8973" upper="2.8973" effort="87" velocity="2.175"/>
   </joint>
-  <link name="link_1"/>
+  <link name="link_1">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="4.970684"/>
+      <inertia ixx="0.0004970684000000001" ixy="0" ixz="0" iyy="0.0004970684000000001" iyz="0" izz="0.0009941368000000001"/>
+    </inertial>
+  </link>
   <joint name="panda_joint2" type="revolute">
     <origin xyz="0 0 0" rpy="-1.5707963267948966 0 0"/>
     <parent link="link_1"/>
@@ -34,7 +40,13 @@
     <axis xyz="0 0 1"/>
     <limit lower="-1.7628" upper="1.7628" effort="87" velocity="2.175"/>
   </joint>
-  <link name="link_2"/>
+  <link name="link_2">
+    <inertial>
+      <origin xyz="0 -0.158 0" rpy="0 1.5707963267948966 -1.5707963267948966"/>
+      <mass value="0.646926"/>
+      <inertia ixx="0.00554478549464" ixy="0" ixz="0" iyy="0.00554478549464" iyz="0" izz="0.00032299721328000005"/>
+    </inertial>
+  </link>
   <joint name="panda_joint3" type="revolute">
     <origin xyz="0 -0.316 0" rpy="1.5707963267948966 0 0"/>
     <parent link="link_2"/>
@@ -42,7 +54,13 @@
     <axis xyz="0 0 1"/>
     <limit lower="-2.8973" upper="2.8973" effort="87" velocity="2.175"/>
   </joint>
-  <link name="link_3"/>
+  <link name="link_3">
+    <inertial>
+      <origin xyz="0.04125 0 0" rpy="0 1.5707963267948966 0"/>
+      <mass value="3.228604"/>
+      <inertia ixx="0.00215408423125" ixy="0" ixz="0" iyy="0.00215408423125" iyz="0" izz="0.0006457208000000001"/>
+    </inertial>
+  </link>
   <joint name="panda_joint4" type="revolute">
     <origin xyz="0.0825 0 0" rpy="1.5707963267948966 0 0"/>
     <parent link="link_3"/>
@@ -50,7 +68,13 @@
     <axis xyz="0 0 1"/>
     <limit lower="-3.0718" upper="-0.0698" effort="87" velocity="2.175"/>
   </joint>
-  <link name="link_4"/>
+  <link name="link_4">
+    <inertial>
+      <origin xyz="-0.04125 0.192 0" rpy="0 -1.5707963267948966 -1.3591695180292669"/>
+      <mass value="3.587895"/>
+      <inertia ixx="0.04750675484397188" ixy="0" ixz="0" iyy="0.04750675484397188" iyz="0" izz="0.0027673837773187497"/>
+    </inertial>
+  </link>
   <joint name="panda_joint5" type="revolute">
     <origin xyz="-0.0825 0.384 0" rpy="-1.5707963267948966 0 0"/>
     <parent link="link_4"/>
@@ -58,7 +82,13 @@
     <axis xyz="0 0 1"/>
     <limit lower="-2.8973" upper="2.8973" effort="12" velocity="2.61"/>
   </joint>
-  <link name="link_5"/>
+  <link name="link_5">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="1.225946"/>
+      <inertia ixx="0.00012259459999999997" ixy="0" ixz="0" iyy="0.00012259459999999997" iyz="0" izz="0.0002451892"/>
+    </inertial>
+  </link>
   <joint name="panda_joint6" type="revolute">
     <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
     <parent link="link_5"/>
@@ -66,7 +96,13 @@
     <axis xyz="0 0 1"/>
     <limit lower="-0.0175" upper="3.7525" effort="12" velocity="2.61"/>
   </joint>
-  <link name="link_6"/>
+  <link name="link_6">
+    <inertial>
+      <origin xyz="0.044 0 0" rpy="0 1.5707963267948966 0"/>
+      <mass value="1.666555"/>
+      <inertia ixx="0.0012421389933333332" ixy="0" ixz="0" iyy="0.0012421389933333332" iyz="0" izz="0.00033331100000000003"/>
+    </inertial>
+  </link>
   <joint name="panda_joint7" type="revolute">
     <origin xyz="0.088 0 0" rpy="1.5707963267948966 0 0"/>
     <parent link="link_6"/>
@@ -74,7 +110,13 @@
     <axis xyz="0 0 1"/>
     <limit lower="-2.8973" upper="2.8973" effort="12" velocity="2.61"/>
   </joint>
-  <link name="link_7"/>
+  <link name="link_7">
+    <inertial>
+      <origin xyz="0 0 0.0535" rpy="0 0 -1.5707963267948966"/>
+      <mass value="0.735522"/>
+      <inertia ixx="0.0007753014815" ixy="0" ixz="0" iyy="0.0007753014815" iyz="0" izz="0.0001471044"/>
+    </inertial>
+  </link>
   <joint name="panda_flange_joint" type="fixed">
     <origin xyz="0 0 0.107" rpy="0 0 0"/>
     <parent link="link_7"/>

@@ -26,7 +26,13 @@
     <axis xyz="0 0 1"/>
     <limit lower="-2.9670597283903604" upper="2.9670597283903604" effort="100" velocity="1"/>
   </joint>
-  <link name="link1"/>
+  <link name="link1">
+    <inertial>
+      <origin xyz="0.25 0 0" rpy="0 1.5707963267948966 0"/>
+      <mass value="2"/>
+      <inertia ixx="0.042916666666666665" ixy="0" ixz="0" iyy="0.042916666666666665" iyz="0" izz="0.0025000000000000005"/>
+    </inertial>
+  </link>
   <joint name="joint2" type="revolute">
     <origin xyz="0.5 0 0" rpy="0 0 0"/>
     <parent link="link1"/>
@@ -34,7 +40,13 @@
     <axis xyz="0 0 1"/>
     <limit lower="-2.6179938779914944" upper="2.6179938779914944" effort="100" velocity="1"/>
   </joint>
-  <link name="link2"/>
+  <link name="link2">
+    <inertial>
+      <origin xyz="0.2 0 0" rpy="0 1.5707963267948966 0"/>
+      <mass value="1.4"/>
+      <inertia ixx="0.01922666666666667" ixy="0" ixz="0" iyy="0.01922666666666667" iyz="0" izz="0.00112"/>
+    </inertial>
+  </link>
   <joint name="joint3" type="revolute">
     <origin xyz="0.4 0 0" rpy="0 0 0"/>
     <parent link="link2"/>
@@ -42,7 +54,13 @@
     <axis xyz="0 0 1"/>
     <limit lower="-2.9670597283903604" upper="2.9670597283903604" effort="100" velocity="1"/>
   </joint>
-  <link name="link3"/>
+  <link name="link3">
+    <inertial>
+      <origin xyz="0.05 0 0" rpy="0 1.5707963267948966 0"/>
+      <mass value="0.4"/>
+      <inertia ixx="0.0003733333333333334" ixy="0" ixz="0" iyy="0.0003733333333333334" iyz="0" izz="8e-05"/>
+    </inertial>
+  </link>
   <joint name="tool_joint" type="fixed">
     <origin xyz="0.1 0 0" rpy="0 0 0"/>
     <parent link="link3"/>

@@ -10,7 +10,9 @@
 #   d1 = 0.672 m (mounting surface to shoulder axis) and the limits of joints 1, 5, 6:
 #     P. Corke, Robotics Toolbox for Python, models/DH/Puma560.py (Corke & Armstrong-Helouvry 1994;
 #     limits from Wang & Chen 1991). Joints 2 to 4 have no limits here, because the Toolbox states
-#     them for its own zero pose; robokin then uses [-180, 180] deg.
+#     them for its own zero pose; robokin then uses [-180, 180] deg. Masses of links 2 to 6 from
+#     the same file (Armstrong et al.); link 1 has none there ("Armstrong found no value for it"),
+#     so it has none here either, and robokin check reports it (MS02).
 name: puma560
 source: "Fu, Gonzalez & Lee 1987, Table 2.2; d1 and limits from Corke's Robotics Toolbox Puma560"
 convention: standard
@@ -19,8 +21,8 @@ base_link: base_link
 tool_link: flange
 joints:
   - {name: joint1, link: link1, type: revolute, a: 0, alpha: -90, d: 0.672, theta: 0, lower: -160, upper: 160}
-  - {name: joint2, link: link2, type: revolute, a: 0.4318, alpha: 0, d: 0, theta: 0}
-  - {name: joint3, link: link3, type: revolute, a: -0.02032, alpha: 90, d: 0.14909, theta: 0}
-  - {name: joint4, link: link4, type: revolute, a: 0, alpha: -90, d: 0.43307, theta: 0}
-  - {name: joint5, link: link5, type: revolute, a: 0, alpha: 90, d: 0, theta: 0, lower: -100, upper: 100}
-  - {name: joint6, link: link6, type: revolute, a: 0, alpha: 0, d: 0.05625, theta: 0, lower: -266, upper: 266}
+  - {name: joint2, link: link2, type: revolute, a: 0.4318, alpha: 0, d: 0, theta: 0, mass: 17.4}
+  - {name: joint3, link: link3, type: revolute, a: -0.02032, alpha: 90, d: 0.14909, theta: 0, mass: 4.8}
+  - {name: joint4, link: link4, type: revolute, a: 0, alpha: -90, d: 0.43307, theta: 0, mass: 0.82}
+  - {name: joint5, link: link5, type: revolute, a: 0, alpha: 90, d: 0, theta: 0, lower: -100, upper: 100, mass: 0.34}
+  - {name: joint6, link: link6, type: revolute, a: 0, alpha: 0, d: 0.05625, theta: 0, lower: -266, upper: 266, mass: 0.09}

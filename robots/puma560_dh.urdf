@@ -38,7 +38,13 @@
     <axis xyz="0 0 1"/>
     <limit lower="-3.141592653589793" upper="3.141592653589793" effort="100" velocity="1"/>
   </joint>
-  <link name="link2"/>
+  <link name="link2">
+    <inertial>
+      <origin xyz="0.2159 0 0.074545" rpy="1.2383365195912444 0 1.5707963267948966"/>
+      <mass value="17.4"/>
+      <inertia ixx="0.3116621882073501" ixy="0" ixz="0" iyy="0.3116621882073501" iyz="0" izz="0.018155078924700002"/>
+    </inertial>
+  </link>
   <joint name="joint3" type="revolute">
     <origin xyz="0.4318 0 0.14909" rpy="0 0 0"/>
     <parent link="link2"/>
@@ -46,7 +52,13 @@
     <axis xyz="0 0 1"/>
     <limit lower="-3.141592653589793" upper="3.141592653589793" effort="100" velocity="1"/>
   </joint>
-  <link name="link3"/>
+  <link name="link3">
+    <inertial>
+      <origin xyz="-0.01016 -0.216535 0" rpy="1.5707963267948966 0 -0.04688643347189976"/>
+      <mass value="4.8"/>
+      <inertia ixx="0.07744056124759999" ixy="0" ixz="0" iyy="0.07744056124759999" iyz="0" izz="0.0045111006552"/>
+    </inertial>
+  </link>
   <joint name="joint4" type="revolute">
     <origin xyz="-0.02032 -0.43307 0" rpy="1.5707963267948966 0 0"/>
     <parent link="link3"/>
@@ -54,7 +66,13 @@
     <axis xyz="0 0 1"/>
     <limit lower="-3.141592653589793" upper="3.141592653589793" effort="100" velocity="1"/>
   </joint>
-  <link name="link4"/>
+  <link name="link4">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.82"/>
+      <inertia ixx="8.199999999999999e-05" ixy="0" ixz="0" iyy="8.199999999999999e-05" iyz="0" izz="0.00016399999999999997"/>
+    </inertial>
+  </link>
   <joint name="joint5" type="revolute">
     <origin xyz="0 0 0" rpy="-1.5707963267948966 0 0"/>
     <parent link="link4"/>
@@ -62,7 +80,13 @@
     <axis xyz="0 0 1"/>
     <limit lower="-1.7453292519943295" upper="1.7453292519943295" effort="100" velocity="1"/>
   </joint>
-  <link name="link5"/>
+  <link name="link5">
+    <inertial>
+      <origin xyz="0 -0.028125 0" rpy="1.5707963267948966 0 0"/>
+      <mass value="0.34"/>
+      <inertia ixx="0.0001236484375" ixy="0" ixz="0" iyy="0.0001236484375" iyz="0" izz="6.800000000000001e-05"/>
+    </inertial>
+  </link>
   <joint name="joint6" type="revolute">
     <origin xyz="0 -0.05625 0" rpy="1.5707963267948966 0 0"/>
     <parent link="link5"/>
@@ -70,7 +94,13 @@
     <axis xyz="0 0 1"/>
     <limit lower="-4.642575810304916" upper="4.642575810304916" effort="100" velocity="1"/>
   </joint>
-  <link name="link6"/>
+  <link name="link6">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.09"/>
+      <inertia ixx="8.999999999999999e-06" ixy="0" ixz="0" iyy="8.999999999999999e-06" iyz="0" izz="1.8e-05"/>
+    </inertial>
+  </link>
   <joint name="flange_joint" type="fixed">
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <parent link="link6"/>

@@ -21,6 +21,8 @@ PackagePathOpt = Annotated[list[Path] | None, typer.Option(
     "--package-path", help="Folder searched for package://NAME (repeatable), like ROS_PACKAGE_PATH.")]
 XacroArgOpt = Annotated[list[str] | None, typer.Option(
     "--arg", help="xacro argument name:=value (repeatable).")]
+AllowEvalOpt = Annotated[bool, typer.Option(
+    "--allow-eval", help="Let xacro's $(eval ...) run (still sandboxed and restricted to arithmetic).")]
 FileArg = Annotated[Path, typer.Argument(help="URDF, xacro file or DH table.", show_default=False)]
 
 
@@ -39,12 +41,13 @@ def parse_xacro_args(items: list[str] | None) -> dict[str, str]:
     return out
 
 
-def load_robot(path: Path, package_paths: list[Path] | None = None, xacro_args: list[str] | None = None) -> Robot:
+def load_robot(path: Path, package_paths: list[Path] | None = None, xacro_args: list[str] | None = None,
+               allow_eval: bool = False) -> Robot:
     """Load a description for a command; errors become RobokinError (exit 2)."""
     from ..io import load
 
     return load(str(path), package_paths=tuple(str(p) for p in package_paths or ()),
-                xacro_args=parse_xacro_args(xacro_args))
+                xacro_args=parse_xacro_args(xacro_args), allow_eval=allow_eval)
 
 
 def console() -> Console:

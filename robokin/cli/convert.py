@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from ._common import FileArg, PackagePathOpt, UsageError, XacroArgOpt, load_robot
+from ._common import AllowEvalOpt, FileArg, PackagePathOpt, UsageError, XacroArgOpt, load_robot
 
 
 def convert(
@@ -15,6 +15,7 @@ def convert(
     output: Annotated[Path, typer.Option("--output", "-o", help="The URDF to write (atomically).")],
     package_path: PackagePathOpt = None,
     arg: XacroArgOpt = None,
+    allow_eval: AllowEvalOpt = False,
 ) -> None:
     """Write FILE as URDF: a lossless round trip of a URDF, the safe expansion of a xacro file, or
     the URDF of a DH table. On failure OUT is left untouched."""
@@ -23,7 +24,7 @@ def convert(
 
     if output.suffix not in (".urdf", ".xml"):
         raise UsageError(f"-o {output}: expected a .urdf file")
-    robot = load_robot(file, package_path, arg)
+    robot = load_robot(file, package_path, arg, allow_eval)
     atomic_write_text(output, urdf_from_robot(robot), protect=[file])
     typer.echo(f"wrote {output}", err=True)
 

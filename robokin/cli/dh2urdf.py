@@ -31,6 +31,8 @@ def dh2urdf(
                                                 "stdout without it.")] = None,
     visual: Annotated[bool, typer.Option("--visual", help="Add simple geometry: a cylinder along each "
                                          "joint axis and one between consecutive frames.")] = False,
+    default_mass: Annotated[float | None, typer.Option(
+        "--default-mass", help="Mass [kg] for links whose row gives none (default: no inertial).")] = None,
     convention: ConventionOption = None,
     units: UnitsOption = None,
 ) -> None:
@@ -41,6 +43,8 @@ def dh2urdf(
 
     if output is not None and output.suffix not in (".urdf", ".xml"):
         raise UsageError(f"-o {output}: expected a .urdf file")
+    if default_mass is not None and not default_mass > 0:
+        raise UsageError(f"--default-mass {default_mass:g}: must be > 0")
     dh = read_dh_table(table, convention=convention.value if convention else None, units=units)
     if dh.name is None:
         from dataclasses import replace
@@ -48,7 +52,7 @@ def dh2urdf(
         from ..io.dh import _stem
 
         dh = replace(dh, name=_stem(str(table)))
-    text = urdf_text_from_dh(dh, visual=visual, source_path=str(table))
+    text = urdf_text_from_dh(dh, visual=visual, source_path=str(table), default_mass=default_mass)
     if output is None:
         sys.stdout.write(text)
         return

@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from ._common import FileArg, PackagePathOpt, UsageError, XacroArgOpt, console, fmt_num, load_robot, print_json
+from ._common import AllowEvalOpt, FileArg, PackagePathOpt, UsageError, XacroArgOpt, console, fmt_num, load_robot, print_json
 
 if TYPE_CHECKING:
     import numpy as np
@@ -77,9 +77,10 @@ def fk(
     output: Annotated[Path | None, typer.Option("--output", "-o", help="Batch output: poses.jsonl or poses.csv.")] = None,
     package_path: PackagePathOpt = None,
     arg: XacroArgOpt = None,
+    allow_eval: AllowEvalOpt = False,
 ) -> None:
     """Forward kinematics: the pose of every link (or --link) relative to the root (or --base)."""
-    robot = load_robot(file, package_path, arg)
+    robot = load_robot(file, package_path, arg, allow_eval)
     cr = robot.compiled
     links = list(link or cr.link_names)
     for name in [*links, *([base] if base else [])]:

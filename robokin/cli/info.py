@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from ._common import FileArg, PackagePathOpt, XacroArgOpt, console, fmt_num, load_robot, print_json
+from ._common import AllowEvalOpt, FileArg, PackagePathOpt, XacroArgOpt, console, fmt_num, load_robot, print_json
 
 
 class InfoFormat(str, Enum):
@@ -20,11 +20,12 @@ def info(
     format: Annotated[InfoFormat, typer.Option("--format", "-f")] = InfoFormat.text,
     package_path: PackagePathOpt = None,
     arg: XacroArgOpt = None,
+    allow_eval: AllowEvalOpt = False,
 ) -> None:
     """Name, root, links and joints by type, dof, total mass, leaves, serial chains, mimic joints."""
     from ..analysis.tree import info_dict
 
-    data = info_dict(load_robot(file, package_path, arg))
+    data = info_dict(load_robot(file, package_path, arg, allow_eval))
     if format is InfoFormat.json:
         print_json(data)
         return

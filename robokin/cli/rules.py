@@ -40,7 +40,12 @@ def rules(
     try:
         chosen = [get_rule(rule)] if rule is not None else all_rules()
     except RobokinError as exc:
-        typer.echo(f"robokin: error: {exc}", err=True)
+        import difflib
+
+        known = [x for r in all_rules() for x in (r.code, r.name)]
+        close = difflib.get_close_matches(rule or "", known, n=3)
+        hint = f"; did you mean {' or '.join(close)}?" if close else ""
+        typer.echo(f"robokin: error: {exc}{hint}", err=True)
         raise typer.Exit(2) from None
     if format is RulesFormat.json:
         print_json({"rules": [_rule_dict(r, True) for r in chosen]} if rule is None

@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from ._common import FileArg, PackagePathOpt, XacroArgOpt, console, load_robot, print_json
+from ._common import AllowEvalOpt, FileArg, PackagePathOpt, XacroArgOpt, console, load_robot, print_json
 
 
 class TreeFormat(str, Enum):
@@ -24,11 +24,12 @@ def tree(
     format: Annotated[TreeFormat, typer.Option("--format", "-f", help="Output format; urdfdom = check_urdf's tree.")] = TreeFormat.text,
     package_path: PackagePathOpt = None,
     arg: XacroArgOpt = None,
+    allow_eval: AllowEvalOpt = False,
 ) -> None:
     """Print the link/joint tree: joint names, types, axes and limits."""
     from ..analysis import tree as t
 
-    robot = load_robot(file, package_path, arg)
+    robot = load_robot(file, package_path, arg, allow_eval)
     if format is TreeFormat.json:
         print_json(t.tree_dict(robot))
         return

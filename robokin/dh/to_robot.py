@@ -15,8 +15,10 @@ Where a row gives no limits, robokin chooses (and ``dh2urdf`` says so in the fil
 a revolute joint gets [-pi, pi] rad, which reaches every orientation while keeping the joint
 ``revolute`` (a ``continuous`` joint has two configuration variables in Pinocchio and no bounds
 for IK); a prismatic joint [-1, 1] m. Velocity and effort default to 1 rad/s or 1 m/s and
-100 N m or 100 N. Inertials exist only where a row gives a mass: a solid cylinder of that mass
-from the link's frame to the next one (radius a tenth of its length, at least 0.02 m).
+100 N m or 100 N. Inertials exist only where a row gives a mass (or the caller a ``default_mass``):
+a solid cylinder of that mass from the link's frame to the next one (radius a tenth of its length,
+at least 0.02 m). robokin invents no mass by default: a moving link without one is reported by
+``robokin check`` (MS02), which is the truth about such a table.
 """
 
 from __future__ import annotations
@@ -49,6 +51,8 @@ class DHDefaults:
     limits: tuple[int, ...] = ()
     velocity: tuple[int, ...] = ()
     effort: tuple[int, ...] = ()
+    mass: tuple[int, ...] = ()
+    default_mass: float | None = None
 
 
 def _unique(name: str, taken: set[str]) -> str:
@@ -102,10 +106,11 @@ def _fixed_part(row: DHRow) -> np.ndarray:
 
 
 def _frame_with_z(u: np.ndarray) -> np.ndarray:
-    """A rotation whose z column is the unit vector u, shape (3, 3)."""
-    helper = np.array([1.0, 0, 0]) if abs(u[0]) < 0.9 else np.array([0, 1.0, 0])
-    x = np.cross(helper, u)
-    x /= np.linalg.norm(x)
+    """A rotation whose z column is the unit vector u, shape (3, 3); its x column is horizontal
+    (no z component) so that the rpy of a non-vertical u has pitch 0, away from gimbal lock."""
+    x = np.cross(np.array([0.0, 0, 1]), u)
+    n = float(np.linalg.norm(x))
+    x = x / n if n > 1e-9 else np.array([1.0, 0, 0])
     return np.column_stack([x, np.cross(u, x), u])
 
 
@@ -144,13 +149,16 @@ def _visuals(p_next: np.ndarray, scale: float, joint_axis: bool) -> tuple[Visual
     return tuple(out)
 
 
-def robot_from_dh(table: DHTable, *, visual: bool = False, source: str | None = None) -> Robot:
+def robot_from_dh(table: DHTable, *, visual: bool = False, source: str | None = None,
+                  default_mass: float | None = None) -> Robot:
     """The URDF model of a DH table: FK root -> tool equals :func:`fk_dh` for every q.
 
     Args:
         table: the table (either convention).
         visual: add a cylinder along each joint axis and one between consecutive frames.
         source: the file it was read from (``Robot.source``).
+        default_mass: [kg] for the links of rows without ``mass`` (None: such links get no
+            inertial, which ``robokin check`` reports as MS02 moving-link-massless).
 
     Returns:
         A Robot with ``source_format == "dh"``, the table on ``metadata["dh_table"]`` and the
@@ -169,7 +177,7 @@ def robot_from_dh(table: DHTable, *, visual: bool = False, source: str | None = 
     lengths = [float(np.linalg.norm(p)) for p in next_points]
     scale = max(max(lengths, default=0.0), 0.1)
 
-    d_lim, d_vel, d_eff = [], [], []
+    d_lim, d_vel, d_eff, d_mass = [], [], [], []
     links = [Link(name=root, visuals=_visuals(next_points[0], scale, False) if visual else ())]
     joints = []
     parent = root
@@ -188,7 +196,10 @@ def robot_from_dh(table: DHTable, *, visual: bool = False, source: str | None = 
         joints.append(Joint(name=joint_names[i - 1], type=row.type.value, parent=parent, child=name,
                             origin=pose_from_matrix(origins[i - 1]), axis=(0.0, 0.0, 1.0), limit=limit))
         p_next = next_points[i]
-        inertial = _cylinder_inertial(row.mass, p_next) if row.mass is not None else None
+        mass = row.mass if row.mass is not None else default_mass
+        if row.mass is None and default_mass is not None:
+            d_mass.append(i)
+        inertial = _cylinder_inertial(mass, p_next) if mass is not None else None
         links.append(Link(name=name, inertial=inertial,
                           visuals=_visuals(p_next, scale, True) if visual else ()))
         parent = name
@@ -206,4 +217,5 @@ def robot_from_dh(table: DHTable, *, visual: bool = False, source: str | None = 
     return Robot(name=table.name or "dh_robot", links=tuple(links), joints=tuple(joints),
                  materials=materials, source=source, source_format="dh", top_order=tuple(order),
                  metadata={"dh_table": table,
-                           "dh_defaults": DHDefaults(tuple(d_lim), tuple(d_vel), tuple(d_eff))})
+                           "dh_defaults": DHDefaults(tuple(d_lim), tuple(d_vel), tuple(d_eff), tuple(d_mass),
+                                                     default_mass)})

@@ -11,6 +11,9 @@ The reader's rules, applied everywhere:
   their own; anything unusual on them is kept on the parent: an attribute ``a`` of ``<mass>`` as
   ``extra_attrs`` key ``"mass/a"``, a child element ``<c>`` as a RawElement with tag ``"mass/c"``.
 - Every element gets ``span`` with its line, column and :func:`element_path`.
+- Verbatim elements are lxml's serialization of the element, declaring only the namespaces it
+  uses; unresolved entity references (``&name;``) are dropped from them, so what is written back
+  is always well-formed without the DOCTYPE.
 """
 
 from __future__ import annotations
@@ -141,9 +144,22 @@ def read_raw(ctx: Context, el: Any, el_path: str, tag: str | None = None) -> Raw
 
     clone = copy.deepcopy(el)
     clone.tail = None
+    for ref in list(clone.iter(etree.Entity)):  # never resolved: dropped, so the XML stays well-formed
+        _remove_keeping_tail(ref)
     etree.cleanup_namespaces(clone)
     xml = etree.tostring(clone, encoding="unicode", with_tail=False)
     return RawElement(tag or qualified_tag(el), xml, span=ctx.span(el, el_path))
+
+
+def _remove_keeping_tail(node: Any) -> None:
+    parent = node.getparent()
+    if node.tail:
+        prev = node.getprevious()
+        if prev is not None:
+            prev.tail = (prev.tail or "") + node.tail
+        else:
+            parent.text = (parent.text or "") + node.tail
+    parent.remove(node)
 
 
 def read_material(ctx: Context, el: Any, el_path: str) -> Material:

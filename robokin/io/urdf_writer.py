@@ -183,7 +183,16 @@ class _Writer:
         self._close(tag, kids, depth, len(self.lines))
 
     def _raw(self, raw: RawElement, depth: int) -> None:
-        self.lines.append(_INDENT * depth + raw.xml)
+        """The element's XML as kept, less namespace declarations the root already makes."""
+        xml = raw.xml
+        if self.declarations and " xmlns" in xml:
+            end = xml.find(">")
+            head = xml[:end]
+            for prefix, uri in self.declarations:
+                decl = f' xmlns="{_esc(uri)}"' if prefix is None else f' xmlns:{prefix}="{_esc(uri)}"'
+                head = head.replace(decl, "", 1)
+            xml = head + xml[end:]
+        self.lines.append(_INDENT * depth + xml)
 
     # -- output primitives -----------------------------------------------------------------------
 

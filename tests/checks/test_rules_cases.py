@@ -7,8 +7,7 @@ A case file is ``cases/<CODE>/fail*.<ext>`` or ``cases/<CODE>/pass*.<ext>``. A f
 mark the line where a finding is expected with a comment holding ``expect CODE`` (XML) or
 ``# expect CODE`` (DH tables) at the end of that line.
 
-Cases run through the real engine (``robokin.checks.engine.check_paths``) once ``robokin.io.load``
-exists; before that, through a local stand-in that reads the file leniently and runs the rule.
+Cases run through the real engine (``robokin.checks.engine.check_paths``, selecting the rule).
 """
 
 from __future__ import annotations
@@ -41,57 +40,12 @@ def expected_lines(path: Path) -> dict[str, set[int]]:
     return out
 
 
-def _engine_available() -> bool:
-    try:
-        import robokin.io as rio
-        from robokin.checks import engine  # noqa: F401
-    except ImportError:
-        return False
-    return hasattr(rio, "load")
-
-
 def run(path: Path, code: str, **kwargs) -> list[tuple[str, int, str]]:
-    """(code, line, message) of every finding of rule ``code`` on the file."""
-    if _engine_available():
-        from robokin.checks.engine import check_paths
+    """(code, line, message) of every finding of rule ``code`` on the file, through the engine."""
+    from robokin.checks.engine import check_paths
 
-        report = check_paths([str(path)], select=[code], **kwargs)
-        return [(d.code, d.line, d.message) for d in report.diagnostics if d.code == code]
-    return _run_locally(path, code, **kwargs)
-
-
-def _run_locally(path: Path, code: str, target: str | None = None, package_paths=()) -> list[tuple[str, int, str]]:
-    from robokin.checks.registry import get_rule
-    from robokin.checks.rule import CheckContext
-    from robokin.errors import RobokinError
-
-    rule_cls = get_rule(code)
-    name = path.name
-    kind = "xacro" if name.endswith(".xacro") else "dh" if ".dh." in name else "urdf"
-    problems: list = []
-    robot, error, dh_table = None, None, None
-    text = path.read_text(encoding="utf-8", errors="replace")
-    try:
-        if kind == "urdf":
-            from robokin.io.urdf_reader import read_urdf
-
-            robot = read_urdf(str(path), problems=problems)
-        elif kind == "dh":
-            from robokin.io.dh import read_dh_table  # type: ignore[import-not-found]
-
-            robot = read_dh_table(str(path))
-            dh_table = (getattr(robot, "metadata", None) or {}).get("dh_table")
-    except RobokinError as exc:
-        error = exc
-    ctx = CheckContext(path=str(path), kind=kind, robot=robot, text=getattr(robot, "source_text", text),
-                       dh_table=dh_table, error=error, problems=problems, package_paths=tuple(package_paths),
-                       options=dict(rule_cls.options), target=target)
-    if kind not in rule_cls.kinds:
-        return []
-    out = []
-    for f in rule_cls().check(ctx):
-        out.append((code, f.span.line if f.span else 0, f.message))
-    return out
+    report = check_paths([str(path)], select=[code], **kwargs)
+    return [(d.code, d.line, d.message) for d in report.diagnostics if d.code == code]
 
 
 FILES = case_files()

@@ -227,6 +227,8 @@ def test_xxe_probe_reads_nothing(tmp_path):
     assert "TOP-SECRET" not in repr(r) and "TOP-SECRET" not in urdf_from_robot(r)
     assert "TOP-SECRET" not in "".join(o.xml for o in r.other)
     assert [(p.kind, p.span.line) for p in problems] == [("doctype", 2)]
+    # unresolved references are not carried into the output, which stays well-formed
+    assert robot_from_urdf_string(urdf_from_robot(r)) == r
     with pytest.raises(ParseError, match="DOCTYPE declaring entities x"):
         read_urdf(f)
 

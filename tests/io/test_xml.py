@@ -141,3 +141,22 @@ def test_declared_encoding_is_honoured():
     assert doc.position(doc.root[0]) == (2, 20)
     # and text with such a declaration is accepted too
     assert parse_xml(text).root.get("name") == "café"
+
+
+def test_positions_stay_exact_after_a_tricky_doctype():
+    text = ('<?xml version="1.0"?>\n<!DOCTYPE robot [\n  <!ENTITY gt2 "a > b">\n'
+            '  <!-- a comment with <robot> and > -->\n  <!ENTITY q \'"<quoted>"\'>\n]>\n'
+            '<robot name="r">\n   <link name="a"/></robot>')
+    doc = parse_xml(text)
+    assert doc.exact_columns and doc.entities == ("gt2", "q")
+    assert sorted(doc.positions.values()) == [(7, 1), (8, 4)]
+    assert doc.doctype.startswith("<!DOCTYPE robot [") and doc.doctype.endswith("]>")
+
+
+def test_importing_robokin_io_does_not_import_lxml():
+    import subprocess
+    import sys
+
+    code = "import sys, robokin.io; print('lxml' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"

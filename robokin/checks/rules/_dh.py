@@ -18,7 +18,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-__all__ = ["RawTable", "raw_table", "DHIssue", "dh_issues"]
+__all__ = ["RawTable", "raw_table", "DHIssue", "dh_issues", "issue_findings"]
 
 _TOP_KEYS = ("name", "source", "convention", "units", "base", "tool", "base_link", "tool_link", "joints")
 _ROW_KEYS = ("name", "link", "type", "a", "alpha", "d", "theta", "lower", "upper", "velocity", "effort", "mass")
@@ -294,3 +294,14 @@ def _row_issues(i: int, row: Any, line: int | None) -> list[DHIssue]:
         if x is not None and not x > 0:
             out.append(DHIssue("DH06", f"row {n}: {k} = {x:g} must be > 0 (leave it out where unknown)", line))
     return out
+
+
+def issue_findings(ctx: Any, code: str) -> Any:
+    """The :class:`Finding` objects of rule ``code`` for the checked DH file."""
+    from ...model import SourceSpan
+    from ..rule import Finding
+
+    for issue in dh_issues(ctx):
+        if issue.code == code:
+            yield Finding(issue.message, SourceSpan(getattr(ctx, "path", None), issue.line or 0, 1 if issue.line else 0),
+                          issue.severity)

@@ -1,0 +1,5 @@
+name: arm
+convention: standard
+units: {length: m, angle: rad}
+joints:
+  - {type: revolute, a: 0.3, alpha: 0, d: 0, theta: 0, offset: 0.1}  # expect DH04

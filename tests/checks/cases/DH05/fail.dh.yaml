@@ -1,0 +1,4 @@
+name: arm
+convention: standard
+units: {length: m, angle: rad}
+joints: []
