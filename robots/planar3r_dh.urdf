@@ -28,7 +28,7 @@
   </joint>
   <link name="link1">
     <inertial>
-      <origin xyz="0.25 0 0" rpy="0 1.5707963267948966 0"/>
+      <origin xyz="0.25 0 0" rpy="1.5707963267948966 0 1.5707963267948966"/>
       <mass value="2"/>
       <inertia ixx="0.042916666666666665" ixy="0" ixz="0" iyy="0.042916666666666665" iyz="0" izz="0.0025000000000000005"/>
     </inertial>
@@ -42,7 +42,7 @@
   </joint>
   <link name="link2">
     <inertial>
-      <origin xyz="0.2 0 0" rpy="0 1.5707963267948966 0"/>
+      <origin xyz="0.2 0 0" rpy="1.5707963267948966 0 1.5707963267948966"/>
       <mass value="1.4"/>
       <inertia ixx="0.01922666666666667" ixy="0" ixz="0" iyy="0.01922666666666667" iyz="0" izz="0.00112"/>
     </inertial>
@@ -56,7 +56,7 @@
   </joint>
   <link name="link3">
     <inertial>
-      <origin xyz="0.05 0 0" rpy="0 1.5707963267948966 0"/>
+      <origin xyz="0.05 0 0" rpy="1.5707963267948966 0 1.5707963267948966"/>
       <mass value="0.4"/>
       <inertia ixx="0.0003733333333333334" ixy="0" ixz="0" iyy="0.0003733333333333334" iyz="0" izz="8e-05"/>
     </inertial>

@@ -26,7 +26,7 @@ from .config import (
 from .diagnostic import Diagnostic, Severity
 from .registry import TARGETS, all_rules, load_notes
 from .rule import CheckContext, Finding, Rule
-from .suppressions import MARKER, Suppression, apply_suppressions, covers_code, parse_suppressions
+from .suppressions import Suppression, apply_suppressions, covers_code, parse_suppressions
 
 __all__ = ["FileResult", "CheckReport", "check_paths", "discover", "kind_of", "exit_code_of",
            "INTERNAL_ERROR", "UNUSED_SUPPRESSION", "UNKNOWN_SUPPRESSION_CODE", "FILE_NOT_LOADED"]
@@ -228,6 +228,8 @@ def _check_file(path: str, settings: _Settings, all_: Sequence[type[Rule]], pack
     kind = kind_of(path)
     robot, problems, error = _load(path, package_paths, xacro_args)
     text = getattr(robot, "source_text", None) if robot is not None else None
+    if kind == "dh" and text is None:
+        text = _raw_text(path)  # the table as written: its rules and ``#`` suppressions read it
     ctx = CheckContext(path=path, kind=kind, robot=robot, text=text,
                        dh_table=(getattr(robot, "metadata", None) or {}).get("dh_table"),
                        error=error, problems=problems, package_paths=tuple(package_paths),
@@ -247,12 +249,11 @@ def _check_file(path: str, settings: _Settings, all_: Sequence[type[Rule]], pack
     if error is not None and not explained and FILE_NOT_LOADED in enabled:
         diags.append(_engine_diag(path, FILE_NOT_LOADED, f"cannot be read: {getattr(error, 'reason', error)}",
                                   getattr(error, "line", None) or 0, getattr(error, "column", None) or 0))
-    if text is None and error is not None:
-        raw = _raw_text(path)
-        text = raw if raw and MARKER in raw else None
-        sups = [s for s in parse_suppressions(text, kind) if s.file_level] if text else []
-    else:
-        sups = parse_suppressions(text, kind)
+    if error is not None and text is None:
+        text = _raw_text(path)  # only its disable-file comments can apply: there is no tree
+    sups = parse_suppressions(text, kind)
+    if error is not None and kind != "dh":
+        sups = [s for s in sups if s.file_level]
     diags = apply_suppressions(diags, sups)
     diags.extend(_suppression_findings(path, sups, settings, all_))
     return FileResult(path=path, robot_name=getattr(robot, "name", None), diagnostics=sorted(diags),

@@ -8,6 +8,7 @@ removed and the target is untouched. A write that would overwrite one of the com
 
 from __future__ import annotations
 
+import contextlib
 import os
 import stat
 import tempfile
@@ -57,10 +58,8 @@ def atomic_write_text(path: str | os.PathLike[str], text: str, *,
         os.chmod(tmp, mode)
         os.replace(tmp, target)
     except BaseException as exc:
-        try:
+        with contextlib.suppress(OSError):
             os.unlink(tmp)
-        except OSError:
-            pass
         if isinstance(exc, OSError):
             raise RobokinError(f"cannot write {shown}: {exc.strerror or exc}") from None
         raise

@@ -19,12 +19,9 @@ import bisect
 import codecs
 import re
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from ..errors import ParseError
-
-if TYPE_CHECKING:
-    from lxml import etree
 
 __all__ = [
     "XmlDocument", "parse_xml", "element_path", "path_segment", "qualified_tag",
@@ -99,9 +96,7 @@ def path_segment(el: Any) -> str:
     if name is not None:
         quote = '"' if "'" in name else "'"
         return f"{tag}[@name={quote}{name}{quote}]"
-    n = 1
-    for sib in el.itersiblings(el.tag, preceding=True):
-        n += 1
+    n = 1 + sum(1 for _ in el.itersiblings(el.tag, preceding=True))
     return f"{tag}[{n}]" if n > 1 else tag
 
 
@@ -214,7 +209,7 @@ def _locate(doc: XmlDocument, elements: list[Any]) -> None:
         doc.doctype = doctype
         doc.entities = tuple(_ENTITY_DECL.findall(doctype))
     if len(starts) != len(elements) or any(
-        _local(name) != _local_of(el) for (_, name), el in zip(starts, elements)
+        _local(name) != _local_of(el) for (_, name), el in zip(starts, elements, strict=True)
     ):
         doc.exact_columns = False
         doc.positions = {el: (el.sourceline or 1, 1) for el in elements}
@@ -222,7 +217,7 @@ def _locate(doc: XmlDocument, elements: list[Any]) -> None:
     line_starts = [0]
     line_starts.extend(m.end() for m in re.finditer("\n", text))
     positions: dict[Any, tuple[int, int]] = {}
-    for (offset, _), el in zip(starts, elements):
+    for (offset, _), el in zip(starts, elements, strict=True):
         i = bisect.bisect_right(line_starts, offset) - 1
         positions[el] = (i + 1, offset - line_starts[i] + 1)
     doc.positions = positions

@@ -13,8 +13,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from enum import Enum
+from typing import TYPE_CHECKING
 
-import numpy as np
+if TYPE_CHECKING:
+    import numpy as np
 
 __all__ = [
     "SourceSpan", "RawElement", "Pose", "Box", "Cylinder", "Sphere", "Mesh", "Shape", "Geometry",
@@ -60,6 +62,8 @@ class RawElement:
 
 def matrix_from_rpy(rpy: Vec3) -> np.ndarray:
     """Rotation matrix of URDF's fixed-axis roll, pitch, yaw: ``Rz(yaw) @ Ry(pitch) @ Rx(roll)``."""
+    import numpy as np
+
     r, p, y = rpy
     cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
     return np.array([
@@ -71,6 +75,8 @@ def matrix_from_rpy(rpy: Vec3) -> np.ndarray:
 
 def matrix_from_quat_xyzw(q: tuple[float, float, float, float]) -> np.ndarray:
     """Rotation matrix of a quaternion given as (x, y, z, w); normalized first."""
+    import numpy as np
+
     x, y, z, w = np.asarray(q, dtype=float) / math.sqrt(sum(c * c for c in q))
     return np.array([
         [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
@@ -94,6 +100,8 @@ class Pose(_Element):
     @property
     def translation(self) -> np.ndarray:
         """Shape (3,), [m]."""
+        import numpy as np
+
         return np.array(self.xyz if self.xyz is not None else (0.0, 0.0, 0.0), dtype=float)
 
     @property
@@ -106,6 +114,8 @@ class Pose(_Element):
     @property
     def matrix(self) -> np.ndarray:
         """Homogeneous transform parent -> this frame, shape (4, 4)."""
+        import numpy as np
+
         T = np.eye(4)
         T[:3, :3] = self.rotation
         T[:3, 3] = self.translation
@@ -208,6 +218,8 @@ class Inertia(_Element):
     @property
     def matrix(self) -> np.ndarray:
         """Shape (3, 3); absent entries count as 0."""
+        import numpy as np
+
         g = lambda v: 0.0 if v is None else v  # noqa: E731
         xx, xy, xz, yy, yz, zz = (g(v) for v in (self.ixx, self.ixy, self.ixz, self.iyy, self.iyz, self.izz))
         return np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])

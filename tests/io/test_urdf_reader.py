@@ -204,7 +204,8 @@ def test_fifty_megabyte_file_is_refused_quickly(tmp_path):
 @pytest.mark.parametrize("markup", [
     '<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro"><link name="a"/></robot>',
     '<robot name="r"><link name="${prefix}base"/></robot>',
-    '<robot name="r"><link name="a"><visual><geometry><mesh filename="$(find pkg)/m.stl"/></geometry></visual></link></robot>',
+    '<robot name="r"><link name="a"><visual><geometry><mesh filename="$(find pkg)/m.stl"/>'
+    '</geometry></visual></link></robot>',
 ])
 def test_xacro_markup_in_urdf(markup):
     with pytest.raises(ParseError, match=r"\.xacro extension"):

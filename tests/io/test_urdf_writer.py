@@ -112,7 +112,7 @@ def test_written_urdf_loads_in_urdf_parser_py(path, capsys):
     parsed = URDF.from_xml_string(urdf_from_robot(robot).encode())
     assert [j.name for j in parsed.joints] == [j.name for j in robot.joints]
     assert [link.name for link in parsed.links] == [link.name for link in robot.links]
-    for ours, theirs in zip(robot.joints, parsed.joints):
+    for ours, theirs in zip(robot.joints, parsed.joints, strict=True):
         assert theirs.type == ours.type and (theirs.parent, theirs.child) == (ours.parent, ours.child)
         if ours.origin is not None and ours.origin.xyz is not None:
             assert tuple(theirs.origin.xyz) == ours.origin.xyz
@@ -132,7 +132,7 @@ def test_written_urdf_loads_in_urdf_parser_py(path, capsys):
             assert theirs.safety_controller.k_velocity == ours.safety_controller.k_velocity
         if ours.calibration is not None:
             assert theirs.calibration.rising == ours.calibration.rising
-    for ours, theirs in zip(robot.links, parsed.links):
+    for ours, theirs in zip(robot.links, parsed.links, strict=True):
         if ours.inertial is not None and ours.inertial.mass is not None:
             assert theirs.inertial.mass == ours.inertial.mass
             assert theirs.inertial.inertia.ixx == ours.inertial.inertia.ixx
@@ -161,3 +161,14 @@ def test_written_urdf_loads_in_yourdfpy(path):
     masses = {link.name: link.inertial.mass for link in loaded.robot.links if link.inertial is not None}
     assert masses == {link.name: link.inertial.mass for link in robot.links
                       if link.inertial is not None and link.inertial.mass is not None}
+
+
+def test_namespaced_attributes_and_elements_round_trip():
+    text = ('<robot name="r" xmlns:ext="http://example.com/ext" ext:a="1">'
+            '<link name="l" ext:b="2"><ext:thing x="y"/></link><ext:top/></robot>')
+    robot = robot_from_urdf_string(text)
+    assert robot.links[0].extra_attrs == (("{http://example.com/ext}b", "2"),)
+    assert [e.tag for e in robot.links[0].extra] == ["ext:thing"] and robot.other[0].tag == "ext:top"
+    written = urdf_from_robot(robot)
+    assert 'ext:b="2"' in written and written.count("xmlns:ext=") == 1
+    assert robot_from_urdf_string(written) == robot

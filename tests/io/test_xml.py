@@ -104,7 +104,7 @@ def test_xxe_in_attribute_is_refused_without_reading():
 
 def test_entity_bomb_fails_fast():
     decls = '<!ENTITY a0 "lol">' + "".join(
-        f'<!ENTITY a{i} "{("&a%d;" % (i - 1)) * 10}">' for i in range(1, 12))
+        f'<!ENTITY a{i} "{f"&a{i - 1};" * 10}">' for i in range(1, 12))
     text = f'<?xml version="1.0"?><!DOCTYPE r [{decls}]><robot name="&a11;"><link>&a11;</link></robot>'
     start = time.perf_counter()
     with pytest.raises(ParseError, match="amplification"):
@@ -160,3 +160,12 @@ def test_importing_robokin_io_does_not_import_lxml():
     code = "import sys, robokin.io; print('lxml' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
+
+
+def test_falls_back_to_lxml_lines_when_the_scan_disagrees(monkeypatch):
+    import robokin.io.xml as xml_module
+
+    monkeypatch.setattr(xml_module, "_scan_start_tags", lambda text: ([], None))
+    doc = parse_xml("<robot>\n  <link\n   name='a'/>\n</robot>")
+    assert not doc.exact_columns
+    assert sorted(doc.positions.values()) == [(1, 1), (3, 1)]  # lxml's line is where the tag ends

@@ -12,7 +12,9 @@ __all__ = ["PackageNotFound"]
 
 
 class PackageNotFound(Rule):
-    """A ``package://NAME/...`` reference whose package cannot be found, or a scheme robokin
+    """A package:// package that cannot be found, or a URI scheme robokin cannot resolve.
+
+    A ``package://NAME/...`` reference whose package cannot be found, or a scheme robokin
     cannot resolve (such as Gazebo's ``model://``).
 
     Why: the asset may well exist on the machine that runs the robot, so this is a warning: pass

@@ -12,7 +12,9 @@ __all__ = ["UriMalformed"]
 
 
 class UriMalformed(Rule):
-    """A ``package://`` or ``file://`` reference that breaks the URI grammar: ``package:/x``,
+    """A malformed package:// or file:// URI.
+
+    A ``package://`` or ``file://`` reference that breaks the URI grammar: ``package:/x``,
     ``package:///x`` (no package name), a path that leaves the package (``..``), a
     ``file://`` with a remote host.
 

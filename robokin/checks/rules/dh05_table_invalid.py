@@ -12,7 +12,9 @@ __all__ = ["DHTableInvalid"]
 
 
 class DHTableInvalid(Rule):
-    """A DH table that robokin's reader refuses for a reason no other DH rule names: YAML or
+    """A DH table robokin's reader refuses for a reason no other DH rule names.
+
+    A DH table that robokin's reader refuses for a reason no other DH rule names: YAML or
     TOML that does not parse, no ``joints`` list, a malformed base or tool pose, duplicate names.
 
     Why: the table cannot be loaded, so nothing can be computed from it (fk, ik, dh2urdf all

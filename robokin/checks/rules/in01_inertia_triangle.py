@@ -12,7 +12,9 @@ __all__ = ["InertiaTriangleInequality"]
 
 
 class InertiaTriangleInequality(Rule):
-    """A positive semidefinite inertia whose principal moments break the triangle inequality
+    """Principal moments of inertia that break the triangle inequality.
+
+    A positive semidefinite inertia whose principal moments break the triangle inequality
     (the largest exceeds the sum of the other two).
 
     Why: for any real mass distribution the principal moments satisfy ``a + b >= c``; a tensor

@@ -12,7 +12,9 @@ __all__ = ["InertiaNotPositiveDefinite"]
 
 
 class InertiaNotPositiveDefinite(Rule):
-    """A link with mass whose inertia tensor has a negative principal moment (it is not
+    """A link with mass whose inertia tensor is not positive semidefinite.
+
+    A link with mass whose inertia tensor has a negative principal moment (it is not
     positive semidefinite).
 
     Why: a negative moment means negative kinetic energy for some rotation; the mass matrix

@@ -12,7 +12,9 @@ __all__ = ["InertiaIllConditioned"]
 
 
 class InertiaIllConditioned(Rule):
-    """An inertia tensor whose largest principal moment is more than ``max_ratio`` times its
+    """An ill-conditioned inertia tensor (largest / smallest principal moment > max_ratio).
+
+    An inertia tensor whose largest principal moment is more than ``max_ratio`` times its
     smallest (a zero smallest moment included).
 
     Why: such bodies make the dynamics stiff: simulators (MuJoCo, Gazebo, Drake) need tiny

@@ -11,7 +11,9 @@ __all__ = ["SafetyLimitsOutside"]
 
 
 class SafetyLimitsOutside(Rule):
-    """A ``<safety_controller>`` whose soft limits lie outside the joint's hard limits, or whose
+    """Safety-controller soft limits outside the joint's hard limits.
+
+    A ``<safety_controller>`` whose soft limits lie outside the joint's hard limits, or whose
     soft lower limit is above its soft upper limit.
 
     Why: the safety controller (pr2_controller_manager, ros_control's joint_limits_interface)

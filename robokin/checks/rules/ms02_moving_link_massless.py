@@ -11,7 +11,9 @@ __all__ = ["MovingLinkMassless"]
 
 
 class MovingLinkMassless(Rule):
-    """A link moved by a joint that has no mass: no ``<inertial>``, or mass 0, counting the
+    """A moving link without mass (no <inertial>, or mass 0 with the links fixed to it).
+
+    A link moved by a joint that has no mass: no ``<inertial>``, or mass 0, counting the
     links fixed to it (which simulators merge into it).
 
     Why: a simulator must accelerate every moving body. Gazebo drops a massless link *and every

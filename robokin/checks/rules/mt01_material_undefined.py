@@ -11,7 +11,9 @@ __all__ = ["MaterialUndefined"]
 
 
 class MaterialUndefined(Rule):
-    """A visual refers to a material by name only, and no material of that name is defined (at
+    """A visual refers to a material name that is defined nowhere.
+
+    A visual refers to a material by name only, and no material of that name is defined (at
     the top level, or with a color or texture inside some visual).
 
     Why: urdfdom refuses the whole file ("material 'x' undefined"), so robot_state_publisher and

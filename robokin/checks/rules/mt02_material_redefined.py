@@ -15,7 +15,9 @@ def _rgba(c: tuple[float, ...]) -> str:
 
 
 class MaterialRedefined(Rule):
-    """A material name defined again, inside a visual, with another color than its first
+    """A material name redefined inside a visual with another color.
+
+    A material name defined again, inside a visual, with another color than its first
     definition.
 
     Why: consumers disagree on which definition wins: urdfdom uses the first one for every

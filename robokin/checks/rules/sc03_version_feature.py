@@ -19,7 +19,9 @@ def _version_tuple(text: str | None) -> tuple[int, int] | None:
 
 
 class UrdfVersionLacksFeature(Rule):
-    """A feature is used that the file's declared URDF version does not have (``quat_xyzw``
+    """A feature the declared URDF version lacks (quat_xyzw before 1.1).
+
+    A feature is used that the file's declared URDF version does not have (``quat_xyzw``
     before 1.1).
 
     Why: ``<origin quat_xyzw>`` exists only in URDF 1.1. A 1.0 file (no ``version`` means 1.0)

@@ -11,7 +11,9 @@ __all__ = ["NumberInvalid"]
 
 
 class NumberInvalid(Rule):
-    """A number outside URDF's grammar: not finite (nan, inf), non-ASCII digits, a comma
+    """A number outside URDF's grammar (nan, inf, 1,5, 1_000, non-ASCII digits).
+
+    A number outside URDF's grammar: not finite (nan, inf), non-ASCII digits, a comma
     decimal, digit separators, or not a number at all.
 
     Why: urdfdom reads numbers with the C locale and rejects what it cannot read; other

@@ -11,7 +11,9 @@ __all__ = ["VectorWrongLength"]
 
 
 class VectorWrongLength(Rule):
-    """A vector attribute with the wrong number of components (``xyz``, ``rpy``, ``size``,
+    """A vector attribute with the wrong number of components.
+
+    A vector attribute with the wrong number of components (``xyz``, ``rpy``, ``size``,
     ``rgba``, ``scale``, ``quat_xyzw``).
 
     Why: urdfdom rejects ``xyz="0 0"``; lenient readers pad with zeros or drop the extra value,

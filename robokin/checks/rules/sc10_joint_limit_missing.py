@@ -11,7 +11,9 @@ __all__ = ["JointLimitMissing"]
 
 
 class JointLimitMissing(Rule):
-    """A revolute or prismatic joint without ``<limit>``, or whose ``<limit>`` lacks ``effort``
+    """A revolute or prismatic joint without <limit effort velocity>.
+
+    A revolute or prismatic joint without ``<limit>``, or whose ``<limit>`` lacks ``effort``
     or ``velocity``.
 
     Why: URDF requires ``<limit effort velocity>`` on revolute and prismatic joints. urdfdom

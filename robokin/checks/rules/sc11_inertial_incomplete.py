@@ -13,7 +13,9 @@ _MOMENTS = ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")
 
 
 class InertialIncomplete(Rule):
-    """An ``<inertial>`` without ``<mass value>``, without ``<inertia>``, or with an
+    """An incomplete <inertial>: no mass, no inertia, or missing inertia entries.
+
+    An ``<inertial>`` without ``<mass value>``, without ``<inertia>``, or with an
     ``<inertia>`` missing some of ixx, ixy, ixz, iyy, iyz, izz.
 
     Why: urdfdom refuses an inertial without mass or an inertia without all six entries;

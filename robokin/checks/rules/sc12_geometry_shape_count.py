@@ -11,7 +11,9 @@ __all__ = ["GeometryShapeCount"]
 
 
 class GeometryShapeCount(Rule):
-    """A ``<visual>`` or ``<collision>`` whose ``<geometry>`` is missing or does not hold exactly
+    """A <geometry> that does not hold exactly one shape.
+
+    A ``<visual>`` or ``<collision>`` whose ``<geometry>`` is missing or does not hold exactly
     one shape (box, cylinder, sphere or mesh).
 
     Why: urdfdom refuses an empty geometry and uses only the first of several shapes; other

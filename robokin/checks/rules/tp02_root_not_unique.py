@@ -11,7 +11,9 @@ __all__ = ["RootNotUnique"]
 
 
 class RootNotUnique(Rule):
-    """The links do not form one tree: there is no root link (every link is some joint's child),
+    """The links do not form one tree: no root link, or more than one.
+
+    The links do not form one tree: there is no root link (every link is some joint's child),
     or more than one (links no joint connects).
 
     Why: URDF describes one tree with one root. urdfdom refuses several roots ("Two root links

@@ -13,7 +13,9 @@ _KIND = {"revolute": "rotational", "continuous": "rotational", "prismatic": "tra
 
 
 class MimicTypeMismatch(Rule):
-    """A mimic joint that follows a joint of another kind (rotational vs translational, or a joint
+    """A mimic joint that follows a joint of another kind.
+
+    A mimic joint that follows a joint of another kind (rotational vs translational, or a joint
     that is not a 1-dof joint at all).
 
     Why: the multiplier then converts radians into metres (or the reverse), which is rarely
