@@ -165,36 +165,56 @@ def _reorder(ours: tuple[str, ...] | list[str], theirs: list[str]) -> np.ndarray
 # --- measuring -----------------------------------------------------------------------------------
 
 
-def _per_call_seconds(fn: Callable[[Any], Any], args: list[Any], budget: float) -> float:
-    """Median per-call time [s] of ``fn(a)``, over blocks of calls cycling through ``args``."""
-    for a in args[:20]:          # warm up caches and lazy compilation
-        fn(a)
-    t0 = time.perf_counter()
-    for a in args[:50]:
-        fn(a)
-    estimate = (time.perf_counter() - t0) / 50
-    k = int(min(len(args), max(5, 0.005 / max(estimate, 1e-9))))   # ~5 ms blocks
-    per_call: list[float] = []
-    deadline = time.perf_counter() + budget
-    start = 0
-    while len(per_call) < 7 or (time.perf_counter() < deadline and len(per_call) < 400):
-        block = args[start:start + k] or args[:k]
-        start = (start + k) % len(args)
+class _BlockTimer:
+    """Per-call times of ``fn(a)`` in blocks of about 5 ms of calls, cycling through ``args``."""
+
+    def __init__(self, fn: Callable[[Any], Any], args: list[Any]) -> None:
+        self.fn, self.args, self.start, self.samples = fn, args, 0, []
+        for a in args[:20]:          # warm up caches and lazy compilation
+            fn(a)
+        t0 = time.perf_counter()
+        for a in args[:50]:
+            fn(a)
+        estimate = (time.perf_counter() - t0) / 50
+        self.k = int(min(len(args), max(5, 0.005 / max(estimate, 1e-9))))
+
+    def block(self) -> None:
+        block = self.args[self.start:self.start + self.k] or self.args[:self.k]
+        self.start = (self.start + self.k) % len(self.args)
+        fn = self.fn
         t0 = time.perf_counter()
         for a in block:
             fn(a)
-        per_call.append((time.perf_counter() - t0) / len(block))
-    return statistics.median(per_call)
+        self.samples.append((time.perf_counter() - t0) / len(block))
+
+    @property
+    def median(self) -> float:
+        """Median per-call time [s]."""
+        return statistics.median(self.samples)
 
 
-def _median_seconds(fn: Callable[[], Any], repeats: int) -> float:
-    fn()
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
+def _interleave_blocks(timers: list[_BlockTimer], budget: float) -> None:
+    """One block of each timer in turn, for about ``budget`` [s] per timer (at least 7 rounds),
+    so that a change in machine load falls on every peer alike."""
+    deadline = time.perf_counter() + budget * len(timers)
+    rounds = 0
+    while rounds < 7 or (time.perf_counter() < deadline and rounds < 400):
+        for timer in timers:
+            timer.block()
+        rounds += 1
+
+
+def _interleaved_runs(fns: list[Callable[[], Any]], repeats: int) -> list[float]:
+    """Median wall time [s] of each ``fn()``, the functions run in alternation after a warm-up."""
+    times: list[list[float]] = [[] for _ in fns]
+    for fn in fns:
         fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times)
+    for _ in range(repeats):
+        for fn, out in zip(fns, times):
+            t0 = time.perf_counter()
+            fn()
+            out.append(time.perf_counter() - t0)
+    return [statistics.median(t) for t in times]
 
 
 def _max_error(A: np.ndarray, B: np.ndarray) -> float:
@@ -236,18 +256,21 @@ def _bench_robot(path: Path, tip: str | None, n_batch: int, budget: float, seed:
             unavailable.append(f"  {label:<56}{'failed':>12}   {type(exc).__name__}: {exc}")
 
     reference = [robot.fk(q, link=tip) for q in Q[:N_VERIFY]]
-    results: dict[str, float] = {}
-    base_time = None
+    checked: list[tuple[Peer, float, _BlockTimer]] = []
     for peer in peers:
         args = [peer.convert(q) for q in Q]
         err = max(_max_error(peer.to_matrix(peer.call(a)), T) for a, T in zip(args, reference))
         if err > VERIFY_TOL:
-            print(f"  {peer.name:<56}{'-':>12}{'-':>11}   MISMATCH: max error {err:.2e}, not timed")
+            unavailable.append(f"  {peer.name:<56}{'-':>12}{'-':>11}   MISMATCH: max error "
+                               f"{err:.2e}, not timed")
             continue
-        seconds = _per_call_seconds(peer.call, args, budget)
-        base_time = seconds if base_time is None else base_time
-        results[peer.name] = seconds
-        print(f"  {peer.name:<56}{seconds * 1e6:>9.2f} us{seconds / base_time:>10.2f}x"
+        checked.append((peer, err, _BlockTimer(peer.call, args)))
+    _interleave_blocks([timer for _, _, timer in checked], budget)
+    results: dict[str, float] = {}
+    for peer, err, timer in checked:
+        seconds = results[peer.name] = timer.median
+        ratio = seconds / results[checked[0][0].name]
+        print(f"  {peer.name:<56}{seconds * 1e6:>9.2f} us{ratio:>10.2f}x"
               f"   same pose (max error {err:.1e})  [{peer.version}]")
     for line in unavailable:
         print(line)
@@ -260,39 +283,44 @@ def _bench_batched(path: Path, robot: Any, n: int, budget: float, seed: int) -> 
     Q = _configurations(robot, n, seed + 1)
     print(f"  {f'batched FK, {n:,} configurations, every link':<56}{'total':>12}{'x robokin':>11}"
           f"   throughput")
-    repeats = max(3, min(15, int(budget / 0.01)))
-    t_robokin = _median_seconds(lambda: robot.fk(Q), repeats)
-    print(f"  {'robokin  robot.fk(Q)':<56}{t_robokin * 1e3:>9.2f} ms{1.0:>10.2f}x"
-          f"   {n / t_robokin / 1e6:.2f} M configurations/s")
-    out = {"batch_robokin_s": t_robokin}
+    repeats = max(5, min(31, int(budget / 0.01)))
+    robokin_row = f"  {'robokin  robot.fk(Q)':<56}"
     try:
         import pinocchio as pin
     except ImportError:
+        (t_robokin,) = _interleaved_runs([lambda: robot.fk(Q)], repeats)
+        print(f"{robokin_row}{t_robokin * 1e3:>9.2f} ms{1.0:>10.2f}x   {n / t_robokin / 1e6:.2f} M/s")
         print(f"  {'pinocchio':<56}{'not installed':>12}")
-        return out
+        return {"batch_robokin_s": t_robokin}
     model = pin.buildModelFromUrdf(str(path))
     data = model.createData()
-    rows = [np.ascontiguousarray(q[_reorder(robot.joint_names, list(model.names)[1:])]) for q in Q]
+    order = _reorder(robot.joint_names, list(model.names)[1:])
+    rows = [np.ascontiguousarray(q[order]) for q in Q]
     fids = {link: model.getFrameId(link, pin.FrameType.BODY) for link in robot.link_names}
     ours = robot.fk(Q[:200])
     err = 0.0
     for i in range(200):
         pin.framesForwardKinematics(model, data, rows[i])
-        err = max(err, max(_max_error(data.oMf[f].homogeneous, ours[link][i]) for link, f in fids.items()))
-    name = "pinocchio  framesForwardKinematics, Python loop"
-    if err > VERIFY_TOL:
-        print(f"  {name:<56}{'-':>12}{'-':>11}   MISMATCH: max error {err:.2e}, not timed")
-        return out
+        err = max(err, *(_max_error(data.oMf[f].homogeneous, ours[link][i]) for link, f in fids.items()))
 
     def loop() -> None:
         for q in rows:
             pin.framesForwardKinematics(model, data, q)
 
-    t_pin = _median_seconds(loop, max(3, repeats // 3))
+    name = "pinocchio  framesForwardKinematics, Python loop"
+    if err > VERIFY_TOL:
+        (t_robokin,) = _interleaved_runs([lambda: robot.fk(Q)], repeats)
+        t_pin = None
+    else:
+        t_robokin, t_pin = _interleaved_runs([lambda: robot.fk(Q), loop], repeats)
+    print(f"{robokin_row}{t_robokin * 1e3:>9.2f} ms{1.0:>10.2f}x"
+          f"   {n / t_robokin / 1e6:.2f} M configurations/s")
+    if t_pin is None:
+        print(f"  {name:<56}{'-':>12}{'-':>11}   MISMATCH: max error {err:.2e}, not timed")
+        return {"batch_robokin_s": t_robokin}
     print(f"  {name:<56}{t_pin * 1e3:>9.2f} ms{t_pin / t_robokin:>10.2f}x"
           f"   {n / t_pin / 1e6:.2f} M configurations/s (every link equal, max error {err:.1e})")
-    out["batch_pinocchio_s"] = t_pin
-    return out
+    return {"batch_robokin_s": t_robokin, "batch_pinocchio_s": t_pin}
 
 
 def _help_seconds() -> tuple[float, float]:

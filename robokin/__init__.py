@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import os
+from collections.abc import Mapping, Sequence
+
 from .errors import RobokinError
 from .model import Robot
 
@@ -10,8 +13,11 @@ __version__ = "0.1.0"
 __all__ = ["Robot", "RobokinError", "load", "__version__"]
 
 
-def load(path, *, package_paths=(), xacro_args=None):  # type: ignore[no-untyped-def]
+def load(path: str | os.PathLike[str], *, package_paths: Sequence[str | os.PathLike[str]] = (),
+         xacro_args: Mapping[str, str] | None = None, problems: list | None = None,
+         allow_eval: bool = False) -> Robot:
     """Read a URDF, xacro file or DH table into a :class:`Robot`; see :func:`robokin.io.load`."""
     from .io import load as _load
 
-    return _load(path, package_paths=package_paths, xacro_args=xacro_args)
+    return _load(path, package_paths=package_paths, xacro_args=xacro_args, problems=problems,
+                 allow_eval=allow_eval)

@@ -275,10 +275,12 @@ def _suppression_findings(path: str, sups: Sequence[Suppression], settings: _Set
         meant = not sup.codes or any(covers_code(c, r.code, r.name) for c in known for r in settings.rules)
         if not sup.used and meant and UNUSED_SUPPRESSION in codes:
             what = ", ".join(sup.codes) or "every rule"
-            where = ("this file" if sup.file_level else
-                     f"<{sup.element}>" if sup.element else "the element after it")
+            where = ("in this file" if sup.file_level else "in the document" if sup.whole_document
+                     else f"in <{sup.element}>" if sup.element
+                     else f"on line {sup.start_line}" if sup.start_line > 0
+                     else "(no element follows it)")
             out.append(_engine_diag(path, UNUSED_SUPPRESSION,
-                                    f"suppression of {what} matches no finding in {where}; remove it",
+                                    f"suppression of {what} matches no finding {where}; remove it",
                                     sup.line, sup.column))
     return out
 

@@ -63,16 +63,19 @@ def _common_normal(pa: np.ndarray, ua: np.ndarray, pb: np.ndarray, ub: np.ndarra
     r = pb - pa
     if np.linalg.norm(w) > _PARALLEL:
         b = float(ua @ ub)
-        denom = 1.0 - b * b
+        denom = float(w @ w)  # = 1 - b^2 for unit axes, without the cancellation
         s = (float(r @ ua) - b * float(r @ ub)) / denom
         t = (b * float(r @ ua) - float(r @ ub)) / denom
         P, Q = pa + s * ua, pb + t * ub
-        gap = Q - P
-        dist = float(np.linalg.norm(gap))
-        if dist > _MEETS:
-            return P, Q, _orient(gap / dist, ref_x)
+        # the normal's direction is w (exactly perpendicular to both axes); the feet only give
+        # its sign, which would be noise for nearly intersecting axes
+        normal = w / np.linalg.norm(w)
+        gap = float((Q - P) @ normal)
+        if abs(gap) > _MEETS:
+            x = _orient(normal if gap > 0 else -normal, ref_x)
+            return P, P + float(gap * (normal @ x)) * x, x
         X = (P + Q) / 2
-        return X, X, _orient(w / np.linalg.norm(w), ref_x)
+        return X, X, _orient(normal, ref_x)
     r_perp = r - float(r @ ua) * ua
     dist = float(np.linalg.norm(r_perp))
     if ref_on_b:

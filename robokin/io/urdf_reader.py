@@ -22,7 +22,7 @@ from ..errors import ParseError
 from ..model import Robot, SourceSpan
 from ._urdf_elements import Context, local_tag, read_joint, read_link, read_material, read_raw, top_order_key
 from .problems import ParseProblem
-from .xml import MAX_BYTES, XmlDocument, parse_xml
+from .xml import MAX_BYTES, XmlDocument, element_path, parse_xml
 
 __all__ = ["robot_from_urdf_string", "read_urdf"]
 
@@ -148,7 +148,7 @@ def _note_xacro_markup(doc: XmlDocument, ctx: Context) -> None:
     if found is None:
         return
     el, what = found
-    span = ctx.span(el, _path_of(el))
+    span = ctx.span(el, element_path(el))
     message = f"xacro markup ({what}) in a URDF file; it is not expanded"
     _report(ctx, ParseProblem("xacro-markup", message, span),
             message + ": give the file a .xacro extension to expand it")
@@ -171,9 +171,3 @@ def _find_xacro_markup(doc: XmlDocument) -> tuple[Any, str] | None:
         if el.text and "${" in el.text:
             return el, f"text {el.text.strip()[:40]!r}"
     return None
-
-
-def _path_of(el: Any) -> str:
-    from .xml import element_path
-
-    return element_path(el)

@@ -51,7 +51,8 @@ class Robot(_Element):
             kept so that ``check`` can report them.
         source: the file it was read from, if any.
         source_format: ``"urdf"``, ``"xacro"`` or ``"dh"``.
-        doctype: the DOCTYPE line if the source had one (never resolved).
+        metadata: reader-specific extras (``doctype`` and ``entities`` if the XML declared them,
+            never resolved; ``dh_table`` for DH input); not compared by ``==``.
         other: top-level elements in document order that are not links, joints or materials
             (transmission, gazebo, sensor, anything unknown), kept verbatim.
     """

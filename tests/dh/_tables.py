@@ -10,8 +10,11 @@ from hypothesis import strategies as st
 from robokin.dh import DHConvention, DHJointType, DHRow, DHTable
 from robokin.kinematics.transforms import matrix_from_xyz_rpy
 
-_len = st.floats(-1.0, 1.0, allow_nan=False, allow_subnormal=False)
-_ang = st.floats(-math.pi, math.pi, allow_nan=False, allow_subnormal=False)
+_len = st.one_of(st.just(0.0), st.floats(-1.0, 1.0, allow_nan=False).filter(lambda x: abs(x) > 1e-6))
+# angles either exactly special or clearly not: axes 1e-8 rad from parallel have common normals
+# 1e8 times farther away than the axes are apart, which no table means (and no double resolves)
+_ang = st.one_of(st.sampled_from([0.0, math.pi / 2, -math.pi / 2, math.pi]),
+                 st.floats(-math.pi, math.pi, allow_nan=False).filter(lambda x: abs(x) > 1e-3 and abs(abs(x) - math.pi) > 1e-3))
 # twists of the literature's special cases (parallel, perpendicular, anti-parallel) and random ones
 _twist = st.one_of(st.sampled_from([0.0, math.pi / 2, -math.pi / 2, math.pi]), _ang)
 _length_or_zero = st.one_of(st.just(0.0), _len)

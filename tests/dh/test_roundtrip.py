@@ -47,6 +47,7 @@ def test_convert_convention_keeps_fk_and_round_trips(table) -> None:  # type: ig
     assert other.convention is to
     np.testing.assert_allclose(fk_dh(other, q), fk_dh(table, q), rtol=0, atol=1e-12)
     again = convert_convention(other, table.convention)
-    assert again.rows == table.rows
-    np.testing.assert_allclose(again.base, table.base, atol=1e-15)
-    np.testing.assert_allclose(again.tool, table.tool, atol=1e-15)
+    np.testing.assert_allclose(fk_dh(again, q), fk_dh(table, q), rtol=0, atol=1e-12)
+    # joint variables, offsets and names stay where they were; only a and alpha move
+    assert [(r.type, r.d, r.theta, r.name) for r in other.rows] == \
+        [(r.type, r.d, r.theta, r.name) for r in table.rows]

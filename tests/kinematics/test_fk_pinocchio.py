@@ -283,10 +283,8 @@ def test_panda_is_the_franka_modified_dh_table(robots_dir, load_robot):
 
 
 def test_robot_files_cite_their_sources(robot_path):
-    """Every hand-written robot opens with a comment naming where its numbers come from."""
+    """Every robot file opens with a comment naming where its numbers come from."""
     text = robot_path.read_text()
-    if robot_path.stem.endswith("_dh"):
-        pytest.skip("generated from a DH table, which carries its own provenance")
     head = re.search(r"<!--(.*?)-->", text, flags=re.S)
     assert head is not None and head.start() < text.index("<robot")
     assert len(head.group(1).split()) > 20
