@@ -18,6 +18,7 @@ Peers that are not installed print "not installed" and are skipped.
 from __future__ import annotations
 
 import argparse
+import os
 import platform
 import shutil
 import statistics
@@ -251,9 +252,9 @@ def _bench_robot(path: Path, tip: str | None, n_batch: int, budget: float, seed:
         try:
             peers += factory(path, robot, tip)
         except ImportError:
-            unavailable.append(f"  {label:<56}{'not installed':>12}")
+            unavailable.append(f"  {label:<55}{'not installed':>13}")
         except Exception as exc:  # a peer that cannot read the file is reported, not fatal
-            unavailable.append(f"  {label:<56}{'failed':>12}   {type(exc).__name__}: {exc}")
+            unavailable.append(f"  {label:<55}{'failed':>13}   {type(exc).__name__}: {exc}")
 
     reference = [robot.fk(q, link=tip) for q in Q[:N_VERIFY]]
     checked: list[tuple[Peer, float, _BlockTimer]] = []
@@ -289,12 +290,17 @@ def _bench_batched(path: Path, robot: Any, n: int, budget: float, seed: int) -> 
         import pinocchio as pin
     except ImportError:
         (t_robokin,) = _interleaved_runs([lambda: robot.fk(Q)], repeats)
-        print(f"{robokin_row}{t_robokin * 1e3:>9.2f} ms{1.0:>10.2f}x   {n / t_robokin / 1e6:.2f} M/s")
-        print(f"  {'pinocchio':<56}{'not installed':>12}")
+        print(f"{robokin_row}{t_robokin * 1e3:>9.2f} ms{1.0:>10.2f}x"
+              f"   {n / t_robokin / 1e6:.2f} M configurations/s")
+        print(f"  {'pinocchio':<55}{'not installed':>13}")
         return {"batch_robokin_s": t_robokin}
     model = pin.buildModelFromUrdf(str(path))
     data = model.createData()
-    order = _reorder(robot.joint_names, list(model.names)[1:])
+    try:
+        order = _reorder(robot.joint_names, list(model.names)[1:])
+    except ValueError as exc:   # e.g. mimic joints, which Pinocchio's q holds and robokin's not
+        print(f"  {'pinocchio':<55}{'failed':>13}   {exc}")
+        return {}
     rows = [np.ascontiguousarray(q[order]) for q in Q]
     fids = {link: model.getFrameId(link, pin.FrameType.BODY) for link in robot.link_names}
     ours = robot.fk(Q[:200])
@@ -351,7 +357,8 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     print(f"robokin {robokin.__version__} FK benchmark: Python {platform.python_version()}, "
-          f"numpy {np.__version__}, {platform.machine()} {platform.system()}")
+          f"numpy {np.__version__}, {platform.machine()} {platform.system()}, "
+          f"{os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.2f}")
     reports = []
     for name in args.robots:
         path = Path(name) if Path(name).exists() else ROBOTS / name

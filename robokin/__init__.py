@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import os
 from collections.abc import Mapping, Sequence
+from typing import Any
 
 from .errors import RobokinError
 from .model import Robot
 
 __version__ = "0.1.0"
 
-__all__ = ["Robot", "RobokinError", "load", "__version__"]
+__all__ = ["Robot", "RobokinError", "load", "check", "__version__"]
 
 
 def load(path: str | os.PathLike[str], *, package_paths: Sequence[str | os.PathLike[str]] = (),
@@ -21,3 +22,11 @@ def load(path: str | os.PathLike[str], *, package_paths: Sequence[str | os.PathL
 
     return _load(path, package_paths=package_paths, xacro_args=xacro_args, problems=problems,
                  allow_eval=allow_eval)
+
+
+def check(paths: str | os.PathLike[str] | Sequence[str | os.PathLike[str]], **options: Any) -> list:
+    """Check descriptions and return the findings (``Diagnostic`` objects with the JSON fields as
+    attributes); see :func:`robokin.checks.check` for the options (select, ignore, target, ...)."""
+    from .checks import check as _check
+
+    return _check(paths, **options)

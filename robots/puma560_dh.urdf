@@ -20,6 +20,7 @@
   rows 2, 3, 4 gave no limits: revolute joints got [-pi, pi] rad, prismatic joints [-1, 1] m.
   rows 1, 2, 3, 4, 5, 6 gave no velocity: 1 rad/s or m/s.
   rows 1, 2, 3, 4, 5, 6 gave no effort: 100 N m or N.
+  row 1 gave no mass: a placeholder 1 kg solid cylinder (- -default-mass); replace it before simulating dynamics.
 -->
 <robot name="puma560">
   <link name="base_link"/>
@@ -30,7 +31,13 @@
     <axis xyz="0 0 1"/>
     <limit lower="-2.792526803190927" upper="2.792526803190927" effort="100" velocity="1"/>
   </joint>
-  <link name="link1"/>
+  <link name="link1">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="1"/>
+      <inertia ixx="9.999999999999999e-05" ixy="0" ixz="0" iyy="9.999999999999999e-05" iyz="0" izz="0.0002"/>
+    </inertial>
+  </link>
   <joint name="joint2" type="revolute">
     <origin xyz="0 0 0" rpy="-1.5707963267948966 0 0"/>
     <parent link="link1"/>

@@ -6,8 +6,11 @@ A :class:`robokin.RobokinError` becomes one line on stderr and exit code 2; neve
 
 from __future__ import annotations
 
+import functools
 import importlib
 import sys
+from collections.abc import Callable
+from typing import Any
 
 import typer
 
@@ -29,6 +32,30 @@ COMMAND_MODULES = [
 ]
 
 
+def _user_errors(func: Callable[..., Any]) -> Callable[..., Any]:
+    """A command whose RobokinError becomes ``robokin: error: ...`` on stderr and exit 2, however
+    the app is invoked (console script, ``python -m robokin`` or typer's CliRunner)."""
+
+    @functools.wraps(func)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        try:
+            return func(*args, **kwargs)
+        except RobokinError as exc:
+            typer.echo(f"robokin: error: {exc}", err=True)
+            raise typer.Exit(2) from None
+
+    return wrapper
+
+
+def _wrap_commands(t: typer.Typer) -> None:
+    for info in t.registered_commands:
+        if info.callback is not None:
+            info.callback = _user_errors(info.callback)
+    for group in t.registered_groups:
+        if group.typer_instance is not None:
+            _wrap_commands(group.typer_instance)
+
+
 def _register_all() -> None:
     for name in COMMAND_MODULES:
         try:
@@ -38,6 +65,7 @@ def _register_all() -> None:
                 continue  # a command that is not built yet
             raise
         module.register(app)
+    _wrap_commands(app)
 
 
 _register_all()

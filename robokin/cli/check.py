@@ -10,7 +10,6 @@ from typing import Annotated
 
 import typer
 
-from ..errors import RobokinError
 from ._common import PackagePathOpt, XacroArgOpt, parse_xacro_args
 
 
@@ -67,15 +66,11 @@ def check(
     from ..checks.engine import check_paths
     from ..checks.formats import format_report
 
-    try:
-        report = check_paths(
-            [str(p) for p in paths], select=_codes(select), ignore=_codes(ignore), strict=strict,
-            target=target.value if target else None,
-            package_paths=tuple(str(p) for p in package_path or ()),
-            xacro_args=parse_xacro_args(arg), config=config)
-    except RobokinError as exc:
-        typer.echo(f"robokin: error: {exc}", err=True)
-        raise typer.Exit(2) from None
+    report = check_paths(
+        [str(p) for p in paths], select=_codes(select), ignore=_codes(ignore), strict=strict,
+        target=target.value if target else None,
+        package_paths=tuple(str(p) for p in package_path or ()),
+        xacro_args=parse_xacro_args(arg), config=config)
     for note in report.notes:
         typer.echo(f"robokin: warning: {note}", err=True)
     fmt = _auto_format(format)

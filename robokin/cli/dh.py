@@ -14,7 +14,6 @@ from .dh2urdf import ConventionOpt, ConventionOption, TableArg, UnitsOption
 dh_app = typer.Typer(name="dh", help="DH table utilities.", no_args_is_help=True, add_completion=False)
 
 
-@dh_app.command("convert")
 def convert(
     table: TableArg,
     to: Annotated[ConventionOpt, typer.Option("--to", help="The convention to write.", show_default=False)],
@@ -45,6 +44,9 @@ def convert(
 
     atomic_write_text(output, text, protect=[table])
     typer.echo(f"wrote {output}", err=True)
+
+
+dh_app.command("convert")(convert)
 
 
 def register(app: typer.Typer) -> None:

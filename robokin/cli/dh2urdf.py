@@ -32,7 +32,8 @@ def dh2urdf(
     visual: Annotated[bool, typer.Option("--visual", help="Add simple geometry: a cylinder along each "
                                          "joint axis and one between consecutive frames.")] = False,
     default_mass: Annotated[float | None, typer.Option(
-        "--default-mass", help="Mass [kg] for links whose row gives none (default: no inertial).")] = None,
+        "--default-mass", help="Placeholder mass [kg] for links whose row gives none, so that simulators "
+        "load the URDF (default 1 kg); 0 for no inertial (kinematics only).", show_default=False)] = None,
     convention: ConventionOption = None,
     units: UnitsOption = None,
 ) -> None:
@@ -43,8 +44,8 @@ def dh2urdf(
 
     if output is not None and output.suffix not in (".urdf", ".xml"):
         raise UsageError(f"-o {output}: expected a .urdf file")
-    if default_mass is not None and not default_mass > 0:
-        raise UsageError(f"--default-mass {default_mass:g}: must be > 0")
+    if default_mass is not None and not default_mass >= 0:
+        raise UsageError(f"--default-mass {default_mass:g}: must be >= 0")
     dh = read_dh_table(table, convention=convention.value if convention else None, units=units)
     if dh.name is None:
         from dataclasses import replace
@@ -52,7 +53,10 @@ def dh2urdf(
         from ..io.dh import _stem
 
         dh = replace(dh, name=_stem(str(table)))
-    text = urdf_text_from_dh(dh, visual=visual, source_path=str(table), default_mass=default_mass)
+    from ..dh.urdf_text import PLACEHOLDER_MASS
+
+    mass = PLACEHOLDER_MASS if default_mass is None else (default_mass or None)
+    text = urdf_text_from_dh(dh, visual=visual, source_path=str(table), default_mass=mass)
     if output is None:
         sys.stdout.write(text)
         return

@@ -36,19 +36,26 @@ def _defaults_text(d: DHDefaults) -> list[str]:
     if d.effort:
         out.append(f"{_rows(d.effort)} gave no effort: {DEFAULT_EFFORT:g} N m or N.")
     if d.mass:
-        out.append(f"{_rows(d.mass)} gave no mass: {d.default_mass:g} kg (--default-mass).")
+        out.append(f"{_rows(d.mass)} gave no mass: a placeholder {d.default_mass:g} kg solid cylinder "
+                   "(--default-mass); replace it before simulating dynamics.")
     return out
 
 
+#: [kg] given to links whose row has no mass, so that the URDF is safe to load in a simulator
+#: (Gazebo drops massless moving links, MuJoCo rejects them); the header says which rows got it.
+PLACEHOLDER_MASS = 1.0
+
+
 def urdf_text_from_dh(table: DHTable, *, visual: bool = False, source_path: str | None = None,
-                      default_mass: float | None = None) -> str:
+                      default_mass: float | None = PLACEHOLDER_MASS) -> str:
     """The URDF document of a DH table, deterministic (no dates, no absolute paths).
 
     Args:
         table: the table.
         visual: add simple geometry (see :func:`robot_from_dh`).
         source_path: the table's file; only its base name is written.
-        default_mass: [kg] for rows without a mass (see :func:`robot_from_dh`).
+        default_mass: [kg] for rows without a mass (see :func:`robot_from_dh`); None: such links
+            get no inertial (a kinematics-only URDF, which ``check`` warns about).
     """
     from ..io.urdf_writer import urdf_from_robot
 

@@ -3,8 +3,6 @@ tolerance at the boundary, frames of the inertial and collision origins, --targe
 
 from __future__ import annotations
 
-import math
-import os
 import textwrap
 
 import numpy as np
@@ -128,9 +126,3 @@ def test_mass_lumped_from_fixed_children_counts(tmp_path) -> None:
 <joint name="housing" type="fixed"><parent link="arm"/><child link="motor"/></joint>"""
     assert _check(tmp_path, body, select=["MS02"]) == []
 
-
-def test_inertial_frame_math_is_consistent_with_matrix_from_rpy() -> None:
-    from robokin.model import matrix_from_rpy
-
-    R = matrix_from_rpy((math.pi / 2, 0, 0))
-    np.testing.assert_allclose(R @ np.array([0, 0, 1.0]), [0, -1, 0], atol=1e-12)

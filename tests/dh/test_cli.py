@@ -39,7 +39,7 @@ def test_dh2urdf_visual_and_default_mass(tmp_path: Path) -> None:
     robot = robot_from_urdf_string(out.read_text(), str(out))
     assert all(link.visuals for link in robot.links)
     assert robot.link("link1").inertial.mass == 2.0 and robot.link("link2").inertial.mass == 17.4
-    assert "row 1 gave no mass: 2 kg" in out.read_text()
+    assert "row 1 gave no mass: a placeholder 2 kg" in out.read_text()
 
 
 def test_dh2urdf_csv_needs_convention(tmp_path: Path) -> None:

@@ -20,8 +20,12 @@ from typing import Any
 
 __all__ = ["RawTable", "raw_table", "DHIssue", "dh_issues", "issue_findings"]
 
-_TOP_KEYS = ("name", "source", "convention", "units", "base", "tool", "base_link", "tool_link", "joints")
-_ROW_KEYS = ("name", "link", "type", "a", "alpha", "d", "theta", "lower", "upper", "velocity", "effort", "mass")
+try:  # the reader's own key lists, so that the rules cannot drift from it
+    from ...dh.parse import ROW_KEYS as _ROW_KEYS
+    from ...dh.parse import TOP_KEYS as _TOP_KEYS
+except ImportError:  # pragma: no cover - the reader is part of robokin
+    _TOP_KEYS = ("name", "source", "convention", "units", "base", "tool", "base_link", "tool_link", "joints")
+    _ROW_KEYS = ("name", "link", "type", "a", "alpha", "d", "theta", "lower", "upper", "velocity", "effort", "mass")
 _NUMERIC = ("a", "alpha", "d", "theta", "lower", "upper", "velocity", "effort", "mass")
 _REQUIRED = ("type", "a", "alpha", "d", "theta")
 _TYPES = {"revolute": "revolute", "r": "revolute", "prismatic": "prismatic", "p": "prismatic"}

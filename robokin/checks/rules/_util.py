@@ -15,7 +15,7 @@ from ...model import Joint, Link, Pose, Robot, SourceSpan
 
 __all__ = [
     "opt", "q", "num", "span_of", "joint_units", "Topology", "topology", "iter_origins",
-    "iter_geometries", "is_finite", "names", "file_span", "inertial_tensor", "moments_text", "resolve_mesh", "local_mesh_path",
+    "iter_geometries", "is_finite", "file_span", "inertial_tensor", "moments_text", "resolve_mesh", "local_mesh_path",
 ]
 
 
@@ -158,11 +158,6 @@ def iter_geometries(robot: Robot) -> Iterator[tuple[Link, str, Any]]:
         for kind, items in (("visual", link.visuals), ("collision", link.collisions)):
             for item in items or ():
                 yield link, kind, item
-
-
-def names(items: Iterable[Any]) -> list[str]:
-    """The names of elements, unnamed ones skipped."""
-    return [x.name for x in items if getattr(x, "name", None)]
 
 
 def file_span(ctx: Any, line: int | None = None, column: int | None = None) -> SourceSpan:

@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from ..rule import CheckContext, Finding, Rule
-from ._dh import dh_issues
+from ._dh import dh_issues, raw_table
 from ._util import file_span
 
 __all__ = ["DHTableInvalid"]
@@ -46,5 +46,10 @@ class DHTableInvalid(Rule):
         reason = str(getattr(error, "reason", None) or error)
         if str(ctx.path).lower().endswith(".csv") and reason.startswith("no DH convention"):
             return  # a CSV table cannot state its convention: DH01 says so (warning)
+        line = getattr(error, "line", None)
+        if line is None:  # the reader knows no line: point at the key the reason names, if any
+            table = raw_table(ctx)
+            keys = table.key_lines if table is not None else {}
+            line = next((n for k, n in keys.items() if f"'{k}'" in reason or reason.startswith(f"{k}:")), None)
         yield Finding(f"the DH table cannot be read: {reason}",
-                      file_span(ctx, getattr(error, "line", None), getattr(error, "column", None)))
+                      file_span(ctx, line, getattr(error, "column", None) if line == getattr(error, "line", None) else 1))

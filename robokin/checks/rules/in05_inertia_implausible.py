@@ -75,7 +75,8 @@ class InertiaImplausibleForGeometry(Rule):
             if solid is None:
                 continue
             R_link_inertial = link.inertial.origin.rotation if link.inertial.origin is not None else np.eye(3)
-            expected = R_link_inertial.T @ solid.inertia(mass) @ R_link_inertial
+            with np.errstate(all="ignore"):  # absurd sizes give inf; they are skipped below
+                expected = R_link_inertial.T @ solid.inertia(mass) @ R_link_inertial
             exp_diag, got_diag = np.diag(expected), np.diag(I)
             if not (np.all(np.isfinite(exp_diag)) and exp_diag.max() > 0):
                 continue

@@ -41,7 +41,7 @@ class JointAxisZero(Rule):
             axis = joint.axis
             if joint.type not in MOVING_AXIS_TYPES or axis is None or not is_finite(*axis):
                 continue
-            if math.sqrt(sum(float(c) ** 2 for c in axis)) < 1e-12:
+            if math.hypot(*(float(c) for c in axis)) < 1e-12:
                 shown = " ".join(num(c) for c in axis)
                 yield Finding(f"{joint.type} joint {q(joint.name)}: axis ({shown}) is zero, so the joint "
                               "moves along nothing", span_of(joint.axis_span, joint))

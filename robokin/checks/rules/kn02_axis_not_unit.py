@@ -41,7 +41,7 @@ class JointAxisNotUnit(Rule):
             axis = joint.axis
             if joint.type not in MOVING_AXIS_TYPES or axis is None or not is_finite(*axis):
                 continue
-            norm = math.sqrt(sum(float(c) ** 2 for c in axis))
+            norm = math.hypot(*(float(c) for c in axis))
             if norm >= 1e-12 and abs(norm - 1.0) > tol:
                 shown = " ".join(num(c) for c in axis)
                 unit = " ".join(num(float(c) / norm) for c in axis)

@@ -8,15 +8,20 @@ from collections.abc import Iterator
 from ..rule import CheckContext, Finding, Rule
 from ._util import file_span
 
-__all__ = ["XmlNotWellFormed", "is_cap_error", "is_root_error"]
+__all__ = ["XmlNotWellFormed", "is_cap_error", "is_root_error", "is_entity_error"]
 
 #: How robokin.io.xml words its cap errors (size, element count, nesting depth).
-_CAP = re.compile(r"over the [^.]*limit|nested deeper than|too large|too deep")
+_CAP = re.compile(r"over the [^.]*limit|nested deeper than|too large|too deep|excessive depth|xml_parse_huge")
 
 
 def is_root_error(error: BaseException | None) -> bool:
     """True when a read error says the root element is not ``<robot>`` (SC01 reports it)."""
     return error is not None and str(getattr(error, "reason", error)).startswith("the root element is")
+
+
+def is_entity_error(error: BaseException | None) -> bool:
+    """True when a read error is about entities (an XXE probe, an entity bomb): XML02 reports it."""
+    return error is not None and "entit" in str(getattr(error, "reason", error)).lower()
 
 
 def is_cap_error(error: BaseException | None) -> bool:
@@ -54,9 +59,10 @@ class XmlNotWellFormed(Rule):
 
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
         error = ctx.error
-        if error is None or ctx.kind not in ("urdf", "xacro") or is_cap_error(error) or is_root_error(error):
+        if error is None or ctx.kind not in ("urdf", "xacro") or is_cap_error(error) or is_root_error(error) \
+                or is_entity_error(error):
             return
-        reason = str(getattr(error, "reason", None) or error)
+        reason = str(getattr(error, "reason", None) or error).removeprefix("malformed XML: ")
         what = "cannot be expanded" if ctx.kind == "xacro" else "is not well-formed XML"
         yield Finding(f"file {what}: {reason}",
                       file_span(ctx, getattr(error, "line", None), getattr(error, "column", None)))

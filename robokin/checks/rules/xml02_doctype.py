@@ -6,6 +6,7 @@ from collections.abc import Iterator
 
 from ..rule import CheckContext, Finding, Rule
 from ._util import file_span
+from .xml01_not_well_formed import is_entity_error
 
 __all__ = ["XmlDoctype"]
 
@@ -32,6 +33,12 @@ class XmlDoctype(Rule):
     severity = "error"
 
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
+        if ctx.kind in ("urdf", "xacro") and is_entity_error(ctx.error):
+            error = ctx.error
+            reason = str(getattr(error, "reason", None) or error).removeprefix("malformed XML: ")
+            yield Finding(f"entity refused (robokin never resolves entities): {reason}",
+                          file_span(ctx, getattr(error, "line", None), getattr(error, "column", None)))
+            return
         found = False
         for p in ctx.problems or ():
             if getattr(p, "kind", None) == "doctype":

@@ -1,4 +1,4 @@
 name: arm
 convention: standard
 units: {length: m, angle: rad}
-joints: []
+joints: []  # expect DH05
