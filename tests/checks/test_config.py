@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-import importlib.util
 import shutil
-import sys
 from pathlib import Path
 
 import pytest
@@ -18,22 +16,6 @@ from robokin.errors import ConfigError
 DATA = Path(__file__).parent / "data_engine"
 ENV = {"COLUMNS": "120", "GITHUB_ACTIONS": "false"}
 runner = CliRunner()
-
-
-def _zz_module():
-    name = "robokin_test_zz_rules"
-    if name not in sys.modules:
-        spec = importlib.util.spec_from_file_location(name, DATA / "zz_rules.py")
-        module = importlib.util.module_from_spec(spec)
-        sys.modules[name] = module
-        spec.loader.exec_module(module)
-    return sys.modules[name]
-
-
-@pytest.fixture
-def zz():
-    with _zz_module().registered():
-        yield
 
 
 def codes(diags) -> set[str]:

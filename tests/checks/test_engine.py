@@ -2,10 +2,8 @@
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import shutil
-import sys
 from pathlib import Path
 
 import pytest
@@ -15,26 +13,11 @@ from robokin.checks import check, check_paths, registry
 from robokin.checks.engine import discover, kind_of
 from robokin.cli.app import app
 
+from .conftest import zz_module
+
 DATA = Path(__file__).parent / "data_engine"
 ENV = {"COLUMNS": "120", "GITHUB_ACTIONS": "false"}
 runner = CliRunner()
-
-
-def _zz_module():
-    name = "robokin_test_zz_rules"
-    if name not in sys.modules:
-        spec = importlib.util.spec_from_file_location(name, DATA / "zz_rules.py")
-        module = importlib.util.module_from_spec(spec)
-        sys.modules[name] = module
-        spec.loader.exec_module(module)
-    return sys.modules[name]
-
-
-@pytest.fixture
-def zz():
-    module = _zz_module()
-    with module.registered():
-        yield module
 
 
 def run(*args: str):
@@ -195,7 +178,7 @@ def test_broken_plugin_is_a_note_and_does_not_stop_the_cli(monkeypatch):
                 raise self._obj
             return self._obj
 
-    good = _zz_module().WarnJoint
+    good = zz_module().WarnJoint
     eps = [_EP("broken", "nowhere:Rule", ImportError("no module named nowhere")),
            _EP("good", "zz:WarnJoint", good)]
     import importlib.metadata
@@ -214,7 +197,7 @@ def test_broken_plugin_is_a_note_and_does_not_stop_the_cli(monkeypatch):
 
 
 def test_registry_validates_rules():
-    zzmod = _zz_module()
+    zzmod = zz_module()
 
     class NoDoc(zzmod.Rule):
         code, name = "QQ01", "no-doc"

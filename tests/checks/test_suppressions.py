@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import importlib.util
-import sys
 from pathlib import Path
 
 import pytest
@@ -13,22 +11,6 @@ from robokin.checks.diagnostic import Diagnostic
 from robokin.checks.suppressions import apply_suppressions, parse_suppressions
 
 DATA = Path(__file__).parent / "data_engine"
-
-
-def _zz_module():
-    name = "robokin_test_zz_rules"
-    if name not in sys.modules:
-        spec = importlib.util.spec_from_file_location(name, DATA / "zz_rules.py")
-        module = importlib.util.module_from_spec(spec)
-        sys.modules[name] = module
-        spec.loader.exec_module(module)
-    return sys.modules[name]
-
-
-@pytest.fixture
-def zz():
-    with _zz_module().registered():
-        yield
 
 
 def by_code(diags) -> dict[str, list[Diagnostic]]:
