@@ -179,6 +179,15 @@ def inertial_tensor(link: Link) -> Any:
     return float(inertial.mass), I
 
 
+def massive_links(robot: Any) -> Iterator[tuple[Link, float, Any]]:
+    """(link, mass [kg], I (3, 3) [kg m^2]) for every link with a usable inertia (see
+    :func:`inertial_tensor`), in document order."""
+    for link in robot.links or ():
+        got = inertial_tensor(link)
+        if got is not None:
+            yield link, got[0], got[1]
+
+
 def moments_text(values: Iterable[float]) -> str:
     """Principal moments for messages: ``0.1, 0.2, 0.5 kg m^2``."""
     return ", ".join(f"{float(v):.4g}" for v in values) + " kg m^2"

@@ -6,7 +6,7 @@ from collections.abc import Iterator
 
 from .._geometry import drake_tolerance, principal_moments
 from ..rule import CheckContext, Finding, Rule
-from ._util import inertial_tensor, moments_text, q, span_of
+from ._util import massive_links, moments_text, q, span_of
 
 __all__ = ["InertiaNotPositiveDefinite"]
 
@@ -39,11 +39,7 @@ class InertiaNotPositiveDefinite(Rule):
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
         if ctx.robot is None:
             return
-        for link in ctx.robot.links or ():
-            got = inertial_tensor(link)
-            if got is None:
-                continue
-            _, I = got
+        for link, _, I in massive_links(ctx.robot):
             moments = principal_moments(I)
             if moments[0] < -drake_tolerance(I):
                 yield Finding(f"link {q(link.name)}: inertia is not positive semidefinite: principal moments "

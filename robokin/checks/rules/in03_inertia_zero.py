@@ -7,7 +7,7 @@ from collections.abc import Iterator
 import numpy as np
 
 from ..rule import CheckContext, Finding, Rule
-from ._util import inertial_tensor, num, q, span_of
+from ._util import massive_links, num, q, span_of
 
 __all__ = ["InertiaZeroWithMass"]
 
@@ -36,11 +36,7 @@ class InertiaZeroWithMass(Rule):
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
         if ctx.robot is None:
             return
-        for link in ctx.robot.links or ():
-            got = inertial_tensor(link)
-            if got is None:
-                continue
-            mass, I = got
+        for link, mass, I in massive_links(ctx.robot):
             if not np.any(I):
                 yield Finding(f"link {q(link.name)}: mass {num(mass)} kg but the inertia tensor is all zero",
                               span_of(link.inertial.inertia, link.inertial, link))
