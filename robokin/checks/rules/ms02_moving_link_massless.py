@@ -48,6 +48,8 @@ class MovingLinkMassless(Rule):
             if not movers or topo.lumped_mass.get(name, 0.0) > 0:
                 continue
             link, joint = links[0], movers[0]
+            if link.inertial is not None and link.inertial.mass is not None and link.inertial.mass < 0:
+                continue  # a negative mass is MS01's finding
             if link.inertial is None:
                 what = "has no <inertial>"
             elif link.inertial.mass is None:
