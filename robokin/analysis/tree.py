@@ -142,7 +142,9 @@ def joint_summary(joint: Joint) -> str:
     lim = joint.limit
     unit = "m" if joint.type == "prismatic" else "rad"
     if lim is not None and joint.type in ("revolute", "prismatic") and (lim.lower is not None or lim.upper is not None):
-        parts.append(f"[{lim.lower if lim.lower is not None else '-'}, {lim.upper if lim.upper is not None else '-'}] {unit}")
+        lo = "-" if lim.lower is None else f"{lim.lower:.6g}"
+        hi = "-" if lim.upper is None else f"{lim.upper:.6g}"
+        parts.append(f"[{lo}, {hi}] {unit}")
     if joint.mimic is not None:
         m = joint.mimic
         offset = f" {'-' if m.effective_offset < 0 else '+'} {abs(m.effective_offset):g}" if m.effective_offset else ""
