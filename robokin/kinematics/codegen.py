@@ -41,18 +41,27 @@ def _snap(x: float) -> float:
     return float(x)
 
 
+Term = tuple[float, tuple[str, ...]]   # coefficient, names multiplied
+
+
 class _Emitter:
-    """Collects assignments; folds constants; names every non-trivial expression."""
+    """Collects definitions; folds constants; names every non-trivial expression.
+
+    A definition is ``(var, expr)`` for raw Python (cos, sin, mimic values) or
+    ``(var, (terms, const))`` for a sum of products, kept structured so that the batched code can
+    compute it in place into the output buffer.
+    """
 
     def __init__(self) -> None:
-        self.lines: list[str] = []
-        self._count = 0
+        self.defs: list[tuple[str, str | tuple[list[Term], float]]] = []
+
+    def _new(self, payload: str | tuple[list[Term], float]) -> str:
+        var = f"t{len(self.defs) + 1}"
+        self.defs.append((var, payload))
+        return var
 
     def name(self, expr: str) -> str:
-        self._count += 1
-        var = f"t{self._count}"
-        self.lines.append(f"    {var} = {expr}")
-        return var
+        return self._new(expr)
 
     @staticmethod
     def neg(a: Sym) -> Sym:
@@ -63,10 +72,10 @@ class _Emitter:
 
     def dot(self, pairs: list[tuple[Sym, Sym]], const: float = 0.0) -> Sym:
         """sum(a * b for a, b in pairs) + const, folded; the result is a constant or a name."""
-        terms: list[tuple[float, str]] = []  # coefficient, product of names
+        terms: list[Term] = []
         for a, b in pairs:
             coef = 1.0
-            names = []
+            names: list[str] = []
             for f in (a, b):
                 if isinstance(f, float):
                     coef *= f
@@ -79,19 +88,52 @@ class _Emitter:
             if not names:
                 const += coef
             else:
-                terms.append((coef, "*".join(names)))
+                terms.append((coef, tuple(names)))
         if not terms:
             return const
-        if const == 0.0 and len(terms) == 1 and abs(terms[0][0]) == 1.0 and "*" not in terms[0][1]:
-            return terms[0][1] if terms[0][0] > 0 else f"-{terms[0][1]}"
-        parts = []
-        for coef, prod in terms:
-            mag = "" if abs(coef) == 1.0 else f"{abs(coef)!r}*"
-            parts.append(("- " if coef < 0 else "+ ") + mag + prod)
+        if const == 0.0 and len(terms) == 1 and abs(terms[0][0]) == 1.0 and len(terms[0][1]) == 1:
+            name = terms[0][1][0]
+            return name if terms[0][0] > 0 else f"-{name}"
+        # a positive term first: the expression then starts without a negation
+        terms.sort(key=lambda t: t[0] < 0)
+        return self._new((terms, const))
+
+
+def _factors(coef: float, names: tuple[str, ...]) -> list[str]:
+    return [*names, *([repr(abs(coef))] if abs(coef) != 1.0 else [])]
+
+
+def _sum_text(terms: list[Term], const: float) -> str:
+    parts = [("- " if c < 0 else "+ ") + "*".join(_factors(c, n)) for c, n in terms]
+    if const != 0.0:
+        parts.append(("- " if const < 0 else "+ ") + repr(abs(const)))
+    text = " ".join(parts)
+    return text[2:] if text.startswith("+ ") else "-" + text[2:]
+
+
+def _render(defs: list, homes: dict[str, str]) -> list[str]:
+    """Python statements of the definitions; a sum whose variable has a home (an ``out[k, e]``
+    slot) is computed in place there instead of in a temporary that is copied afterwards."""
+    lines = []
+    for var, payload in defs:
+        if isinstance(payload, str):
+            lines.append(f"    {var} = {payload}")
+            continue
+        terms, const = payload
+        if var not in homes:
+            lines.append(f"    {var} = {_sum_text(terms, const)}")
+            continue
+        lines.append(f"    {var} = {homes[var]}")
+        (coef, names), rest = terms[0], terms[1:]
+        f = _factors(coef, names)
+        lines.append(f"    multiply({f[0]}, {f[1]}, out={var})" if len(f) >= 2 else f"    {var}[...] = {f[0]}")
+        lines += [f"    {var} *= {x}" for x in f[2:]]
+        if coef < 0:
+            lines.append(f"    negative({var}, out={var})")
+        lines += [f"    {var} {'-' if c < 0 else '+'}= {'*'.join(_factors(c, n))}" for c, n in rest]
         if const != 0.0:
-            parts.append(("- " if const < 0 else "+ ") + repr(abs(const)))
-        expr = " ".join(parts)
-        return self.name(expr[2:] if expr.startswith("+ ") else "-" + expr[2:])
+            lines.append(f"    {var} {'-' if const < 0 else '+'}= {abs(const)!r}")
+    return lines
 
 
 def _matmul(em: _Emitter, A: list[list[Sym]], B: list[list[Sym]]) -> list[list[Sym]]:
@@ -125,16 +167,29 @@ def _fmt(v: Sym) -> str:
     return repr(v) if isinstance(v, float) else v
 
 
-def _batch_stores(rows: list[list[Sym]]) -> list[str]:
-    """Statements writing each row's 12 (or 6) entries into ``out[k, e]`` (shape (K, 12, N))."""
+def _batch_stores(rows: list[list[Sym]], homes: dict[str, str]) -> list[str]:
+    """Statements writing each row's entries into ``out[k, e]`` (shape (K, 16, N)), except the
+    sums already computed in place at their home slot."""
     lines = []
     for k, row in enumerate(rows):
         for e, v in enumerate(row):
+            slot = f"out[{k}, {e}]"
             if isinstance(v, str) and v.startswith("-"):
-                lines.append(f"    negative({v[1:]}, out=out[{k}, {e}])")
-            else:
-                lines.append(f"    out[{k}, {e}] = {_fmt(v)}")
+                lines.append(f"    negative({v[1:]}, out={slot})")
+            elif homes.get(v) != slot:  # type: ignore[arg-type]
+                lines.append(f"    {slot} = {_fmt(v)}")
     return lines
+
+
+def _homes(rows: list[list[Sym]], defs: list) -> dict[str, str]:
+    """The first output slot of each sum-of-products variable that is output as it is."""
+    sums = {var for var, payload in defs if not isinstance(payload, str)}
+    homes: dict[str, str] = {}
+    for k, row in enumerate(rows):
+        for e, v in enumerate(row):
+            if isinstance(v, str) and v in sums and v not in homes:
+                homes[v] = f"out[{k}, {e}]"
+    return homes
 
 
 def generate_fk(cr: CompiledRobot, targets: tuple[int, ...] | None, *, batch: bool,
@@ -152,8 +207,7 @@ def generate_fk(cr: CompiledRobot, targets: tuple[int, ...] | None, *, batch: bo
     em = _Emitter()
     # unpack q
     args = ", ".join(f"q{i}" for i in range(cr.dof))
-    if cr.dof:
-        em.lines.append(f"    {args}{',' if cr.dof == 1 else ''} = q")
+    unpack = [f"    {args}{',' if cr.dof == 1 else ''} = q"] if cr.dof else []
     identity: list[list[Sym]] = [[1.0 if i == j else 0.0 for j in range(3)] for i in range(3)]
     frames: dict[int, tuple[list[list[Sym]], list[Sym]]] = {0: (identity, [0.0, 0.0, 0.0])}
     motion_frames: dict[int, tuple[list[Sym], list[Sym]]] = {}
@@ -184,13 +238,15 @@ def generate_fk(cr: CompiledRobot, targets: tuple[int, ...] | None, *, batch: bo
     rows = [[*R[0], p[0], *R[1], p[1], *R[2], p[2]] for R, p in (frames[t] for t in wanted)]
     motion_rows = [[*motion_frames[m][0], *motion_frames[m][1]] for m in sorted(motion_frames)]
     if batch:
-        body = _batch_stores(rows + motion_rows)
-        source = "def _fk(q, out):\n" + "\n".join(em.lines + body) + "\n"
+        homes = _homes(rows + motion_rows, em.defs)
+        body = unpack + _render(em.defs, homes) + _batch_stores(rows + motion_rows, homes)
+        source = "def _fk(q, out):\n" + "\n".join(body) + "\n"
     else:
         tuples = ", ".join("(" + ", ".join(_fmt(v) for v in row) + ")" for row in rows + motion_rows)
-        source = "def _fk(q):\n" + "\n".join(em.lines) + f"\n    return [{tuples}]\n"
+        body = unpack + _render(em.defs, {})
+        source = "def _fk(q):\n" + "\n".join(body) + f"\n    return [{tuples}]\n"
     if batch:
-        namespace = {"cos": np.cos, "sin": np.sin, "negative": np.negative}
+        namespace = {"cos": np.cos, "sin": np.sin, "negative": np.negative, "multiply": np.multiply}
     else:
         import math
 

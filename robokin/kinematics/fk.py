@@ -17,6 +17,8 @@ if TYPE_CHECKING:
 __all__ = ["fk", "as_configuration"]
 
 _BOTTOM = (0.0, 0.0, 0.0, 1.0)
+#: configurations per pass of the batched code: (N,) temporaries of 16 KiB stay in L1/L2 cache
+_CHUNK = 4096
 
 
 def as_configuration(cr: CompiledRobot, q: Any) -> np.ndarray:
@@ -69,10 +71,13 @@ def batch_rows(cr: CompiledRobot, q: np.ndarray, targets: tuple[int, ...] | None
     rows, with ``motions``, hold axis and point in entries 0..5), and the function used."""
     fn = cr.function(targets, batch=True, motions=motions)
     count = (len(cr.links) if targets is None else len(targets)) + (len(fn.motion_indices) if motions else 0)
-    out = np.empty((count, 16, q.shape[0]))
+    n = q.shape[0]
+    out = np.empty((count, 16, n))
     out[:, 12:15] = 0.0
     out[:, 15] = 1.0
-    fn(np.ascontiguousarray(q.T), out)
+    qT = np.ascontiguousarray(q.T)
+    for start in range(0, n, _CHUNK):  # chunks keep the generated code's temporaries in cache
+        fn(qT[:, start:start + _CHUNK], out[:, :, start:start + _CHUNK])
     return out, fn
 
 
