@@ -53,8 +53,8 @@ def group_of(code: str) -> str:
 
 
 def rule_doc(rule_cls: type[Rule]) -> str:
-    """The rule's documentation: its docstring, dedented."""
-    return inspect.cleandoc(rule_cls.__doc__ or "")
+    """The rule's documentation: its docstring, dedented, with RST's ``code`` shown as `code`."""
+    return inspect.cleandoc(rule_cls.__doc__ or "").replace("``", "`")
 
 
 def rule_summary(rule_cls: type[Rule]) -> str:
