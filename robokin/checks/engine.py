@@ -21,7 +21,12 @@ from typing import Any
 
 from ..errors import ConfigError, RobokinError
 from .config import (
-    CheckConfig, find_config, load_config, resolve_severity_override, select_rules, validate_selectors,
+    CheckConfig,
+    find_config,
+    load_config,
+    resolve_severity_override,
+    select_rules,
+    validate_selectors,
 )
 from .diagnostic import Diagnostic, Severity
 from .registry import TARGETS, all_rules, load_notes

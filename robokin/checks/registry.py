@@ -74,7 +74,8 @@ def _validate(rule_cls: Any) -> None:
     if not (rule_cls.__doc__ or "").strip():
         raise RuleRegistrationError(f"{where} ({code}): a rule needs a docstring (its documentation)")
     if rule_cls.severity not in _SEVERITIES:
-        raise RuleRegistrationError(f"{where} ({code}): severity {rule_cls.severity!r} is not one of {sorted(_SEVERITIES)}")
+        raise RuleRegistrationError(
+            f"{where} ({code}): severity {rule_cls.severity!r} is not one of {sorted(_SEVERITIES)}")
     bad_kinds = set(rule_cls.kinds) - set(KINDS)
     if bad_kinds:
         raise RuleRegistrationError(f"{where} ({code}): unknown kinds {sorted(bad_kinds)}; known: {list(KINDS)}")

@@ -54,21 +54,24 @@ def _read_csv(path: Path, joint_names: tuple[str, ...]) -> np.ndarray:
         header = [c.strip() for c in rows[0]]
         unknown = [h for h in header if h not in joint_names]
         if unknown:
-            raise ParseError(f"header names unknown joint variable {unknown[0]!r}; valid: {', '.join(joint_names)}", str(path), 1)
+            raise ParseError(f"header names unknown joint variable {unknown[0]!r}; valid: {', '.join(joint_names)}",
+                             str(path), 1)
         columns = [header.index(n) if n in header else -1 for n in joint_names]
         start = 1
     Q = np.zeros((len(rows) - start, len(joint_names)))
     for r, row in enumerate(rows[start:]):
         line = r + start + 1
         if start == 0 and len(row) != len(joint_names):
-            raise ParseError(f"{len(row)} values; expected {len(joint_names)} ({', '.join(joint_names)})", str(path), line)
+            raise ParseError(f"{len(row)} values; expected {len(joint_names)} ({', '.join(joint_names)})",
+                             str(path), line)
         for k, c in enumerate(columns):
             if c < 0:
                 continue
             try:
                 Q[r, k] = float(row[c])
             except (ValueError, IndexError):
-                raise ParseError(f"column {c + 1}: {row[c] if c < len(row) else ''!r} is not a number", str(path), line) from None
+                text = row[c] if c < len(row) else ""
+                raise ParseError(f"column {c + 1}: {text!r} is not a number", str(path), line) from None
     return Q
 
 
@@ -112,7 +115,8 @@ def run_batch(robot: Robot, input: Path | None, output: Path | None, links: list
                         writer.writerow([row, n, *map(repr, poses[n][i, :3, 3].tolist()),
                                          *map(repr, rpys[n][i].tolist()), *map(repr, quats[n][i].tolist())])
                 else:
-                    joints = {j: float(v * (angle if a else 1.0)) for j, v, a in zip(cr.joint_names, chunk[i], cr.angular)}
+                    joints = {j: float(v * (angle if a else 1.0))
+                              for j, v, a in zip(cr.joint_names, chunk[i], cr.angular)}
                     out.write(json.dumps({"row": row, "joints": joints, "poses": {
                         n: {"matrix": poses[n][i].tolist(), "xyz": poses[n][i, :3, 3].tolist(),
                             "rpy": rpys[n][i].tolist(), "quat_xyzw": quats[n][i].tolist()} for n in links}}) + "\n")

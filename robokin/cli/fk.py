@@ -9,7 +9,17 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from ._common import AllowEvalOpt, FileArg, PackagePathOpt, UsageError, XacroArgOpt, console, fmt_num, load_robot, print_json
+from ._common import (
+    AllowEvalOpt,
+    FileArg,
+    PackagePathOpt,
+    UsageError,
+    XacroArgOpt,
+    console,
+    fmt_num,
+    load_robot,
+    print_json,
+)
 
 if TYPE_CHECKING:
     import numpy as np
@@ -67,14 +77,18 @@ def pose_dict(T: np.ndarray, deg: bool) -> dict:
 
 def fk(
     file: FileArg,
-    values: Annotated[list[str] | None, typer.Argument(help="Joint values in tree order; missing ones are 0.", show_default=False)] = None,
+    values: Annotated[list[str] | None, typer.Argument(
+        help="Joint values in tree order; missing ones are 0.", show_default=False)] = None,
     joint: Annotated[list[str] | None, typer.Option("--joint", "-j", help="NAME=VALUE (repeatable).")] = None,
     deg: Annotated[bool, typer.Option("--deg", help="Angles in degrees: input joint angles and output rpy.")] = False,
-    link: Annotated[list[str] | None, typer.Option("--link", "-l", help="Link to report (repeatable); default all.")] = None,
+    link: Annotated[list[str] | None, typer.Option(
+        "--link", "-l", help="Link to report (repeatable); default all.")] = None,
     base: Annotated[str | None, typer.Option("--base", help="Express poses in this link's frame.")] = None,
     format: Annotated[FkFormat, typer.Option("--format", "-f")] = FkFormat.text,
-    input: Annotated[Path | None, typer.Option("--input", help="Batch: q.csv or q.npy, one configuration a row.")] = None,
-    output: Annotated[Path | None, typer.Option("--output", "-o", help="Batch output: poses.jsonl or poses.csv.")] = None,
+    input: Annotated[Path | None, typer.Option(
+        "--input", help="Batch: q.csv or q.npy, one configuration a row.")] = None,
+    output: Annotated[Path | None, typer.Option(
+        "--output", "-o", help="Batch output: poses.jsonl or poses.csv.")] = None,
     package_path: PackagePathOpt = None,
     arg: XacroArgOpt = None,
     allow_eval: AllowEvalOpt = False,

@@ -21,7 +21,8 @@ class TreeFormat(str, Enum):
 
 def tree(
     file: FileArg,
-    format: Annotated[TreeFormat, typer.Option("--format", "-f", help="Output format; urdfdom = check_urdf's tree.")] = TreeFormat.text,
+    format: Annotated[TreeFormat, typer.Option(
+        "--format", "-f", help="Output format; urdfdom = check_urdf's tree.")] = TreeFormat.text,
     package_path: PackagePathOpt = None,
     arg: XacroArgOpt = None,
     allow_eval: AllowEvalOpt = False,

@@ -12,7 +12,6 @@ from ._common import FileArg, PackagePathOpt, UsageError, XacroArgOpt, load_robo
 from .dh2urdf import ConventionOpt
 
 
-
 def urdf2dh(
     file: FileArg,
     base: Annotated[str, typer.Option("--base", help="First link of the chain.", show_default=False)],

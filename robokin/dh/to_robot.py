@@ -29,7 +29,18 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..model import (
-    Cylinder, Geometry, Inertia, Inertial, Joint, JointLimit, Link, Material, Pose, Robot, Sphere, Visual,
+    Cylinder,
+    Geometry,
+    Inertia,
+    Inertial,
+    Joint,
+    JointLimit,
+    Link,
+    Material,
+    Pose,
+    Robot,
+    Sphere,
+    Visual,
 )
 from .convert import convert_convention
 from .table import DHConvention, DHRow, DHTable, default_limits

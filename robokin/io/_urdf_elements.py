@@ -22,8 +22,26 @@ import copy
 from typing import Any
 
 from ..model import (
-    Box, Calibration, Collision, Cylinder, Dynamics, Geometry, Inertia, Inertial, Joint, JointLimit,
-    Link, Material, Mesh, Mimic, Pose, RawElement, SafetyController, SourceSpan, Sphere, Visual,
+    Box,
+    Calibration,
+    Collision,
+    Cylinder,
+    Dynamics,
+    Geometry,
+    Inertia,
+    Inertial,
+    Joint,
+    JointLimit,
+    Link,
+    Material,
+    Mesh,
+    Mimic,
+    Pose,
+    RawElement,
+    SafetyController,
+    SourceSpan,
+    Sphere,
+    Visual,
 )
 from .numbers import read_number, read_vector
 from .problems import ParseProblem

@@ -17,7 +17,6 @@ from pathlib import Path
 
 import pytest
 
-
 CASES = Path(__file__).parent / "cases"
 _EXPECT = re.compile(r"expect\s+([A-Z]{2,4}[0-9]{2,3}(?:\s*,\s*[A-Z]{2,4}[0-9]{2,3})*)")
 _SUFFIXES = (".urdf", ".xacro", ".dh.yaml", ".dh.yml", ".dh.toml", ".dh.csv")

@@ -15,8 +15,24 @@ from hypothesis import strategies as st
 from robokin.checks.registry import all_rules
 from robokin.checks.rule import CheckContext, Finding
 from robokin.model import (
-    Box, Collision, Cylinder, Geometry, Inertia, Inertial, Joint, JointLimit, Link, Material, Mesh,
-    Mimic, Pose, Robot, SafetyController, SourceSpan, Sphere, Visual,
+    Box,
+    Collision,
+    Cylinder,
+    Geometry,
+    Inertia,
+    Inertial,
+    Joint,
+    JointLimit,
+    Link,
+    Material,
+    Mesh,
+    Mimic,
+    Pose,
+    Robot,
+    SafetyController,
+    SourceSpan,
+    Sphere,
+    Visual,
 )
 
 RULES = [r for r in all_rules() if r.__module__.startswith("robokin.checks.rules.") and not r.code.startswith("RK")]

@@ -4,8 +4,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import pytest
-
 from robokin.checks import check
 from robokin.checks.diagnostic import Diagnostic
 from robokin.checks.suppressions import apply_suppressions, parse_suppressions

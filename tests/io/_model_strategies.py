@@ -12,8 +12,26 @@ from hypothesis import strategies as st
 from lxml import etree
 
 from robokin.model import (
-    Box, Calibration, Collision, Cylinder, Dynamics, Geometry, Inertia, Inertial, Joint, JointLimit,
-    Link, Material, Mesh, Mimic, Pose, RawElement, Robot, SafetyController, Sphere, Visual,
+    Box,
+    Calibration,
+    Collision,
+    Cylinder,
+    Dynamics,
+    Geometry,
+    Inertia,
+    Inertial,
+    Joint,
+    JointLimit,
+    Link,
+    Material,
+    Mesh,
+    Mimic,
+    Pose,
+    RawElement,
+    Robot,
+    SafetyController,
+    Sphere,
+    Visual,
 )
 
 __all__ = ["robots"]

@@ -8,8 +8,8 @@ import stat
 import pytest
 
 from robokin.errors import RobokinError
-from robokin.io import atomic_write_text, read_urdf, write_urdf
 from robokin.io import atomic as atomic_module
+from robokin.io import atomic_write_text, read_urdf, write_urdf
 
 
 def _leftovers(folder):

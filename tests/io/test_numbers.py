@@ -6,7 +6,8 @@ import math
 import sys
 
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import given
+from hypothesis import strategies as st
 
 from robokin.errors import ParseError
 from robokin.io.numbers import NumberError, parse_number, parse_vector, read_number, read_vector

@@ -96,7 +96,7 @@ def test_fk_of_every_link_matches_pinocchio_batched(robot_path, load_robot, pin)
     poses = robot.fk(Q)
 
     assert set(poses) == set(robot.link_names)
-    for link, T in poses.items():
+    for T in poses.values():
         assert T.shape == (N_CONFIGS, 4, 4)
         np.testing.assert_array_equal(T[:, 3, :], np.tile([0.0, 0.0, 0.0, 1.0], (N_CONFIGS, 1)))
     dp, dr, link = _worst(poses, expected)

@@ -229,7 +229,8 @@ def _find(t: RawTable, path: str) -> list[DHIssue]:
         if not isinstance(row, Mapping):
             continue
         revolute = _TYPES.get(str(row.get("type", "")).strip().lower()) == "revolute"
-        for k, limit in (("alpha", 2 * math.pi), ("theta", 2 * math.pi), ("lower", 4 * math.pi), ("upper", 4 * math.pi)):
+        bounds = (("alpha", 2 * math.pi), ("theta", 2 * math.pi), ("lower", 4 * math.pi), ("upper", 4 * math.pi))
+        for k, limit in bounds:
             x = _number(row.get(k))
             if x is not None and abs(x) > limit + 1e-9 and (k in ("alpha", "theta") or revolute):
                 looks_deg.append((i, k, x))
@@ -307,5 +308,5 @@ def issue_findings(ctx: Any, code: str) -> Any:
 
     for issue in dh_issues(ctx):
         if issue.code == code:
-            yield Finding(issue.message, SourceSpan(getattr(ctx, "path", None), issue.line or 0, 1 if issue.line else 0),
-                          issue.severity)
+            span = SourceSpan(getattr(ctx, "path", None), issue.line or 0, 1 if issue.line else 0)
+            yield Finding(issue.message, span, issue.severity)

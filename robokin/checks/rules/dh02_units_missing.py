@@ -11,7 +11,10 @@ __all__ = ["DHUnitsMissing"]
 
 
 class DHUnitsMissing(Rule):
-    """A DH table that states no units (info), names an unknown unit, or has angles that look like degrees without saying so (error).
+    """A DH table that states no units (info), an unknown unit, or unmarked degrees (error).
+
+    A table that states no units (info), names an unknown unit, or has angles that look like
+    degrees without saying so (error).
 
     Why: units are optional and default to metres and radians, so a table copied from a paper in
     degrees or millimetres is read 57x or 1000x off without a word; robokin's reader refuses a

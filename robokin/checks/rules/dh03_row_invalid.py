@@ -13,7 +13,9 @@ __all__ = ["DHRowInvalid"]
 class DHRowInvalid(Rule):
     """A DH row that DH cannot mean.
 
-    A DH row that DH cannot mean: no type or not revolute/prismatic, a missing a/alpha/d/theta, a value that is not a number, or a variable in the wrong place (a prismatic row with a variable theta, a revolute row with a variable d, or both).
+    A DH row that DH cannot mean: no type or not revolute/prismatic, a missing a/alpha/d/theta,
+    a value that is not a number, or a variable in the wrong place (a prismatic row with a
+    variable theta, a revolute row with a variable d, or both).
 
     Why: a DH row is one joint with one variable: q adds to theta (revolute) or to d (prismatic),
     and the other three values are constants. A row written with theta = q2 on a prismatic joint

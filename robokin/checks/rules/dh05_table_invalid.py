@@ -52,4 +52,5 @@ class DHTableInvalid(Rule):
             keys = table.key_lines if table is not None else {}
             line = next((n for k, n in keys.items() if f"'{k}'" in reason or reason.startswith(f"{k}:")), None)
         yield Finding(f"the DH table cannot be read: {reason}",
-                      file_span(ctx, line, getattr(error, "column", None) if line == getattr(error, "line", None) else 1))
+                      file_span(ctx, line,
+                                getattr(error, "column", None) if line == getattr(error, "line", None) else 1))
