@@ -25,7 +25,13 @@ def convert(
     if output.suffix not in (".urdf", ".xml"):
         raise UsageError(f"-o {output}: expected a .urdf file")
     robot = load_robot(file, package_path, arg, allow_eval)
-    atomic_write_text(output, urdf_from_robot(robot), protect=[file])
+    if robot.source_format == "dh":  # the same document as dh2urdf: header, placeholder masses
+        from ..dh.urdf_text import urdf_text_from_dh
+
+        text = urdf_text_from_dh(robot.metadata["dh_table"], source_path=str(file))
+    else:
+        text = urdf_from_robot(robot)
+    atomic_write_text(output, text, protect=[file])
     typer.echo(f"wrote {output}", err=True)
 
 

@@ -140,3 +140,10 @@ def test_robokin_help_lists_the_commands(run):
     out = run("--help").stdout
     for cmd in ("tree", "info", "fk", "convert"):
         assert cmd in out
+
+
+def test_convert_of_a_dh_table_is_its_dh2urdf_document(run, tmp_path):
+    out = tmp_path / "ur5.urdf"
+    assert run("convert", ROBOTS / "ur5.dh.yaml", "-o", out).exit_code == 0
+    assert out.read_text() == run("dh2urdf", ROBOTS / "ur5.dh.yaml").stdout
+    assert run("check", "--strict", out).exit_code == 0
