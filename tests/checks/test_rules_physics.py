@@ -107,7 +107,7 @@ ARM = """
 
 
 @pytest.mark.parametrize("target,severity", [(None, "warning"), ("mujoco", "error"), ("gazebo", "error"),
-                                             ("drake", "warning")])
+                                             ("drake", "error"), ("pinocchio", "warning")])
 def test_massless_moving_link_severity_follows_the_target(tmp_path, target, severity) -> None:
     found = _check(tmp_path, ARM, select=["MS02"], target=target)
     assert [(d.code, d.severity) for d in found] == [("MS02", severity)]
@@ -126,3 +126,20 @@ def test_mass_lumped_from_fixed_children_counts(tmp_path) -> None:
 <joint name="housing" type="fixed"><parent link="arm"/><child link="motor"/></joint>"""
     assert _check(tmp_path, body, select=["MS02"]) == []
 
+
+
+@pytest.mark.parametrize("target,severity", [(None, "warning"), ("pinocchio", "error"), ("drake", "error"),
+                                             ("gazebo", "warning")])
+def test_locked_limit_range_severity_follows_the_target(tmp_path, target, severity) -> None:
+    body = ARM.replace('<limit lower="-1" upper="1" effort="1" velocity="1"/>', '<limit effort="1" velocity="1"/>')
+    found = _check(tmp_path, body, select=["JL01"], target=target)
+    assert [(d.code, d.severity) for d in found] == [("JL01", severity)]
+
+
+@pytest.mark.parametrize("target,severity", [(None, "info"), ("gazebo", "warning"), ("mujoco", "warning"),
+                                             ("pinocchio", "info")])
+def test_visual_without_collision_severity_follows_the_target(tmp_path, target, severity) -> None:
+    body = ARM.replace('<link name="arm"/>', '<link name="arm"><visual><geometry><sphere radius="0.1"/></geometry>'
+                       '</visual></link>')
+    found = _check(tmp_path, body, select=["GE03"], target=target)
+    assert [(d.code, d.severity) for d in found] == [("GE03", severity)]

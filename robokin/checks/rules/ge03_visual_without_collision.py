@@ -14,8 +14,9 @@ class VisualWithoutCollision(Rule):
     """A link that has a ``<visual>`` but no ``<collision>``.
 
     Why: the link is seen but cannot be touched: MoveIt plans through it, simulators let it pass
-    through the world and the robot itself. Sometimes intended (a decorative cover, a marker);
-    then suppress this with ``<!-- robokin: disable=GE03 -->`` before the link.
+    through the world and the robot itself (a warning under ``--target gazebo`` or ``mujoco``).
+    Sometimes intended (a decorative cover, a marker); then suppress this with
+    ``<!-- robokin: disable=GE03 -->`` before the link.
 
     Fails:
         <link name="arm"><visual><geometry><box size="0.1 0.1 0.5"/></geometry></visual></link>
@@ -30,6 +31,7 @@ class VisualWithoutCollision(Rule):
     code = "GE03"
     name = "visual-without-collision"
     severity = "info"
+    target_severity = {"gazebo": "warning", "mujoco": "warning"}
 
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
         if ctx.robot is None:

@@ -15,7 +15,9 @@ class JointLimitRangeMissing(Rule):
 
     Why: URDF's default for an absent bound is 0, so ``<limit effort="5" velocity="1"/>`` on a
     revolute joint means the range [0, 0]: the joint cannot move. That is rarely meant; write
-    both bounds (or use a continuous joint for an unbounded rotation).
+    both bounds (or use a continuous joint for an unbounded rotation). Pinocchio and Drake take
+    the [0, 0] literally, so IK and planning on them never move the joint: an error under
+    ``--target pinocchio`` or ``drake``.
 
     Fails:
         <joint name="elbow" type="revolute">...<limit effort="5" velocity="1"/></joint>
@@ -29,6 +31,7 @@ class JointLimitRangeMissing(Rule):
     code = "JL01"
     name = "joint-limit-range-missing"
     severity = "warning"
+    target_severity = {"pinocchio": "error", "drake": "error"}
 
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
         if ctx.robot is None:

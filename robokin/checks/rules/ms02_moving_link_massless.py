@@ -19,8 +19,9 @@ class MovingLinkMassless(Rule):
     Why: a simulator must accelerate every moving body. Gazebo drops a massless link *and every
     link below it* (with a console warning nobody reads); MuJoCo refuses the model ("mass and
     inertia of moving bodies must be larger than mjMINVAL"); Drake and Pinocchio give singular
-    mass matrices. Zero-mass links on fixed joints (tool frames, sensor mounts) are ordinary
-    frames and not reported.
+    mass matrices (Drake refuses to simulate a massless body at the end of a chain). An error
+    under ``--target mujoco``, ``gazebo`` or ``drake``. Zero-mass links on fixed joints (tool
+    frames, sensor mounts) are ordinary frames and not reported.
 
     Fails:
         <link name="forearm"/>
@@ -37,7 +38,7 @@ class MovingLinkMassless(Rule):
     code = "MS02"
     name = "moving-link-massless"
     severity = "warning"
-    target_severity = {"mujoco": "error", "gazebo": "error"}
+    target_severity = {"mujoco": "error", "gazebo": "error", "drake": "error"}
 
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
         if ctx.robot is None:
