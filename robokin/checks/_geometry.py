@@ -40,8 +40,11 @@ def sphere_inertia(mass: float, radius: float) -> np.ndarray:
 
 
 def principal_moments(I: np.ndarray) -> np.ndarray:
-    """Eigenvalues of a symmetric (3, 3) tensor, ascending, shape (3,)."""
-    return np.linalg.eigvalsh(0.5 * (I + I.T))
+    """Eigenvalues of a symmetric (3, 3) tensor, ascending, shape (3,).
+
+    Symmetrized as (I + I^T) / 2 with the halving first, so that entries near the largest float
+    do not overflow."""
+    return np.linalg.eigvalsh(0.5 * I + 0.5 * I.T)
 
 
 def drake_tolerance(I: np.ndarray) -> float:
