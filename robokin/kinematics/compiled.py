@@ -22,7 +22,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..errors import ModelError
-from ..model import Joint, variable_names_of
+from ..model import Joint, SourceSpan, variable_names_of
 
 if TYPE_CHECKING:
     from ..model import Robot
@@ -30,6 +30,14 @@ if TYPE_CHECKING:
 __all__ = ["Motion", "CompiledRobot", "compile_robot", "plane_basis"]
 
 _AXIS_TOL = 1e-12
+
+
+def _where(joint: Joint, span: SourceSpan | None = None) -> str:
+    """``file:line:col: `` of a joint (or of one of its elements), when it was read from a file."""
+    span = span or joint.span
+    if span is None or span.path is None:
+        return ""
+    return f"{span.path}:{span.line}:{span.column}: "
 
 
 @dataclass(frozen=True)
@@ -134,8 +142,8 @@ def _unit_axis(joint: Joint) -> tuple[float, float, float]:
     axis = np.asarray(joint.effective_axis, dtype=float)
     norm = float(np.linalg.norm(axis))
     if not math.isfinite(norm) or norm < _AXIS_TOL:
-        raise ModelError(f"joint {joint.name!r}: axis {tuple(joint.effective_axis)} has zero length; "
-                         "a movable joint needs a direction")
+        raise ModelError(f"{_where(joint, joint.axis_span)}joint {joint.name!r}: axis "
+                         f"{tuple(joint.effective_axis)} has zero length; a movable joint needs a direction")
     unit = axis / norm
     # keep exact components exact: a (0, 0, 1) axis must stay (0, 0, 1)
     return tuple(float(c) for c in unit)  # type: ignore[return-value]
@@ -155,7 +163,7 @@ def _joint_motions(joint: Joint, first_variable: int, source: tuple[int, float, 
         kind = "P" if joint.type == "prismatic" else "R"
         return [Motion(kind, _unit_axis(joint), var, mult, off, link, name)]
     if source is not None:
-        raise ModelError(f"joint {name!r}: a {joint.type} joint cannot mimic another joint")
+        raise ModelError(f"{_where(joint)}joint {name!r}: a {joint.type} joint cannot mimic another joint")
     if joint.type == "planar":
         n = np.asarray(_unit_axis(joint))
         e1, e2 = plane_basis(n)
@@ -164,7 +172,7 @@ def _joint_motions(joint: Joint, first_variable: int, source: tuple[int, float, 
         # variables x, y, z, roll, pitch, yaw; applied as Trans(x, y, z) Rz(yaw) Ry(pitch) Rx(roll)
         axes = [("P", _X, 0), ("P", _Y, 1), ("P", _Z, 2), ("R", _Z, 5), ("R", _Y, 4), ("R", _X, 3)]
     else:
-        raise ModelError(f"joint {name!r}: unknown joint type {joint.type!r}")
+        raise ModelError(f"{_where(joint)}joint {name!r}: unknown joint type {joint.type!r}")
     return [Motion(k, a, first_variable + v, 1.0, 0.0, link, name) for k, a, v in axes]  # type: ignore[arg-type]
 
 
@@ -186,7 +194,8 @@ def compile_robot(robot: Robot) -> CompiledRobot:
     """
     if robot.root is None:
         roots = ", ".join(robot.roots) or "none"
-        raise ModelError(f"robot {robot.name!r} needs exactly one root link for kinematics (roots: {roots})")
+        where = f"{robot.source}: " if robot.source else ""
+        raise ModelError(f"{where}robot {robot.name!r} needs exactly one root link for kinematics (roots: {roots})")
     tree = robot.tree_joints
     names = robot.joint_names
     variable_of: dict[str, int] = {}
@@ -241,11 +250,12 @@ def _mimic_source(robot: Robot, joint: Joint, variable_of: dict[str, int]) -> tu
         mult, off = mult * m.effective_multiplier, off + mult * m.effective_offset
         target = m.joint
         if target in seen:
-            raise ModelError(f"joint {joint.name!r}: mimic cycle through {target!r}")
+            raise ModelError(f"{_where(joint)}joint {joint.name!r}: mimic cycle through {target!r}")
         if target is None or not robot.has_joint(target):
-            raise ModelError(f"joint {joint.name!r} mimics {target!r}, which does not exist")
+            raise ModelError(f"{_where(joint)}joint {joint.name!r} mimics {target!r}, which does not exist")
         seen.add(target)
         current = robot.joint(target)
     if current.name not in variable_of:
-        raise ModelError(f"joint {joint.name!r} mimics {current.name!r}, which is not a 1-dof joint of the tree")
+        raise ModelError(f"{_where(joint)}joint {joint.name!r} mimics {current.name!r}, "
+                         "which is not a 1-dof joint of the tree")
     return variable_of[current.name], mult, off

@@ -147,3 +147,12 @@ def test_convert_of_a_dh_table_is_its_dh2urdf_document(run, tmp_path):
     assert run("convert", ROBOTS / "ur5.dh.yaml", "-o", out).exit_code == 0
     assert out.read_text() == run("dh2urdf", ROBOTS / "ur5.dh.yaml").stdout
     assert run("check", "--strict", out).exit_code == 0
+
+
+def test_kinematics_errors_name_the_file_and_line(run, tmp_path):
+    urdf = tmp_path / "zero.urdf"
+    urdf.write_text('<robot name="z">\n<link name="a"/><link name="b"/>\n<joint name="j" type="revolute">\n'
+                    '  <parent link="a"/><child link="b"/>\n  <axis xyz="0 0 0"/>\n'
+                    '  <limit lower="-1" upper="1" effort="1" velocity="1"/>\n</joint>\n</robot>\n')
+    r = run("fk", urdf)
+    assert r.exit_code == 2 and f"{urdf}:5:3: joint 'j'" in r.stderr and "zero length" in r.stderr
