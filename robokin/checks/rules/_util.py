@@ -160,6 +160,20 @@ def iter_geometries(robot: Robot) -> Iterator[tuple[Link, str, Any]]:
                 yield link, kind, item
 
 
+def iter_shapes(robot: Robot) -> Iterator[tuple[Link, str, Any, Any]]:
+    """Every (link, "visual" | "collision", element, shape) of the links' geometries."""
+    for link, kind, item in iter_geometries(robot):
+        for shape in (item.geometry.shapes if item.geometry is not None else ()) or ():
+            yield link, kind, item, shape
+
+
+def iter_limits(robot: Robot, types: tuple[str, ...] | None = None) -> Iterator[tuple[Any, Any]]:
+    """Every (joint, ``<limit>``) of the joints that have one, of the given types (None: all)."""
+    for joint in robot.joints or ():
+        if joint.limit is not None and (types is None or joint.type in types):
+            yield joint, joint.limit
+
+
 def file_span(ctx: Any, line: int | None = None, column: int | None = None) -> SourceSpan:
     """A span into the checked file itself (line 0: the whole file)."""
     return SourceSpan(getattr(ctx, "path", None), int(line or 0), int(column or 0), "")

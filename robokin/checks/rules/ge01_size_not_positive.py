@@ -6,7 +6,7 @@ from collections.abc import Iterator
 
 from ...model import Box, Cylinder, Sphere
 from ..rule import CheckContext, Finding, Rule
-from ._util import iter_geometries, num, q, span_of
+from ._util import iter_shapes, num, q, span_of
 
 __all__ = ["GeometrySizeNotPositive"]
 
@@ -34,16 +34,15 @@ class GeometrySizeNotPositive(Rule):
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
         if ctx.robot is None:
             return
-        for link, kind, item in iter_geometries(ctx.robot):
-            for shape in (item.geometry.shapes if item.geometry is not None else ()) or ():
-                where = f"link {q(link.name)} {kind}"
-                if isinstance(shape, Box) and shape.size is not None and any(s <= 0 for s in shape.size):
-                    size = " ".join(num(s) for s in shape.size)
-                    yield Finding(f"{where}: box size ({size}) m has a side that is not positive", span_of(shape, item))
-                elif isinstance(shape, Cylinder):
-                    for attr in ("radius", "length"):
-                        v = getattr(shape, attr)
-                        if v is not None and v <= 0:
-                            yield Finding(f"{where}: cylinder {attr} {num(v)} m is not positive", span_of(shape, item))
-                elif isinstance(shape, Sphere) and shape.radius is not None and shape.radius <= 0:
-                    yield Finding(f"{where}: sphere radius {num(shape.radius)} m is not positive", span_of(shape, item))
+        for link, kind, item, shape in iter_shapes(ctx.robot):
+            where = f"link {q(link.name)} {kind}"
+            if isinstance(shape, Box) and shape.size is not None and any(s <= 0 for s in shape.size):
+                size = " ".join(num(s) for s in shape.size)
+                yield Finding(f"{where}: box size ({size}) m has a side that is not positive", span_of(shape, item))
+            elif isinstance(shape, Cylinder):
+                for attr in ("radius", "length"):
+                    v = getattr(shape, attr)
+                    if v is not None and v <= 0:
+                        yield Finding(f"{where}: cylinder {attr} {num(v)} m is not positive", span_of(shape, item))
+            elif isinstance(shape, Sphere) and shape.radius is not None and shape.radius <= 0:
+                yield Finding(f"{where}: sphere radius {num(shape.radius)} m is not positive", span_of(shape, item))

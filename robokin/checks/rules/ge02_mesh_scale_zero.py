@@ -6,7 +6,7 @@ from collections.abc import Iterator
 
 from ...model import Mesh
 from ..rule import CheckContext, Finding, Rule
-from ._util import iter_geometries, num, q, span_of
+from ._util import iter_shapes, num, q, span_of
 
 __all__ = ["MeshScaleZero"]
 
@@ -34,9 +34,8 @@ class MeshScaleZero(Rule):
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
         if ctx.robot is None:
             return
-        for link, kind, item in iter_geometries(ctx.robot):
-            for shape in (item.geometry.shapes if item.geometry is not None else ()) or ():
-                if isinstance(shape, Mesh) and shape.scale is not None and any(s == 0 for s in shape.scale):
-                    scale = " ".join(num(s) for s in shape.scale)
-                    yield Finding(f"link {q(link.name)} {kind}: mesh scale ({scale}) has a zero component",
-                                  span_of(shape, item))
+        for link, kind, item, shape in iter_shapes(ctx.robot):
+            if isinstance(shape, Mesh) and shape.scale is not None and any(s == 0 for s in shape.scale):
+                scale = " ".join(num(s) for s in shape.scale)
+                yield Finding(f"link {q(link.name)} {kind}: mesh scale ({scale}) has a zero component",
+                              span_of(shape, item))

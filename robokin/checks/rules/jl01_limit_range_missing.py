@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from ..rule import CheckContext, Finding, Rule
-from ._util import joint_units, num, q, span_of
+from ._util import iter_limits, joint_units, num, q, span_of
 
 __all__ = ["JointLimitRangeMissing"]
 
@@ -36,10 +36,7 @@ class JointLimitRangeMissing(Rule):
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
         if ctx.robot is None:
             return
-        for joint in ctx.robot.joints or ():
-            limit = joint.limit
-            if joint.type not in ("revolute", "prismatic") or limit is None:
-                continue
+        for joint, limit in iter_limits(ctx.robot, ("revolute", "prismatic")):
             missing = [a for a in ("lower", "upper") if getattr(limit, a) is None]
             if not missing:
                 continue

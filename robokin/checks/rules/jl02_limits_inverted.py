@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from ..rule import CheckContext, Finding, Rule
-from ._util import is_finite, joint_units, num, q, span_of
+from ._util import is_finite, iter_limits, joint_units, num, q, span_of
 
 __all__ = ["JointLimitsInverted"]
 
@@ -33,10 +33,7 @@ class JointLimitsInverted(Rule):
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
         if ctx.robot is None:
             return
-        for joint in ctx.robot.joints or ():
-            limit = joint.limit
-            if joint.type not in ("revolute", "prismatic") or limit is None:
-                continue
+        for joint, limit in iter_limits(ctx.robot, ("revolute", "prismatic")):
             if limit.lower is None and limit.upper is None:
                 continue
             lower = 0.0 if limit.lower is None else limit.lower

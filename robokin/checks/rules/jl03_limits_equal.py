@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from ..rule import CheckContext, Finding, Rule
-from ._util import joint_units, num, q, span_of
+from ._util import iter_limits, joint_units, num, q, span_of
 
 __all__ = ["JointLimitsEqual"]
 
@@ -33,9 +33,8 @@ class JointLimitsEqual(Rule):
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
         if ctx.robot is None:
             return
-        for joint in ctx.robot.joints or ():
-            limit = joint.limit
-            if joint.type not in ("revolute", "prismatic") or limit is None or joint.mimic is not None:
+        for joint, limit in iter_limits(ctx.robot, ("revolute", "prismatic")):
+            if joint.mimic is not None:
                 continue
             if limit.lower is not None and limit.upper is not None and limit.lower == limit.upper:
                 unit = joint_units(joint.type)[0]

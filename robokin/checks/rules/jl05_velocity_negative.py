@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from ..rule import CheckContext, Finding, Rule
-from ._util import joint_units, num, q, span_of
+from ._util import iter_limits, joint_units, num, q, span_of
 
 __all__ = ["JointVelocityNegative"]
 
@@ -32,9 +32,8 @@ class JointVelocityNegative(Rule):
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
         if ctx.robot is None:
             return
-        for joint in ctx.robot.joints or ():
-            limit = joint.limit
-            if limit is not None and limit.velocity is not None and limit.velocity < 0:
+        for joint, limit in iter_limits(ctx.robot):
+            if limit.velocity is not None and limit.velocity < 0:
                 unit = joint_units(joint.type)[1]
                 yield Finding(f"joint {q(joint.name)}: velocity {num(limit.velocity)} {unit} is negative",
                               span_of(limit, joint))

@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from ..rule import CheckContext, Finding, Rule
-from ._util import num, q, span_of
+from ._util import iter_limits, num, q, span_of
 
 __all__ = ["ContinuousJointLimits"]
 
@@ -33,10 +33,7 @@ class ContinuousJointLimits(Rule):
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
         if ctx.robot is None:
             return
-        for joint in ctx.robot.joints or ():
-            limit = joint.limit
-            if joint.type != "continuous" or limit is None:
-                continue
+        for joint, limit in iter_limits(ctx.robot, ("continuous",)):
             given = [f"{a} {num(getattr(limit, a))} rad" for a in ("lower", "upper") if getattr(limit, a) is not None]
             if given:
                 yield Finding(f"continuous joint {q(joint.name)} has {' and '.join(given)}, which every "

@@ -6,7 +6,7 @@ from collections.abc import Iterator
 
 from ...model import Mesh
 from ..rule import CheckContext, Finding, Rule
-from ._util import iter_geometries, q, span_of
+from ._util import iter_shapes, q, span_of
 
 __all__ = ["MeshFilenameMissing"]
 
@@ -32,8 +32,7 @@ class MeshFilenameMissing(Rule):
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
         if ctx.robot is None:
             return
-        for link, kind, item in iter_geometries(ctx.robot):
-            for shape in (item.geometry.shapes if item.geometry is not None else ()) or ():
-                if isinstance(shape, Mesh) and not (shape.filename or "").strip():
-                    yield Finding(f"link {q(link.name)}: <{kind}> mesh has no filename",
-                                  span_of(shape, item.geometry, item, link))
+        for link, kind, item, shape in iter_shapes(ctx.robot):
+            if isinstance(shape, Mesh) and not (shape.filename or "").strip():
+                yield Finding(f"link {q(link.name)}: <{kind}> mesh has no filename",
+                              span_of(shape, item.geometry, item, link))
