@@ -87,6 +87,7 @@ def run_batch(robot: Robot, input: Path | None, output: Path | None, links: list
               deg: bool) -> None:
     """FK of every configuration in ``input``, streamed to ``output`` (stdout JSON lines without it)."""
     from ..kinematics.transforms import quat_xyzw_from_matrix, rpy_from_matrix
+    from .fk import poses_of
 
     if input is None:
         raise UsageError("--output needs --input with the configurations")
@@ -105,7 +106,7 @@ def run_batch(robot: Robot, input: Path | None, output: Path | None, links: list
             writer.writerow(["row", "link", "x", "y", "z", "roll", "pitch", "yaw", "qx", "qy", "qz", "qw"])
         for start in _progress(range(0, len(Q), CHUNK), len(Q)):
             chunk = Q[start:start + CHUNK]
-            poses = {name: robot.fk(chunk, link=name, base=base) for name in links}
+            poses = poses_of(robot, chunk, links, base)
             rpys = {n: rpy_from_matrix(T) * angle for n, T in poses.items()}
             quats = {n: quat_xyzw_from_matrix(T) for n, T in poses.items()}
             for i in range(len(chunk)):

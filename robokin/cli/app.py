@@ -71,12 +71,6 @@ def _register_all() -> None:
 _register_all()
 
 
-def fail(message: str) -> typer.Exit:
-    """Print ``robokin: error: message`` on stderr and return the Exit(2) to raise."""
-    typer.echo(f"robokin: error: {message}", err=True)
-    return typer.Exit(2)
-
-
 def main(argv: list[str] | None = None) -> None:
     """Console entry point: exit 0/1 from the command, 2 with one line on stderr for any user error."""
     try:

@@ -67,6 +67,14 @@ def configuration(cr: CompiledRobot, values: list[str], joints: list[str], deg: 
     return q
 
 
+def poses_of(robot, q, links: list[str], base: str | None) -> dict:  # type: ignore[no-untyped-def]
+    """T_base_link for the links, from one FK pass over the tree (one link: only its chain)."""
+    if len(links) == 1:
+        return {links[0]: robot.fk(q, link=links[0], base=base)}
+    every = robot.fk(q, base=base)
+    return {name: every[name] for name in links}
+
+
 def pose_dict(T: np.ndarray, deg: bool) -> dict:
     from ..kinematics.transforms import quat_xyzw_from_matrix, rpy_from_matrix
 
@@ -110,7 +118,7 @@ def fk(
         run_batch(robot, input, output, links, base, deg)
         return
     q = configuration(cr, list(values or []), list(joint or []), deg)
-    poses = {name: robot.fk(q, link=name, base=base) for name in links}
+    poses = poses_of(robot, q, links, base)
     scale = [180 / math.pi if a and deg else 1.0 for a in cr.angular]
     if format is FkFormat.json:
         print_json({"robot": robot.name, "base": base or cr.link_names[0],
