@@ -11,7 +11,7 @@ from .model import Robot
 
 __version__ = "0.1.0"
 
-__all__ = ["Robot", "RobokinError", "load", "check", "__version__"]
+__all__ = ["Robot", "RobokinError", "load", "check", "ik", "available_solvers", "__version__"]
 
 
 def load(path: str | os.PathLike[str], *, package_paths: Sequence[str | os.PathLike[str]] = (),
@@ -30,3 +30,20 @@ def check(paths: str | os.PathLike[str] | Sequence[str | os.PathLike[str]], **op
     from .checks import check as _check
 
     return _check(paths, **options)
+
+
+
+def __getattr__(name: str) -> Any:
+    # ``robokin.ik`` is the subpackage, and it is callable: robokin.ik(robot, T, tip=...) is
+    # robokin.ik.ik(...). Imported on first use so that ``import robokin`` stays light.
+    if name == "ik":
+        import importlib
+
+        return importlib.import_module(".ik", __name__)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+def available_solvers() -> list:
+    """The registered IK backends; see :func:`robokin.ik.available_solvers`."""
+    from .ik import available_solvers as _available
+
+    return _available()

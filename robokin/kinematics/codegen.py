@@ -203,7 +203,7 @@ def generate_fk(cr: CompiledRobot, targets: tuple[int, ...] | None, *, batch: bo
     shape (rows, 12, N) (motion rows use their first 6 entries).
     """
     wanted = range(len(cr.links)) if targets is None else targets
-    needed = sorted({a for t in wanted for a in cr.ancestors(t)})
+    needed = cr.ancestry(wanted)
     em = _Emitter()
     # unpack q
     args = ", ".join(f"q{i}" for i in range(cr.dof))

@@ -16,6 +16,7 @@ source joint's variable, so mimic joints add no variables. This is what the gene
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -26,6 +27,7 @@ from ..model import Joint, SourceSpan, variable_names_of
 
 if TYPE_CHECKING:
     from ..model import Robot
+    from .chain import Chain
 
 __all__ = ["Motion", "CompiledRobot", "compile_robot", "plane_basis"]
 
@@ -115,6 +117,16 @@ class CompiledRobot:
             index = self.links[index].parent
         return chain[::-1]
 
+    def ancestry(self, targets: Iterable[int]) -> list[int]:
+        """Sorted indices of the targets and all their ancestors, in time linear in the tree
+        (each link is visited once, however many targets share it)."""
+        seen = bytearray(len(self.links))
+        for index in targets:
+            while index >= 0 and not seen[index]:
+                seen[index] = 1
+                index = self.links[index].parent
+        return [i for i, s in enumerate(seen) if s]
+
     def function(self, targets: tuple[int, ...] | None, batch: bool, motions: bool = False):
         """The generated FK function for these target links (None: all), cached."""
         key = (targets, batch, motions)
@@ -124,6 +136,25 @@ class CompiledRobot:
 
             fn = self._functions[key] = generate_fk(self, targets, batch=batch, with_motions=motions)
         return fn
+
+    def chain(self, base: str | None, tip: str) -> Chain:
+        """The chain base -> tip as kernel arrays (:func:`robokin.kinematics.chain.chain_of`), cached."""
+        key = ("chain", base, tip)
+        ch = self._functions.get(key)
+        if ch is None:
+            from .chain import chain_of
+
+            ch = self._functions[key] = chain_of(self, base, tip)
+        return ch
+
+    def __getstate__(self) -> dict:
+        # generated functions are not picklable; they are rebuilt on first use after unpickling
+        state = dict(self.__dict__)
+        state["_functions"] = {}
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
 
 
 def plane_basis(normal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -1,0 +1,162 @@
+"""``lm`` and ``newton``: the compiled attempt loop of :mod:`robokin.ik._kernel`, driven in blocks.
+
+The kernel runs a block of attempts per call; between blocks the driver checks the time budget, so
+the budget caps the work without making the answer depend on timing: attempt k always starts from
+the same point, whatever the block size or the machine's speed. A single target runs on the calling
+thread; a batch runs in parallel over targets (numba ``prange``).
+"""
+
+from __future__ import annotations
+
+import time
+from typing import TYPE_CHECKING, ClassVar
+
+import numpy as np
+
+from ..backend import Backend, Candidates
+
+if TYPE_CHECKING:
+    from ..problem import IKProblem
+
+__all__ = ["LMBackend", "NewtonBackend", "run_attempts", "LAMBDA_SCALE", "LAMBDA_BIAS", "STALL"]
+
+#: lm damping lambda = LAMBDA_SCALE * E + LAMBDA_BIAS, E = 1/2 e^T W e (tuned on Panda, PUMA, UR5)
+LAMBDA_SCALE = 0.03
+LAMBDA_BIAS = 1e-9
+#: an attempt ends when the error has not improved by 1 % for this many iterations
+STALL = 4
+_FIRST_BLOCK = 8       # attempts in the first kernel call; later blocks double up to _MAX_BLOCK
+_MAX_BLOCK = 128
+
+
+def _common(problem: IKProblem) -> tuple:
+    ch = problem.chain
+    lo_s, hi_s = problem.sample_bounds()
+    return ch.kernel_args(), lo_s, hi_s
+
+
+def run_attempts(problem: IKProblem, method: int, max_attempts: int, max_iterations: int) -> Candidates:
+    """Run the compiled loop for every target: the first converged attempt of each, or its closest."""
+    from .. import _kernel as K
+
+    args, lo_s, hi_s = _common(problem)
+    N, n = problem.n_targets, problem.chain.n
+    seeds = np.ascontiguousarray(np.clip(problem.seed_chain, problem.lower, problem.upper))
+    tail = (problem.weights, )
+    stall = STALL if method == K.METHOD_LM else max_iterations
+    keys = problem.target_keys
+    x_out = np.empty((N, n))
+    attempt_out = np.full(N, -1, dtype=np.int64)
+    iters = np.zeros(N, dtype=np.int64)
+    errors = np.full((N, 2), np.inf)
+    deadline = time.perf_counter() + problem.timeout * max(1, N / 2)
+    done = np.zeros(N, dtype=bool)
+    best_x = seeds.copy()
+    best_score = np.full(N, np.inf)
+    a0, block = 0, _FIRST_BLOCK
+    scale = np.array([1.0 / problem.tol_pos, 1.0 / problem.tol_rot])
+    while a0 < max_attempts and not np.all(done):
+        a1 = min(max_attempts, a0 + block)
+        if N == 1:
+            a, it, ep, er = K.solve_first(*args, problem.R_target[0], problem.p_target[0], *tail, seeds[0],
+                                          problem.lower, problem.upper, lo_s, hi_s, method, problem.tol_pos,
+                                          problem.tol_rot, max_iterations, stall, LAMBDA_SCALE, LAMBDA_BIAS,
+                                          a0, a1, problem.random_state, keys[0], x_out[0])
+            attempt_out[0], errors[0] = a, (ep, er)
+            iters[0] += it
+        else:
+            active = ~done
+            K.solve_batch(*args, problem.R_target, problem.p_target, *tail, seeds, problem.lower, problem.upper,
+                          lo_s, hi_s, method, problem.tol_pos, problem.tol_rot, max_iterations, stall,
+                          LAMBDA_SCALE, LAMBDA_BIAS, a0, a1, problem.random_state, keys,
+                          active, x_out, attempt_out, iters, errors)
+        score = errors @ scale
+        better = ~done & (score < best_score)
+        best_x[better], best_score[better] = x_out[better], score[better]
+        done |= attempt_out >= 0
+        a0, block = a1, min(2 * block, _MAX_BLOCK)
+        if time.perf_counter() > deadline:
+            break
+    restarts = np.where(attempt_out >= 0, attempt_out, a0 - 1).astype(np.int64)
+    return Candidates(best_x[:, None, :], iters, restarts)
+
+
+def run_all(problem: IKProblem, method: int, max_attempts: int, max_iterations: int) -> Candidates:
+    """Every attempt run to its end for each target; the converged ones, distinct, as candidates."""
+    from .. import _kernel as K
+
+    args, lo_s, hi_s = _common(problem)
+    N, n = problem.n_targets, problem.chain.n
+    seeds = np.ascontiguousarray(np.clip(problem.seed_chain, problem.lower, problem.upper))
+    stall = STALL if method == K.METHOD_LM else max_iterations
+    keys = problem.target_keys
+    per_target, iters, restarts = [], [], []
+    deadline = time.perf_counter() + problem.timeout * N
+    for i in range(N):
+        found: list[np.ndarray] = []
+        total, a0, block = 0, 0, _FIRST_BLOCK
+        while a0 < max_attempts and time.perf_counter() <= deadline:
+            a1 = min(max_attempts, a0 + block)
+            xs = np.empty((a1 - a0, n))
+            ok = np.zeros(a1 - a0, dtype=np.bool_)
+            total += K.solve_all(*args, problem.R_target[i], problem.p_target[i], problem.weights, seeds[i],
+                                 problem.lower, problem.upper, lo_s, hi_s, method, problem.tol_pos, problem.tol_rot,
+                                 max_iterations, stall, LAMBDA_SCALE, LAMBDA_BIAS, a0, a1,
+                                 problem.random_state, keys[i], xs, ok)
+            found.extend(xs[ok])
+            a0, block = a1, min(2 * block, _MAX_BLOCK)
+        per_target.append(_distinct(np.array(found).reshape(-1, n)))
+        iters.append(total)
+        restarts.append(a0 - 1)
+    return Candidates.stack(per_target, iters, restarts)
+
+
+def _distinct(x: np.ndarray, tol: float = 1e-4) -> np.ndarray:
+    """Rows of x that differ from every earlier kept row by more than tol somewhere (clusters of
+    attempts that converged to the same solution collapse to their first member)."""
+    kept: list[np.ndarray] = []
+    for row in x:
+        if all(np.max(np.abs(row - k)) > tol for k in kept):
+            kept.append(row)
+    return np.array(kept).reshape(-1, x.shape[1])
+
+
+class _CompiledLoop(Backend):
+    method: ClassVar[int] = 0
+    #: (max_attempts, max_iterations) used unless the caller gives them; None: the problem's defaults
+    own_budget: ClassVar[tuple[int, int] | None] = None
+    capabilities = frozenset({"pose", "position", "weights", "batch", "all"})
+    requires = ("numba",)
+
+    def budget(self, problem: IKProblem) -> tuple[int, int]:
+        attempts, iterations = problem.max_attempts, problem.max_iterations
+        if self.own_budget is not None:
+            if "max_attempts" not in problem.explicit:
+                attempts = self.own_budget[0]
+            if "max_iterations" not in problem.explicit:
+                iterations = self.own_budget[1]
+        return attempts, iterations
+
+    def solve(self, problem: IKProblem) -> Candidates:
+        attempts, iterations = self.budget(problem)
+        if problem.all_solutions:
+            return run_all(problem, self.method, max(attempts, 64), iterations)
+        return run_attempts(problem, self.method, attempts, iterations)
+
+
+class LMBackend(_CompiledLoop):
+    """Levenberg-Marquardt with error-scaled damping and random restarts."""
+
+    name = "lm"
+    description = "Levenberg-Marquardt, error-scaled damping (Sugihara 2011), limits, random restarts; compiled"
+    method = 0
+
+
+class NewtonBackend(_CompiledLoop):
+    """KDL's ChainIkSolverPos_NR_JL: Newton steps through a truncated pseudo-inverse, clamped to the
+    limits, from the seed only (KDL has no restarts; raise ``max_attempts`` to add them)."""
+
+    name = "newton"
+    description = "Newton-Raphson, truncated pseudo-inverse, joint-limit clamping (KDL's NR_JL); compiled"
+    method = 1
+    own_budget = (1, 100)  # KDL's defaults: no restarts, 100 iterations

@@ -1,0 +1,202 @@
+"""``robokin.ik``: build the problem, pick the backend, verify what it proposes, build the result."""
+
+from __future__ import annotations
+
+import time
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from ..errors import ModelError, SolverUnavailableError
+from .backend import Candidates
+from .problem import build_problem
+from .registry import get_entry
+from .result import IKBatchResult, IKResult
+from .verify import verify
+
+if TYPE_CHECKING:
+    from ..model import Robot
+    from .backend import Backend
+    from .problem import IKProblem
+
+__all__ = ["ik", "select_backend", "DEDUP_TOL"]
+
+#: candidates closer than this in every chain variable [rad, m] are one solution
+DEDUP_TOL = 1e-6
+
+
+def select_backend(solver: str, problem: IKProblem) -> tuple[str, Backend]:
+    """The backend for ``solver`` (``"auto"``: ``analytic`` where it applies, else ``lm``).
+
+    Raises:
+        UnknownNameError, SolverUnavailableError: see :func:`robokin.ik.registry.get_backend`.
+        ModelError: the named backend cannot solve this problem (the reason is given).
+    """
+    if solver == "auto":
+        try:
+            entry = get_entry("analytic")
+            if entry.available and entry.backend().applies(problem) is None:
+                return "analytic", entry.backend()
+        except (KeyError, SolverUnavailableError):
+            pass
+        solver = "lm"
+    backend = get_entry(solver).backend()
+    reason = backend.applies(problem)
+    if reason is not None:
+        raise ModelError(f"solver {solver!r} cannot solve this problem: {reason}")
+    return solver, backend
+
+
+def ik(robot: Robot, target: Any = None, *, tip: str | None = None, base: str | None = None,
+       solver: str = "auto", seed: Any = None, all_solutions: bool = False, position_only: bool = False,
+       goals: Any = None, **options: Any) -> IKResult | IKBatchResult:
+    """Inverse kinematics of the chain base -> tip.
+
+    Args:
+        robot: a loaded description.
+        target: T_base_tip, shape (4, 4), or N of them (N, 4, 4); or positions (3,) / (N, 3) [m].
+        tip: the link to place; base: the frame of the target (None: the root link).
+        solver: a registered backend name (``robokin.ik.available_solvers()``) or ``"auto"``.
+        seed: the start, a full robot vector (dof,) or (N, dof), or a mapping name -> value.
+        all_solutions: every distinct solution the backend finds (``solutions``; batched also
+            ``valid``), ordered nearest the seed first.
+        position_only: ignore the orientation.
+        goals: several goals over the tree (``robokin.ik.goals``), for a backend with ``goals``.
+        **options: ``weights``, ``limits``, ``tol_pos``, ``tol_rot``, ``timeout``,
+            ``max_attempts``, ``max_iterations``, ``random_state``, and backend options.
+
+    Returns:
+        An IKResult for one target, an IKBatchResult for N.
+
+    The answer is verified by robokin's own FK: every solution lies within the joint limits (and
+    the limits of mimic joints), continuous joints are wrapped to within pi of the seed, and the
+    errors are recomputed, never taken from the backend.
+    """
+    start = time.perf_counter()
+    if goals is not None:
+        from .goals_solve import solve_goals
+
+        return solve_goals(robot, goals, solver=solver, seed=seed, **options)
+    if tip is None:
+        raise ModelError("ik needs the tip link (tip=...)")
+    if target is None:
+        raise ModelError("ik needs a target: a pose (4, 4), poses (N, 4, 4) or positions (3,) / (N, 3)")
+    problem = build_problem(robot, target, tip=tip, base=base, seed=seed, position_only=position_only,
+                            all_solutions=all_solutions, **options)
+    name, backend = select_backend(solver, problem)
+    candidates = backend.solve(problem)
+    return assemble(problem, candidates, name, start)
+
+
+def _dedup_sorted(x: np.ndarray, seed: np.ndarray) -> np.ndarray:
+    """Indices of distinct rows of x (K, n), nearest the seed first."""
+    order = np.argsort(np.sum((x - seed) ** 2, axis=1), kind="stable")
+    kept: list[int] = []
+    for k in order:
+        if all(np.max(np.abs(x[k] - x[j])) > DEDUP_TOL for j in kept):
+            kept.append(int(k))
+    return np.array(kept, dtype=np.int64)
+
+
+def _reason(problem: IKProblem, i: int, any_candidate: bool, any_in_limits: bool, pos: float, rot: float,
+            restarts: int, note: str | None) -> str:
+    tol = f"{problem.tol_pos:g} m" + ("" if problem.position_only else f" and {problem.tol_rot:g} rad")
+    if note:
+        text = note
+    elif not any_candidate:
+        text = "the backend proposed no configuration"
+    elif not any_in_limits:
+        text = "every configuration the backend proposed violates the joint limits"
+    else:
+        closest = f"{pos:.3g} m" + ("" if problem.position_only else f", {rot:.3g} rad")
+        text = (f"no configuration within the joint limits reaches the target to {tol} "
+                f"({restarts + 1} attempts; closest: {closest})")
+    distance = float(np.linalg.norm(problem.p_target[i]))
+    reach = problem.reach()
+    if distance > reach:
+        text += (f"; the target is {distance:.4g} m from the origin of {problem.base!r}, beyond the chain's "
+                 f"reach of at most {reach:.4g} m ({distance - reach:.3g} m too far)")
+    return text
+
+
+def assemble(problem: IKProblem, candidates: Candidates, solver: str, start: float) -> IKResult | IKBatchResult:
+    """Verify the candidates and build the result (shared by every backend)."""
+    N, K, n = candidates.x.shape
+    flat = candidates.x.reshape(N * K, n)
+    owner = np.repeat(np.arange(N), K)
+    present = ~np.any(np.isnan(flat), axis=1) if n else np.ones(N * K, dtype=bool)
+    x = np.full((N * K, n), np.nan)
+    in_limits = np.zeros(N * K, dtype=bool)
+    pos = np.full(N * K, np.inf)
+    rot = np.full(N * K, np.inf)
+    ok = np.zeros(N * K, dtype=bool)
+    if np.any(present):
+        x[present], in_limits[present], pos[present], rot[present], ok[present] = verify(
+            problem, flat[present], owner[present])
+    x, in_limits, pos, rot, ok = (a.reshape(N, K, *a.shape[1:]) for a in (x, in_limits, pos, rot, ok))
+    score = np.where(in_limits, pos / problem.tol_pos + rot / problem.tol_rot, np.inf)
+    seeds = problem.seed_chain
+    dof = problem.compiled.dof
+    success = np.any(ok, axis=1)
+    chosen_x = np.clip(seeds, problem.lower, problem.upper)
+    chosen_pos = np.full(N, np.nan)
+    chosen_rot = np.full(N, np.nan)
+    sol_lists: list[np.ndarray] = []
+    reasons: list[str | None] = []
+    labels: list[list[str]] = []
+    for i in range(N):
+        if success[i]:
+            good = np.flatnonzero(ok[i])
+            keep = good[_dedup_sorted(x[i, good], seeds[i])] if problem.all_solutions or len(good) > 1 else good
+            if not problem.all_solutions:
+                keep = keep[:1]
+            best = keep[0]
+            reasons.append(None)
+        else:
+            keep = np.zeros(0, dtype=np.int64)
+            best = int(np.argmin(score[i])) if np.isfinite(score[i]).any() else -1
+            note = candidates.notes[i] if candidates.notes else None
+            reasons.append(_reason(problem, i, bool(np.any(present.reshape(N, K)[i])), bool(np.any(in_limits[i])),
+                                   float(pos[i, best]) if best >= 0 else np.inf,
+                                   float(rot[i, best]) if best >= 0 else np.inf,
+                                   int(candidates.restarts[i]), note))
+        if best >= 0:
+            chosen_x[i], chosen_pos[i], chosen_rot[i] = x[i, best], pos[i, best], rot[i, best]
+        sol_lists.append(keep)
+        if candidates.branches is not None:
+            labels.append([str(candidates.branches[i, k]) for k in keep])
+    q = problem.seed.copy()
+    q[:, problem.chain.variables] = chosen_x
+    if np.any(np.isnan(chosen_pos)):  # no candidate at all: report the (clamped) seed's errors
+        missing = np.flatnonzero(np.isnan(chosen_pos))
+        _, _, chosen_pos[missing], chosen_rot[missing], _ = verify(problem, chosen_x[missing], missing)
+    elapsed = time.perf_counter() - start
+    common = dict(solver=solver, base=problem.base, tip=problem.tip, joint_names=problem.compiled.joint_names,
+                  chain_joints=problem.chain.names, position_only=problem.position_only)
+    if not problem.batched:
+        keep = sol_lists[0]
+        sols = np.repeat(q[:1], len(keep), axis=0)
+        sols[:, problem.chain.variables] = x[0, keep]
+        return IKResult(success=bool(success[0]), q=q[0], solutions=sols,
+                        position_error=float(chosen_pos[0]), rotation_error=float(chosen_rot[0]),
+                        solution_errors=np.stack([pos[0, keep], rot[0, keep]], axis=1),
+                        iterations=int(candidates.iterations[0]), restarts=int(candidates.restarts[0]),
+                        time_s=elapsed, reason=reasons[0], branches=tuple(labels[0]) if labels else (), **common)
+    solutions = valid = branch_arr = sol_errors = None
+    if problem.all_solutions:
+        width = max([len(k) for k in sol_lists] + [1])
+        solutions = np.full((N, width, dof), np.nan)
+        valid = np.zeros((N, width), dtype=bool)
+        sol_errors = np.full((N, width, 2), np.nan)
+        branch_arr = np.full((N, width), "", dtype=object) if labels else None
+        for i, keep in enumerate(sol_lists):
+            solutions[i, :len(keep)] = problem.seed[i]
+            solutions[i, :len(keep)][:, problem.chain.variables] = x[i, keep]
+            valid[i, :len(keep)] = True
+            sol_errors[i, :len(keep), 0], sol_errors[i, :len(keep), 1] = pos[i, keep], rot[i, keep]
+            if branch_arr is not None:
+                branch_arr[i, :len(keep)] = labels[i]
+    return IKBatchResult(success=success, q=q, position_error=chosen_pos, rotation_error=chosen_rot,
+                         iterations=candidates.iterations.copy(), restarts=candidates.restarts.copy(),
+                         time_s=elapsed, reason=tuple(reasons), solutions=solutions, valid=valid,
+                         solution_errors=sol_errors, branches=branch_arr, **common)
