@@ -49,7 +49,8 @@ def run_attempts(problem: IKProblem, method: int, max_attempts: int, max_iterati
     attempt_out = np.full(N, -1, dtype=np.int64)
     iters = np.zeros(N, dtype=np.int64)
     errors = np.full((N, 2), np.inf)
-    deadline = time.perf_counter() + problem.timeout * max(1, N / 2)
+    budget = problem.timeout * max(1, N / 2)
+    deadline = None   # set after the first call: compiling or loading the kernel is not the search's time
     done = np.zeros(N, dtype=bool)
     best_x = seeds.copy()
     best_score = np.full(N, np.inf)
@@ -75,7 +76,9 @@ def run_attempts(problem: IKProblem, method: int, max_attempts: int, max_iterati
         best_x[better], best_score[better] = x_out[better], score[better]
         done |= attempt_out >= 0
         a0, block = a1, min(2 * block, _MAX_BLOCK)
-        if time.perf_counter() > deadline:
+        now = time.perf_counter()
+        deadline = deadline or now + budget
+        if now > deadline:
             break
     restarts = np.where(attempt_out >= 0, attempt_out, a0 - 1).astype(np.int64)
     return Candidates(best_x[:, None, :], iters, restarts)
@@ -91,11 +94,11 @@ def run_all(problem: IKProblem, method: int, max_attempts: int, max_iterations: 
     stall = STALL if method == K.METHOD_LM else max_iterations
     keys = problem.target_keys
     per_target, iters, restarts = [], [], []
-    deadline = time.perf_counter() + problem.timeout * N
+    deadline = None   # set after the first call: compiling or loading the kernel is not the search's time
     for i in range(N):
         found: list[np.ndarray] = []
         total, a0, block = 0, 0, _FIRST_BLOCK
-        while a0 < max_attempts and time.perf_counter() <= deadline:
+        while a0 < max_attempts and (deadline is None or time.perf_counter() <= deadline):
             a1 = min(max_attempts, a0 + block)
             xs = np.empty((a1 - a0, n))
             ok = np.zeros(a1 - a0, dtype=np.bool_)
@@ -105,6 +108,7 @@ def run_all(problem: IKProblem, method: int, max_attempts: int, max_iterations: 
                                  problem.random_state, keys[i], xs, ok)
             found.extend(xs[ok])
             a0, block = a1, min(2 * block, _MAX_BLOCK)
+            deadline = deadline or time.perf_counter() + problem.timeout * N
         per_target.append(_distinct(np.array(found).reshape(-1, n)))
         iters.append(total)
         restarts.append(a0 - 1)

@@ -121,7 +121,7 @@ class TracBackend(Backend):
         objective = problem.options.get("objective", "speed")
         ranking = objective != "speed" or problem.all_solutions
         budget = problem.timeout if (not ranking or "timeout" in problem.explicit) else RANKING_BUDGET
-        deadline = time.perf_counter() + budget
+        deadline = np.inf   # set after the first LM block: loading the kernel is not the search's time
         ch = problem.chain
         lo_s, hi_s = problem.sample_bounds()
         seed = np.clip(problem.seed_chain[i], problem.lower, problem.upper)
@@ -141,6 +141,8 @@ class TracBackend(Backend):
                                  problem.random_state, problem.target_keys[i], xs, ok)
             found.extend(xs[ok])
             a0 = a1
+            if deadline == np.inf:
+                deadline = time.perf_counter() + budget
             if found and not ranking:
                 break
             if time.perf_counter() > deadline:
