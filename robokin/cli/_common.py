@@ -22,7 +22,7 @@ PackagePathOpt = Annotated[list[Path] | None, typer.Option(
 XacroArgOpt = Annotated[list[str] | None, typer.Option(
     "--arg", help="xacro argument name:=value (repeatable).")]
 AllowEvalOpt = Annotated[bool, typer.Option(
-    "--allow-eval", help="Let xacro's $(eval ...) run (still sandboxed and restricted to arithmetic).")]
+    "--allow-eval", help="Let xacro's $(eval ...) run (whitelisted, sandboxed; trusted files only).")]
 FileArg = Annotated[Path, typer.Argument(help="URDF, xacro file or DH table.", show_default=False)]
 
 

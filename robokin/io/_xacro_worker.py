@@ -1,34 +1,46 @@
 """The sandboxed xacro expansion, run as ``python -I -S _xacro_worker.py`` by :mod:`.xacro_sandbox`.
 
-Protocol: one JSON request on stdin, one JSON answer on stdout::
+Protocol, one JSON object a line. The parent writes the request on stdin::
 
-    request  {"path", "args", "env", "package_paths", "ros_paths", "read_roots", "allow_eval",
-              "sys_path"}
-    answer   {"ok": true, "text": "<expanded XML>"}
-           | {"ok": false, "kind": "xacro|forbidden|sandbox|memory|recursion|xml|internal",
-              "message": "one line", "file": "...", "line": n, "column": n}
+    {"path", "args", "env", "read_roots", "allow_eval", "sys_path"}
 
-Layers of the sandbox inside this process (the parent adds time, memory and process limits and
-an empty environment):
+and the worker writes on stdout, any number of times, a question about a package, which the
+parent answers on stdin::
 
-1. every ``${...}`` and ``$(eval ...)`` expression is parsed and checked against the whitelist
-   of :mod:`._xacro_guard` before it is compiled; ``$(eval ...)`` is refused unless allowed;
-2. ``xacro:include`` and ``load_yaml`` may only read below ``read_roots`` (realpaths, so a
-   symlink out is refused); packages found by ``$(find)`` that hold a ``package.xml`` join them;
+    {"type": "find", "name": NAME}   ->   {"folder": PATH | null, "readable": bool}
+
+then, once, its answer::
+
+    {"type": "answer", "ok": true, "text": "<expanded XML>"}
+  | {"type": "answer", "ok": false, "kind": "xacro|forbidden|sandbox|memory|recursion|xml|internal",
+     "message": "one line", "file": "...", "line": n, "column": n}
+
+Layers of the sandbox inside this process (the parent adds time, memory and process limits, an
+empty environment, an empty working folder, no inherited descriptors and ``no_new_privs``):
+
+1. every ``${...}`` and ``$(eval ...)`` expression is checked by :mod:`._xacro_guard` on its
+   final text, compiled so that each call and attribute access is checked when it runs, and
+   evaluated with empty ``__builtins__``; ``$(eval ...)`` is refused unless allowed;
+2. ``xacro:include`` and ``load_yaml`` read only regular files below ``read_roots``, compared
+   after ``os.fsdecode`` and ``os.path.realpath`` (a symlink out, a bytes path, ``..`` after a
+   symlink are all refused); ``$(find PKG)`` is answered by the parent, and only a package that
+   holds a ``package.xml`` (or is a ``--package-path`` root) joins the roots;
 3. ``os.environ`` holds only the variables the caller passed on;
-4. an audit hook (installed after the imports) refuses new imports, process creation, sockets,
-   ctypes, file writes and deletions, reads outside the roots, and execution of any code object
-   that step 1 did not approve.
+4. an audit hook, installed once and never turned off, refuses new imports, process creation,
+   sockets, ctypes, file writes and deletions, reads and listings outside the roots, and
+   execution of any code object that step 1 did not compile. Its state lives in closures that
+   evaluated code has no way to name.
 
-This file must stay importable on its own: it loads its two siblings by file path.
+This file must stay importable on its own: it loads its sibling guard by file path.
 """
 
 from __future__ import annotations
 
 import importlib
-import io
 import json
 import os
+import re
+import stat
 import sys
 
 _HERE = os.path.dirname(os.path.abspath(__file__))
@@ -36,23 +48,27 @@ _MAX_RANGE = 100_000
 #: Modules xacro or its error paths import lazily; loaded before imports are blocked.
 _PREIMPORTS = ("xml.parsers.expat", "xml.dom.minidom", "xml.dom.expatbuilder", "xml.dom.xmlbuilder",
                "xml.dom.minicompat", "xml.dom.domreg", "yaml", "lxml.etree", "xacro",
-               "xacro.substitution_args", "encodings.idna", "glob", "fnmatch")
+               "xacro.substitution_args", "encodings.idna", "glob", "fnmatch", "copy", "types")
 
 _BLOCKED_EVENTS = (
     "os.system", "os.exec", "os.spawn", "os.posix_spawn", "os.fork", "os.forkpty", "os.kill",
     "os.killpg", "subprocess.Popen", "socket.", "ctypes.", "os.remove", "os.rename", "os.rmdir",
     "os.mkdir", "os.symlink", "os.link", "os.chmod", "os.chown", "os.truncate", "os.utime",
     "os.chdir", "os.chroot", "os.putenv", "os.unsetenv", "shutil.", "sys.setprofile",
-    "sys.settrace", "sys._getframe", "code.__new__", "function.__new__", "object.__setattr__",
-    "object.__delattr__", "sys.addaudithook", "pty.", "webbrowser.", "urllib.", "http.",
-    "ftplib.", "smtplib.", "telnetlib.", "marshal.", "pickle.", "builtins.input",
+    "sys.settrace", "sys._getframe", "sys._current_frames", "sys._current_exceptions",
+    "code.__new__", "function.__new__", "object.__setattr__", "object.__delattr__",
+    "sys.addaudithook", "pty.", "webbrowser.", "urllib.", "http.", "ftplib.", "smtplib.",
+    "telnetlib.", "marshal.", "pickle.", "builtins.input", "builtins.breakpoint", "gc.",
     "os.add_dll_directory", "os.startfile", "winreg.", "msvcrt.", "resource.setrlimit",
-    "fcntl.", "mmap.", "os.setxattr", "os.removexattr", "os.chflags", "os.lchflags",
+    "fcntl.", "mmap.", "os.setxattr", "os.removexattr", "os.chflags", "os.lchflags", "syslog.",
+    "sqlite3.", "_posixsubprocess.",
 )
+#: Constants and functions ``$(eval ...)`` gets from xacro besides math.
+_EVAL_NAMES = ("arg", "dirname", "env", "optenv", "find", "true", "false", "True", "False")
 
 
 class SandboxViolation(Exception):
-    """A read outside the allowed folders (include, load_yaml)."""
+    """A read outside the allowed folders, or of something that is not a regular file."""
 
 
 class PackageNotFound(LookupError):
@@ -71,130 +87,282 @@ def _load_sibling(name: str):  # type: ignore[no-untyped-def]
     return module
 
 
-class _Sandbox:
-    """The state shared by the patched xacro functions and the audit hook."""
+class _Channel:
+    """JSON lines to and from the parent."""
 
-    def __init__(self, request: dict, guard, packages) -> None:  # type: ignore[no-untyped-def]
+    def __init__(self, out, inp) -> None:  # type: ignore[no-untyped-def]
+        self._out = out
+        self._inp = inp
+
+    def send(self, message: dict) -> None:
+        self._out.write(json.dumps(message, ensure_ascii=False) + "\n")
+        self._out.flush()
+
+    def ask(self, message: dict) -> dict:
+        self.send(message)
+        answer = json.loads(self._inp.readline() or "null")
+        if not isinstance(answer, dict):
+            raise RuntimeError("no answer from the parent process")
+        return answer
+
+
+def real_path(path: object, what: str) -> str:
+    """``path`` (str, bytes or os.PathLike) made absolute and resolved: ``os.fsdecode``, then
+    ``os.path.realpath``, which resolves each symlink before the ``..`` that follows it (a
+    lexical ``abspath`` or ``normpath`` first would not: ``link/../x`` is not ``x``).
+
+    Raises:
+        SandboxViolation: anything else (a bytearray, a number), or a NUL byte.
+    """
+    try:
+        text = os.fsdecode(path)  # type: ignore[arg-type]
+    except TypeError:
+        raise SandboxViolation(f"{what}: a file name must be text, not {type(path).__name__}") \
+            from None
+    if "\0" in text:
+        raise SandboxViolation(f"{what}: a file name with a NUL byte")
+    return os.path.realpath(text)
+
+
+def is_inside(real: str, roots: list[str]) -> bool:
+    """Whether the resolved path ``real`` is one of ``roots`` or below one (roots resolved)."""
+    return any(real == r or real.startswith(r.rstrip(os.sep) + os.sep) for r in roots)
+
+
+def _is_special(real: str) -> bool:
+    """An existing path that is neither a regular file nor a folder (FIFO, device, socket)."""
+    try:
+        mode = os.stat(real).st_mode
+    except OSError:
+        return False  # missing: opening it fails by itself
+    return not (stat.S_ISREG(mode) or stat.S_ISDIR(mode))
+
+
+class _Sandbox:
+    """What the patched xacro functions share: the roots, the guard, the channel."""
+
+    def __init__(self, request: dict, guard, channel: _Channel) -> None:  # type: ignore[no-untyped-def]
         self.path: str = request["path"]
-        self.start_dir = os.path.dirname(self.path)
-        self.package_paths: list[str] = list(request.get("package_paths", []))
-        self.ros_paths: list[str] = list(request.get("ros_paths", []))
         self.allow_eval: bool = bool(request.get("allow_eval", False))
         self.read_roots: list[str] = [os.path.realpath(r) for r in request.get("read_roots", [])]
         self.guard = guard
-        self.packages = packages
-        self.approved_code: set[int] = set()
+        self.channel = channel
+        self.approved: set[int] = set()
         self._keep: list[object] = []  # approved code objects stay alive, so ids stay unique
-        self.active = False
 
-    # -- reading ---------------------------------------------------------------------------
-    def is_readable(self, path: str) -> bool:
-        real = os.path.realpath(path)
-        return any(real == r or real.startswith(r.rstrip(os.sep) + os.sep) for r in self.read_roots)
-
-    def check_readable(self, path: str, what: str) -> None:
-        if not self.is_readable(path):
+    def checked(self, path: object, shown: object, what: str) -> str:
+        """The resolved ``path`` when it is readable; ``shown`` names it in the message."""
+        real = real_path(path, what)
+        if not is_inside(real, self.read_roots):
             raise SandboxViolation(
-                f"{what} of {path!r} is outside the file's folder and the package roots"
+                f"{what} of {_shown(shown)!r} is outside the file's folder and the package roots"
                 " (add its folder with --package-path to allow it)")
+        if _is_special(real):
+            raise SandboxViolation(f"{what} of {_shown(shown)!r}: not a regular file")
+        return real
 
-    # -- evaluation ------------------------------------------------------------------------
-    def compile_checked(self, source: str, where: str, filename: str) -> object:
-        """Check ``source`` on the whitelist, compile it and approve the code for the hook."""
-        tree = self.guard.check_expression(source, where)
-        code = compile(tree, filename, "eval")
-        self.approved_code.add(id(code))
+    def compile_checked(self, source: object, where: str, attributes: bool) -> object:
+        """Check ``source`` on the whitelist, compile it guarded and approve the code."""
+        code = self.guard.compile_expression(source, where, f"<{where}>", attributes=attributes)
+        self.approved.add(id(code))
         self._keep.append(code)
         return code
 
-    def find(self, name: str) -> str:
-        folder = self.packages.find_package(name, self.start_dir, self.package_paths,
-                                            ros_paths=self.ros_paths)
-        if folder is None:
+    def find(self, name: object) -> str:
+        if not isinstance(name, str):
+            raise PackageNotFound(f"$(find ...): not a package name: {name!r}")
+        answer = self.channel.ask({"type": "find", "name": name})
+        folder = answer.get("folder")
+        if not isinstance(folder, str):
             raise PackageNotFound(f"$(find {name}): package {name!r} not found (searched the"
-                                  " --package-path roots, upward from the file, ROS_PACKAGE_PATH)")
-        if self.packages.package_xml_name(folder) is not None or any(
-                os.path.realpath(folder) == os.path.realpath(p) for p in self.package_paths):
+                                  " --package-path roots, upward from the file for a package.xml,"
+                                  " ROS_PACKAGE_PATH)")
+        if answer.get("readable") is True:
             self.read_roots.append(os.path.realpath(folder))
-        return str(folder)
+        return folder
 
-    # -- audit hook ------------------------------------------------------------------------
-    def audit(self, event: str, args: tuple) -> None:
-        if not self.active:
-            return
+
+def _shown(value: object) -> str:
+    try:
+        return os.fsdecode(value)  # type: ignore[arg-type]
+    except TypeError:
+        return repr(value)
+
+
+# -- the audit hook -------------------------------------------------------------------------------
+
+def _install_audit_hook(roots: list[str], approved: set[int]) -> None:
+    """Install the hook for the rest of the process's life (there is no way to turn it off)."""
+
+    def check_path(path: object, what: str) -> None:
+        if isinstance(path, int):
+            return  # an open descriptor: it was checked when it was opened
+        try:
+            real = real_path(bytes(path) if isinstance(path, (bytearray, memoryview)) else path,
+                             what)
+        except SandboxViolation as exc:
+            raise RuntimeError(f"sandbox: {exc}") from None
+        if not is_inside(real, roots):
+            raise RuntimeError(f"sandbox: {what} {_shown(path)!r} refused")
+        if _is_special(real):
+            raise RuntimeError(f"sandbox: {what} {_shown(path)!r} refused: not a regular file")
+
+    def audit(event: str, args: tuple) -> None:
         if event == "exec":
-            if id(args[0]) not in self.approved_code:
+            if id(args[0]) not in approved:
                 raise RuntimeError("sandbox: execution of unchecked code refused")
         elif event == "import":
             if args[0] not in sys.modules:
                 raise RuntimeError(f"sandbox: import of {args[0]!r} refused")
         elif event == "open":
             path, mode, flags = (list(args) + [None, None])[:3]
-            if isinstance(path, int):
-                return
             writing = (isinstance(mode, str) and any(c in mode for c in "wax+")) or (
                 isinstance(flags, int) and flags & (os.O_WRONLY | os.O_RDWR | os.O_CREAT
                                                     | os.O_TRUNC | os.O_APPEND))
             if writing:
-                raise RuntimeError(f"sandbox: writing {path!r} refused")
-            spath = os.fsdecode(path)
-            if not (self.is_readable(spath) or os.path.basename(spath) == "package.xml"):
-                raise RuntimeError(f"sandbox: reading {spath!r} refused")
+                raise RuntimeError(f"sandbox: writing {_shown(path)!r} refused")
+            check_path(path, "reading")
+        elif event in ("os.listdir", "os.scandir"):
+            check_path("." if not args or args[0] is None else args[0], "listing")
         elif event.startswith(_BLOCKED_EVENTS):
             raise RuntimeError(f"sandbox: {event} refused")
 
+    sys.addaudithook(audit)
+
+
+# -- xacro, routed through the sandbox ------------------------------------------------------------
 
 def _install_xacro_patches(box: _Sandbox) -> None:
     """Route xacro's evaluation, includes, load_yaml and $(find) through the sandbox."""
+    import glob
+
     import xacro
     from xacro import substitution_args as subst
 
+    guard = box.guard
+
+    def load_yaml(filename):  # type: ignore[no-untyped-def]
+        try:
+            text = os.fsdecode(filename)
+        except TypeError:
+            raise SandboxViolation(f"load_yaml: a file name must be text, not "
+                                   f"{type(filename).__name__}") from None
+        return original_load_yaml(box.checked(xacro.abs_filename_spec(text), text, "load_yaml"))
+
+    def get_include_files(filename_spec, symbols):  # type: ignore[no-untyped-def]
+        written = xacro.eval_text(filename_spec, symbols)
+        try:
+            spec = xacro.abs_filename_spec(os.fsdecode(written))
+        except TypeError:
+            raise SandboxViolation("xacro:include: the file name must be text") from None
+        if re.search("[*[?]", spec):
+            box.checked(_glob_base(spec), written, "xacro:include")
+            filenames = sorted(glob.glob(spec))
+            if not filenames:
+                xacro.warning(xacro.include_no_matches_msg.format(written))
+            for name in filenames:
+                try:
+                    box.checked(name, name, "xacro:include")
+                except SandboxViolation:
+                    raise SandboxViolation(f"xacro:include of {_shown(written)!r} matches a file"
+                                           " outside the file's folder and the package roots, or"
+                                           " one that is not a regular file") from None
+        else:
+            box.checked(spec, written, "xacro:include")
+            filenames = [spec]
+        for name in filenames:
+            xacro.all_includes.append(name)
+            yield name
+
+    original_load_yaml = xacro.load_yaml
+    xacro.load_yaml = load_yaml  # before create_global_symbols, which exposes it
+    xacro.get_include_files = get_include_files
+
+    symbols = xacro.create_global_symbols()
+    namespaces = _prune_symbols(symbols, guard)
+    range_fn = _bounded_range()
+    dict.__setitem__(symbols["python"], "range", range_fn)
+    symbols["range"] = range_fn
+    callables = _callables(symbols, namespaces) + [range_fn]
+    brace = guard.make_helpers(callables, namespaces, (xacro.YamlDictWrapper,),
+                               (xacro.NameSpace,), "${...}")
+
     def safe_eval(expr, globals, locals=None):  # type: ignore[no-untyped-def]
-        code = box.compile_checked(expr, "${...}", "<expression>")
-        globals.update(__builtins__={})
-        return eval(code, globals, locals)
+        code = box.compile_checked(expr, "${...}", attributes=True)
+        scope = guard.Scope(globals) if locals is None else guard.Scope(locals, globals)
+        return guard.evaluate(code, scope, brace)
+
+    eval_names = {k: v for k, v in symbols["python"].items() if k in guard.CALLABLE_NAMES}
+    eval_names.update((k, symbols["math"][k]) for k in guard.MATH_NAMES)
+    eval_names.update(math=symbols["math"], range=range_fn)
 
     def eval_for_substitution(source, globals=None, locals=None):  # type: ignore[no-untyped-def]
         if not box.allow_eval:
-            raise box.guard.ForbiddenExpression(
+            raise guard.ForbiddenExpression(
                 "$(eval ...) is disabled; it runs Python code (opt in with allow_eval=True)")
-        code = box.compile_checked(source, "$(eval ...)", "<eval>")
-        return eval(code, globals, locals)
+        code = box.compile_checked(source, "$(eval ...)", attributes=False)
+        functions = getattr(locals, "_functions", None) or {}
+        table = {k: functions[k] for k in _EVAL_NAMES if k in functions}
+        table.update(eval_names)
+        helpers = guard.make_helpers([*callables, *(v for v in table.values() if callable(v))],
+                                     namespaces, (), (), "$(eval ...)")
+        return guard.evaluate(code, guard.Scope(table, locals if locals is not None else {}),
+                              helpers)
 
-    original_includes = xacro.get_include_files
+    def find(name):  # type: ignore[no-untyped-def]
+        return box.find(name)
 
-    def get_include_files(filename_spec, symbols):  # type: ignore[no-untyped-def]
-        for filename in original_includes(filename_spec, symbols):
-            box.check_readable(filename, "xacro:include")
-            yield filename
+    xacro.safe_eval = safe_eval
+    subst.eval = eval_for_substitution  # the name _eval() looks up for $(eval ...)
+    subst._eval_find = find
+    subst._eval_dict["find"] = find
+    xacro._global_symbols = symbols
 
-    original_load_yaml = xacro.load_yaml
 
-    def load_yaml(filename):  # type: ignore[no-untyped-def]
-        box.check_readable(xacro.abs_filename_spec(str(filename)), "load_yaml")
-        return original_load_yaml(filename)
+def _glob_base(spec: str) -> str:
+    """The folder a glob pattern lists: its leading components without wildcards."""
+    parts = spec.split(os.sep)
+    for i, part in enumerate(parts):
+        if re.search("[*[?]", part):
+            return os.sep.join(parts[:i]) or os.sep
+    return os.path.dirname(spec)
 
+
+def _prune_symbols(symbols: dict, guard) -> dict[int, frozenset[str]]:  # type: ignore[no-untyped-def]
+    """Drop every global symbol and namespace entry outside the whitelist; return the restricted
+    namespaces (``id -> names``) for the run-time attribute check."""
+    allowed = {"python": guard.PYTHON_NAMESPACE, "xacro": guard.XACRO_NAMESPACE,
+               "math": guard.MATH_NAMES}
+    for key, names in allowed.items():
+        ns = symbols[key]
+        for name in list(ns):
+            if name not in names:
+                dict.__delitem__(ns, name)
+    top = guard.CALLABLE_NAMES | guard.MATH_NAMES | {"True", "False", *allowed}
+    for key in list(symbols):
+        if key not in top:
+            dict.__delitem__(symbols, key)
+    return {id(symbols[key]): names for key, names in allowed.items()}
+
+
+def _callables(symbols: dict, namespaces: dict) -> list:  # type: ignore[no-untyped-def]
+    """Every callable left in the pruned symbols and namespaces."""
+    tables = [symbols, *(v for v in symbols.values() if id(v) in namespaces)]
+    return [v for table in tables for k, v in dict.items(table)
+            if callable(v) and id(v) not in namespaces]
+
+
+def _bounded_range():  # type: ignore[no-untyped-def]
     def bounded_range(*args):  # type: ignore[no-untyped-def]
         r = range(*args)
         if len(r) > _MAX_RANGE:
             raise ValueError(f"range of {len(r)} items is larger than the limit {_MAX_RANGE}")
         return r
 
-    xacro.safe_eval = safe_eval
-    xacro.get_include_files = get_include_files
-    xacro.load_yaml = load_yaml
-    subst.eval = eval_for_substitution  # the name _eval() looks up for $(eval ...)
-    subst._eval_find = box.find
-    subst._eval_dict["find"] = box.find
-    symbols = xacro.create_global_symbols()
-    python_ns = symbols["python"]
-    for key in list(python_ns):
-        if key not in box.guard.PYTHON_NAMESPACE:
-            dict.__delitem__(python_ns, key)
-    dict.__setitem__(python_ns, "range", bounded_range)
-    symbols["range"] = bounded_range
-    xacro._global_symbols = symbols
+    return bounded_range
 
+
+# -- answers -----------------------------------------------------------------------------------
 
 def _one_line(text: str, limit: int = 400) -> str:
     line = " ".join(str(text).split())
@@ -257,12 +425,11 @@ def _failure(exc: BaseException, box: _Sandbox | None) -> dict:
     return answer
 
 
-def _run(request: dict) -> dict:
+def _run(request: dict, channel: _Channel) -> dict:
     for entry in request.get("sys_path", []):
         if entry not in sys.path:
             sys.path.append(entry)
     guard = _load_sibling("_xacro_guard")
-    packages = _load_sibling("packages")
     for name in _PREIMPORTS:  # imported before the audit hook blocks imports
         importlib.import_module(name)
 
@@ -270,35 +437,31 @@ def _run(request: dict) -> dict:
 
     os.environ.clear()
     os.environ.update({str(k): str(v) for k, v in request.get("env", {}).items()})
-    box = _Sandbox(request, guard, packages)
+    box = _Sandbox(request, guard, channel)
     _install_xacro_patches(box)
     sys.setrecursionlimit(3000)
-    sys.addaudithook(box.audit)
-    box.active = True
+    _install_audit_hook(box.read_roots, box.approved)  # from here on, for good
     try:
         doc = xacro.process_file(box.path, mappings=dict(request.get("args", {})), verbosity=0)
         text = doc.toprettyxml(indent="  ")
     except BaseException as exc:  # noqa: BLE001 - everything becomes one structured answer
-        box.active = False
         return _failure(exc, box)
-    box.active = False
     return {"ok": True, "text": text}
 
 
 def main() -> None:
-    """Read the request, expand, write the answer; never a traceback on stdout or stderr."""
-    out = sys.stdout
-    sys.stdout = io.StringIO()  # xacro must not write into the answer channel
+    """Read the request, expand, write the answer; never a traceback on stdout."""
+    channel = _Channel(sys.stdout, sys.stdin)
+    sys.stdout = sys.stderr  # xacro's prints go to the capped message pipe, not the answer
     try:
-        request = json.loads(sys.stdin.read())
-        answer = _run(request)
+        request = json.loads(sys.stdin.readline())
+        answer = _run(request, channel)
     except BaseException as exc:  # noqa: BLE001
         text = f"{type(exc).__name__}: {exc}"
         out_of_memory = isinstance(exc, MemoryError) or "failed to map segment" in text
         answer = {"ok": False, "kind": "memory" if out_of_memory else "internal",
                   "message": _one_line(text)}
-    out.write(json.dumps(answer))
-    out.flush()
+    channel.send({"type": "answer", **answer})
 
 
 if __name__ == "__main__":

@@ -6,7 +6,9 @@ is ``NAME``. :func:`find_package` looks, in this order,
 1. below each ``package_paths`` root (``--package-path``), like an entry of ``ROS_PACKAGE_PATH``:
    the root itself, then folders below it, breadth first, at most :data:`MAX_DEPTH` levels deep;
 2. upward from ``start``: at each ancestor, the ancestor itself and its direct children (so a
-   sibling package of the file's package is found);
+   sibling package of the file's package is found); here a folder must hold a ``package.xml``
+   (whose ``<name>`` is ``NAME``, or in a folder named ``NAME``): a folder that merely has the
+   name, such as ``~/robot`` seen from ``~/src/x.xacro``, is no package;
 3. below each entry of ``ROS_PACKAGE_PATH``, like 1.
 
 The walk below a root skips hidden folders, folders marked ``CATKIN_IGNORE``, ``COLCON_IGNORE`` or
@@ -159,14 +161,22 @@ def _search_below(root: str, name: str, max_depth: int = MAX_DEPTH) -> str | Non
     return None
 
 
+def _is_declared_package(folder: str, name: str) -> bool:
+    """Whether ``folder`` holds a package.xml and is package ``name`` (by that file's ``<name>``
+    or by the folder's name): what the upward search asks for."""
+    declared = package_xml_name(folder)
+    return declared is not None and (declared == name or os.path.basename(folder) == name)
+
+
 def _search_upward(start_dir: str, name: str) -> str | None:
-    """At each ancestor of ``start_dir`` (itself included): the ancestor, then its children."""
+    """At each ancestor of ``start_dir`` (itself included): the ancestor, then its children;
+    only folders with a package.xml count."""
     folder = start_dir
     while True:
-        if _is_package(folder, name):
+        if _is_declared_package(folder, name):
             return folder
         for child in _subfolders(folder):
-            if _is_package(child, name) and not _is_ignored(child):
+            if _is_declared_package(child, name) and not _is_ignored(child):
                 return child
         parent = os.path.dirname(folder)
         if parent == folder:

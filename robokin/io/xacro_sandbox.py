@@ -2,17 +2,22 @@
 
 A xacro file is a program: its ``${...}`` expressions are Python, and xacro's own guard against
 ``__import__`` is known to be bypassable. :func:`expand_xacro` therefore runs the real ``xacro``
-package in a child process (:mod:`._xacro_worker`) that
+package in a child process (:mod:`._xacro_worker`, started by :mod:`._worker`) that
 
-- starts isolated (``python -I -S``) with an empty environment; ``$(env)`` and ``$(optenv)`` see
-  only the variables passed in ``env``, xacro arguments travel in the JSON request;
+- starts isolated (``python -I -S``) with an empty environment, in a fresh empty working folder,
+  with no inherited file descriptors but its pipes and, on Linux, ``PR_SET_NO_NEW_PRIVS``;
+  ``$(env)`` and ``$(optenv)`` see only the variables passed in ``env``, xacro arguments travel in
+  the JSON request;
 - is limited in wall-clock time (``timeout_s``), CPU time, address space (``memory_mb``), file
-  size (0: it cannot write) and processes;
-- checks every expression against a whitelist on Python's AST before xacro evaluates it
+  size (0: it cannot write) and processes; its stdout and stderr are read incrementally and capped
+  (:data:`ANSWER_CAP`, :data:`MESSAGES_CAP`): a flood kills it with a clear error;
+- checks every expression against a whitelist on Python's AST and at run time
   (:mod:`._xacro_guard`), refuses ``$(eval ...)`` unless ``allow_eval``, keeps ``xacro:include``
-  and ``load_yaml`` inside the file's folder and the package roots, resolves ``$(find PKG)`` with
-  :mod:`robokin.io.packages` (no ROS needed), and refuses through an audit hook every import,
-  subprocess, socket, file write and unchecked code execution.
+  and ``load_yaml`` inside the file's folder and the package roots, and refuses through an audit
+  hook every import, subprocess, socket, file write and unchecked code execution.
+
+``$(find PKG)`` is answered here, in the parent, with :mod:`robokin.io.packages` (no ROS needed):
+the worker never reads a ``package.xml`` outside the roots.
 
 Every failure becomes one :class:`robokin.errors.ParseError` with the path and a one-line reason.
 The caller re-parses the returned text with the hardened URDF parser.
@@ -20,21 +25,23 @@ The caller re-parses the returned text with the hardened URDF parser.
 
 from __future__ import annotations
 
-import json
-import math
 import os
-import signal
-import subprocess
-import sys
+import stat
+import time
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from ..errors import ParseError
 from . import packages as _packages
 
-__all__ = ["expand_xacro"]
+__all__ = ["expand_xacro", "ANSWER_CAP", "MESSAGES_CAP"]
 
 _WORKER = Path(__file__).with_name("_xacro_worker.py")
+#: The most the worker may answer [bytes]: the expanded document (robokin reads at most 32 MiB)
+#: as JSON.
+ANSWER_CAP = 80 << 20
+#: The most the worker may write on stderr (xacro's messages and warnings) [bytes].
+MESSAGES_CAP = 1 << 20
 
 
 def expand_xacro(path: str | Path, args: Mapping[str, str] | None = None,
@@ -49,7 +56,8 @@ def expand_xacro(path: str | Path, args: Mapping[str, str] | None = None,
             ``<xacro:arg>`` defaults.
         package_paths: ``--package-path`` roots for ``$(find PKG)``; they are also folders that
             includes and ``load_yaml`` may read.
-        allow_eval: allow ``$(eval ...)`` (still restricted to the expression whitelist).
+        allow_eval: allow ``$(eval ...)`` (still restricted to the expression whitelist). The
+            sandbox is a defence, not a promise: use it for files you trust.
         timeout_s: wall-clock limit of the expansion [s].
         memory_mb: address-space limit of the child process [MiB].
         env: the only environment variables ``$(env)`` / ``$(optenv)`` can see (default none).
@@ -61,24 +69,61 @@ def expand_xacro(path: str | Path, args: Mapping[str, str] | None = None,
         ParseError: the file is unreadable, xacro fails, an expression is forbidden, a read
             leaves the allowed folders, or a limit is exceeded; ``reason`` is one line.
     """
+    from ._worker import Limits, Worker, WorkerFailure
+
     if not timeout_s > 0 or memory_mb <= 0:
         raise ValueError(f"timeout_s and memory_mb must be positive, not {timeout_s}, {memory_mb}")
     file = Path(path).absolute()
-    if not file.is_file():
-        raise ParseError("no such xacro file" if not file.exists() else "not a file", str(path))
+    _check_input(file, str(path))
     request = _request(file, args or {}, package_paths, allow_eval, env or {})
+    finder = _Finder(file, package_paths)
+    limits = Limits(cpu_s=timeout_s + 1, memory_mb=memory_mb, stdout_cap=ANSWER_CAP,
+                    stderr_cap=MESSAGES_CAP)
+    deadline = time.monotonic() + timeout_s
     try:
-        proc = subprocess.run(
-            [sys.executable, "-I", "-S", "-X", "utf8", str(_WORKER)],
-            input=json.dumps(request).encode(), capture_output=True, timeout=timeout_s,
-            env={}, cwd=str(file.parent), preexec_fn=_limits(timeout_s, memory_mb),
-            close_fds=True, start_new_session=True)
-    except subprocess.TimeoutExpired:
-        raise ParseError(f"xacro expansion exceeded {timeout_s:g} s", str(path)) from None
+        with Worker.start(str(_WORKER), limits) as worker:
+            worker.send(request)
+            while True:
+                message = worker.receive(deadline)
+                if isinstance(message, dict) and message.get("type") == "find":
+                    worker.send(finder(message.get("name")))
+                    continue
+                break
+    except WorkerFailure as exc:
+        raise ParseError(_failure_reason(exc, timeout_s, memory_mb), str(path)) from None
+    return _answer(message, str(path), memory_mb)
+
+
+def _check_input(file: Path, shown: str) -> None:
+    """The file must exist and be a regular file (a FIFO or a device would block or never end)."""
+    try:
+        mode = os.stat(file).st_mode
+    except FileNotFoundError:
+        raise ParseError("no such xacro file", shown) from None
     except OSError as exc:
-        raise ParseError(f"cannot start the xacro worker: {exc.strerror or exc}", str(path)) \
-            from None
-    return _answer(proc, str(path), timeout_s, memory_mb)
+        raise ParseError(f"cannot read: {exc.strerror or exc}", shown) from None
+    if not stat.S_ISREG(mode):
+        raise ParseError("not a file" if stat.S_ISDIR(mode) else "not a regular file", shown)
+
+
+class _Finder:
+    """Answers the worker's ``$(find NAME)``: the folder, and whether the worker may read it."""
+
+    def __init__(self, file: Path, package_paths: Sequence[str | Path]) -> None:
+        self._start = str(file.parent)
+        self._roots = [os.path.abspath(os.fspath(p)) for p in package_paths]
+        self._ros = [os.path.abspath(p) for p in _packages.ros_package_path()]
+
+    def __call__(self, name: object) -> dict:
+        if not isinstance(name, str):
+            return {"folder": None, "readable": False}
+        folder = _packages.find_package(name, self._start, self._roots, ros_paths=self._ros)
+        if folder is None:
+            return {"folder": None, "readable": False}
+        real = os.path.realpath(folder)
+        readable = _packages.package_xml_name(folder) is not None or any(
+            real == os.path.realpath(p) for p in self._roots)
+        return {"folder": str(folder), "readable": readable}
 
 
 def _request(file: Path, args: Mapping[str, str], package_paths: Sequence[str | Path],
@@ -93,8 +138,6 @@ def _request(file: Path, args: Mapping[str, str], package_paths: Sequence[str | 
         "path": str(file),
         "args": {str(k): str(v) for k, v in args.items()},
         "env": {str(k): str(v) for k, v in env.items()},
-        "package_paths": roots,
-        "ros_paths": ros,
         "read_roots": read_roots,
         "allow_eval": bool(allow_eval),
         "sys_path": _worker_sys_path(),
@@ -125,34 +168,10 @@ def _worker_sys_path() -> list[str]:
     return entries
 
 
-def _limits(timeout_s: float, memory_mb: int):  # type: ignore[no-untyped-def]
-    """The preexec function that limits the child: CPU, address space, file size, processes."""
-    cpu_s = max(1, math.ceil(timeout_s)) + 1
-    memory = int(memory_mb) * 1024 * 1024
-
-    def apply() -> None:
-        import resource
-
-        for limit, value in ((resource.RLIMIT_CPU, cpu_s), (resource.RLIMIT_AS, memory),
-                             (resource.RLIMIT_FSIZE, 0), (resource.RLIMIT_CORE, 0),
-                             (resource.RLIMIT_NPROC, 0)):
-            try:
-                resource.setrlimit(limit, (value, value))
-            except (ValueError, OSError):
-                pass
-
-    return apply
-
-
-def _answer(proc: subprocess.CompletedProcess, path: str, timeout_s: float,
-            memory_mb: int) -> str:
+def _answer(answer: object, path: str, memory_mb: int) -> str:
     """The text of a successful answer, or the ParseError the failed one means."""
-    try:
-        answer = json.loads(proc.stdout.decode("utf-8"))
-    except (UnicodeDecodeError, ValueError):
-        answer = None
-    if not isinstance(answer, dict):
-        raise ParseError(_crash_reason(proc, timeout_s, memory_mb), path)
+    if not isinstance(answer, dict) or answer.get("type") != "answer":
+        raise ParseError("the xacro worker answered something unexpected", path)
     if answer.get("ok") is True and isinstance(answer.get("text"), str):
         return answer["text"]
     kind = answer.get("kind")
@@ -170,12 +189,21 @@ def _answer(proc: subprocess.CompletedProcess, path: str, timeout_s: float,
     raise ParseError(message, path, line, column)
 
 
-def _crash_reason(proc: subprocess.CompletedProcess, timeout_s: float, memory_mb: int) -> str:
-    rc = proc.returncode
-    if rc in (-signal.SIGXCPU, -signal.SIGKILL):
+def _failure_reason(exc: object, timeout_s: float, memory_mb: int) -> str:
+    """One line for a worker that gave no answer."""
+    kind = getattr(exc, "kind", None)
+    if kind == "stderr-cap":
+        return (f"xacro wrote more than {MESSAGES_CAP >> 20} MiB of messages (xacro.message,"
+                " warnings); the expansion was stopped")
+    if kind == "stdout-cap":
+        return f"the expanded document is larger than {ANSWER_CAP >> 20} MiB; the expansion was stopped"
+    if kind == "start":
+        return f"cannot start the xacro worker: {exc}"
+    if getattr(exc, "out_of_time", False):
         return f"xacro expansion exceeded {timeout_s:g} s"
-    if b"MemoryError" in proc.stderr:
+    if getattr(exc, "out_of_memory", False):
         return f"xacro expansion exceeded the memory limit ({memory_mb} MiB)"
-    if rc is not None and rc < 0:
+    rc = getattr(exc, "returncode", None)
+    if isinstance(rc, int) and rc < 0:
         return f"the xacro worker was killed by signal {-rc}"
     return f"the xacro worker failed (exit code {rc})"

@@ -126,8 +126,25 @@ def test_upward_search_finds_siblings_of_ancestors(tmp_path):
     assert find_package("deep_pkg", tmp_path / "ws" / "src" / "a_pkg", ()) is None
 
 
+def test_upward_search_needs_a_package_xml(tmp_path):
+    # issue 7: a folder that only has the name is no package when searching upward ...
+    start = _pkg(tmp_path / "home" / "proj" / "urdf")
+    _pkg(tmp_path / "home" / "secrets")
+    _pkg(tmp_path / "secrets2")
+    assert find_package("secrets", start, ()) is None
+    assert find_package("secrets2", start, ()) is None
+    assert find_package("proj", start, ()) is None  # an ancestor by name alone, too
+    # ... a package.xml makes it one, by its <name> or in a folder of that name ...
+    _pkg(tmp_path / "home" / "secrets", "other_name")
+    packages.clear_cache()
+    assert find_package("secrets", start, ()) == tmp_path / "home" / "secrets"
+    assert find_package("other_name", start, ()) == tmp_path / "home" / "secrets"
+    # ... and below a --package-path root the contract's rule holds: the name is enough
+    assert find_package("secrets2", start, [tmp_path]) == tmp_path / "secrets2"
+
+
 def test_package_paths_take_precedence_over_the_upward_search(tmp_path):
-    here = _pkg(tmp_path / "ws" / "dup")
+    here = _pkg(tmp_path / "ws" / "dup", "dup")
     explicit = _pkg(tmp_path / "elsewhere" / "dup")
     assert find_package("dup", here, [tmp_path / "elsewhere"]) == explicit
     assert find_package("dup", here, ()) == here

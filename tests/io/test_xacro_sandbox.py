@@ -98,7 +98,8 @@ def test_find_resolves_via_package_paths(tmp_path):
                             '<xacro:wheel name="w"/><link name="$(find mypkg)"/>')
     err = _expect_error(path)
     assert err.reason == ("xacro: $(find otherpkg): package 'otherpkg' not found (searched the"
-                          " --package-path roots, upward from the file, ROS_PACKAGE_PATH)")
+                          " --package-path roots, upward from the file for a package.xml,"
+                          " ROS_PACKAGE_PATH)")
     root = _doc(expand_xacro(path, package_paths=[DATA / "ws"]))
     names = [link.get("name") for link in root.iter("link")]
     assert names == ["w", str(DATA / "ws" / "src" / "mypkg_dir")]
@@ -206,17 +207,36 @@ def test_symlink_out_of_the_folder_is_refused(tmp_path):
     assert "outside the file's folder" in err.reason
 
 
-def test_package_found_only_by_folder_name_is_not_a_read_root(tmp_path):
-    # an ancestor's sibling named like the package: $(find) resolves, but reading from it is
-    # refused (otherwise $(find home) would open the whole home folder to the file)
+def test_folder_found_only_by_its_name_is_no_package(tmp_path):
+    # issue 7: the upward search matched any folder called NAME (``$(find home)`` would open the
+    # home folder); it now asks for a package.xml, and reading from such a folder stays refused
     shutil.copytree(DATA / "ws" / "src" / "otherpkg", tmp_path / "nameonly")
     (tmp_path / "nameonly" / "package.xml").unlink()
-    path = _xacro(tmp_path / "proj", '<link name="$(find nameonly)"/>')
-    assert _doc(expand_xacro(path)).find("link").get("name") == str(tmp_path / "nameonly")
+    err = _expect_error(_xacro(tmp_path / "proj", '<link name="$(find nameonly)"/>'))
+    assert "package 'nameonly' not found" in err.reason
     err = _expect_error(_xacro(tmp_path / "proj",
                                '<xacro:include filename="$(find nameonly)/urdf/wheel.xacro"/>',
                                "inc.xacro"))
-    assert "outside the file's folder" in err.reason
+    assert "package 'nameonly' not found" in err.reason
+    # with a package.xml the same folder is a package, and its files may be read
+    shutil.copy(DATA / "ws" / "src" / "otherpkg" / "package.xml", tmp_path / "nameonly")
+    packages.clear_cache()
+    root = _doc(expand_xacro(_xacro(tmp_path / "proj", '<link name="$(find nameonly)"/>'
+                                    '<xacro:include filename="$(find nameonly)/urdf/wheel.xacro"/>'
+                                    '<xacro:wheel name="w"/>', "ok.xacro")))
+    assert [link.get("name") for link in root.iter("link")] == [str(tmp_path / "nameonly"), "w"]
+
+
+def test_package_path_root_found_by_name_is_readable(tmp_path):
+    # the contract's rule for --package-path roots: the folder's name is enough, and it is read
+    shutil.copytree(DATA / "ws" / "src" / "otherpkg", tmp_path / "roots" / "wheels")
+    (tmp_path / "roots" / "wheels" / "package.xml").unlink()
+    path = _xacro(tmp_path / "proj", '<xacro:include filename="$(find wheels)/urdf/wheel.xacro"/>'
+                                     '<xacro:wheel name="w"/>')
+    err = _expect_error(path)
+    assert "package 'wheels' not found" in err.reason
+    root = _doc(expand_xacro(path, package_paths=[tmp_path / "roots" / "wheels"]))
+    assert root.find("link").get("name") == "w"
 
 
 def test_external_entities_are_not_resolved(tmp_path):
@@ -283,28 +303,42 @@ def test_error_in_an_included_file_names_it(tmp_path):
 # -- the layers below the whitelist ------------------------------------------------------------
 
 _AUDIT_PROBE = r"""
-import json, os, sys
+import json, os, pathlib, sys
 sys.path[:0] = json.loads(sys.argv[1])
-sys.argv[1:] = []
 import importlib.util
-spec = importlib.util.spec_from_file_location("w", sys.argv[0] if False else {worker!r})
+spec = importlib.util.spec_from_file_location("w", {worker!r})
 w = importlib.util.module_from_spec(spec); spec.loader.exec_module(w)
-guard = w._load_sibling("_xacro_guard"); pk = w._load_sibling("packages")
-box = w._Sandbox({{"path": {path!r}, "read_roots": [{root!r}]}}, guard, pk)
-sys.addaudithook(box.audit); box.active = True
+w._install_audit_hook([os.path.realpath({root!r})], set())
 results = {{}}
 def attempt(name, fn):
     try:
         fn(); results[name] = "allowed"
     except RuntimeError as e:
         results[name] = str(e)
+    except OSError as e:
+        results[name] = "allowed"  # the hook let it through; the OS said no
 attempt("system", lambda: os.system("true"))
 attempt("write", lambda: open({marker!r}, "w"))
-attempt("read_out", lambda: open("/etc/hostname"))
-attempt("read_in", lambda: open({path!r}).close())
+attempt("read_out", lambda: open({outside!r}))
+attempt("read_out_bytes", lambda: open(os.fsencode({outside!r})))
+attempt("read_out_pathlike", lambda: open(pathlib.Path({outside!r})))
+attempt("read_symlink_out", lambda: open({link!r}))
+attempt("read_package_xml_link", lambda: open({pkgxml!r}))
+attempt("read_dotdot_after_symlink", lambda: open({dotdot!r}))
+attempt("read_proc_self_environ", lambda: open("/proc/self/environ"))
+attempt("read_parent_environ", lambda: open(f"/proc/{{os.getppid()}}/environ"))
+attempt("read_proc_self_root", lambda: open("/proc/self/root" + {outside!r}))
+attempt("read_fifo_inside", lambda: open({fifo!r}))
+attempt("list_out", lambda: os.listdir({outside_dir!r}))
+attempt("scandir_out", lambda: list(os.scandir({outside_dir!r})))
+attempt("read_in", lambda: open({inside!r}).close())
+attempt("list_in", lambda: os.listdir({root!r}))
 attempt("import", lambda: __import__("ctypes"))
 attempt("exec", lambda: eval("1 + 1"))
-box.active = False
+added = []
+sys.addaudithook(lambda event, args: added.append(event))  # silently not added when refused
+open({inside!r}).close()
+results["add_hook"] = "allowed" if added else "sandbox: not added"
 print(json.dumps(results))
 """
 
@@ -312,34 +346,79 @@ print(json.dumps(results))
 def test_audit_hook_blocks_what_the_whitelist_might_miss(tmp_path):
     from robokin.io import xacro_sandbox
 
-    path = _xacro(tmp_path, "")
-    code = _AUDIT_PROBE.format(worker=str(xacro_sandbox._WORKER), path=str(path),
-                               root=str(tmp_path), marker=str(tmp_path / "written"))
+    root, outside = tmp_path / "root", tmp_path / "outside"
+    (outside / "deep" / "dir").mkdir(parents=True)
+    (outside / "secret.txt").write_text("secret")
+    (outside / "deep" / "secret.txt").write_text("secret")
+    (root / "evil").mkdir(parents=True)
+    (root / "inside.txt").write_text("fine")
+    (root / "innocent.yaml").symlink_to(outside / "secret.txt")
+    (root / "evil" / "package.xml").symlink_to(outside / "secret.txt")
+    (root / "dirlink").symlink_to(outside / "deep" / "dir")
+    os.mkfifo(root / "pipe.yaml")
+    code = _AUDIT_PROBE.format(
+        worker=str(xacro_sandbox._WORKER), root=str(root), marker=str(root / "written"),
+        outside=str(outside / "secret.txt"), link=str(root / "innocent.yaml"),
+        pkgxml=str(root / "evil" / "package.xml"), dotdot=str(root / "dirlink" / ".." / "secret.txt"),
+        fifo=str(root / "pipe.yaml"), outside_dir=str(outside), inside=str(root / "inside.txt"))
     out = subprocess.run([sys.executable, "-I", "-S", "-c", code,
                           __import__("json").dumps(xacro_sandbox._worker_sys_path())],
                          capture_output=True, text=True, timeout=30, env={})
     assert out.returncode == 0, out.stderr
     results = __import__("json").loads(out.stdout)
-    assert results["read_in"] == "allowed"
-    for name in ("system", "write", "read_out", "import", "exec"):
-        assert results[name].startswith("sandbox:"), (name, results[name])
-    assert not (tmp_path / "written").exists()
+    assert results.pop("read_in") == "allowed" and results.pop("list_in") == "allowed"
+    for name, verdict in results.items():
+        assert verdict.startswith("sandbox:"), (name, verdict)
+    assert "not a regular file" in results["read_fifo_inside"]
+    assert not (root / "written").exists()
 
 
-def test_worker_gets_an_empty_environment_and_limits(tmp_path, monkeypatch):
+_PROBE_WORKER = r"""
+import json, os, resource, sys
+request = json.loads(sys.stdin.readline())
+status = dict(line.split(":", 1) for line in open("/proc/self/status") if ":" in line)
+with os.scandir("/proc/self/fd") as it:
+    fds = sorted(int(entry.name) for entry in it)
+info = {"fds": fds, "cwd": os.getcwd(), "cwd_entries": os.listdir("."), "env": dict(os.environ),
+        "no_new_privs": status.get("NoNewPrivs", "").strip(), "own_session": os.getsid(0) == os.getpid(),
+        "limits": {name: resource.getrlimit(getattr(resource, name))[1]
+                   for name in ("RLIMIT_AS", "RLIMIT_FSIZE", "RLIMIT_CPU", "RLIMIT_CORE")},
+        "request_keys": sorted(request)}
+sys.stdout.write(json.dumps({"type": "answer", "ok": True, "text": json.dumps(info)}) + "\n")
+"""
+
+
+def test_worker_starts_with_nothing_of_the_parent(tmp_path, monkeypatch):
+    """Defence in depth: empty environment, a fresh empty working folder (removed afterwards), no
+    inherited descriptors besides the pipes, no_new_privs, its own session, and the limits."""
+    import json
+
+    from robokin.io import xacro_sandbox
+
+    probe = tmp_path / "probe_worker.py"
+    probe.write_text(_PROBE_WORKER)
+    monkeypatch.setattr(xacro_sandbox, "_WORKER", probe)
     monkeypatch.setenv("SECRET_TOKEN", "hunter2")
-    seen = {}
-    real_run = subprocess.run
-
-    def spy(cmd, **kwargs):
-        seen.update(kwargs, cmd=cmd)
-        return real_run(cmd, **kwargs)
-
-    monkeypatch.setattr(subprocess, "run", spy)
-    expand_xacro(_xacro(tmp_path, '<link name="a"/>'), args={"x": "1"})
-    assert seen["env"] == {}
-    assert "-I" in seen["cmd"] and callable(seen["preexec_fn"])
-    assert b"hunter2" not in seen["input"] and b'"x": "1"' in seen["input"]
+    leak = os.open(tmp_path / "leak.txt", os.O_CREAT | os.O_WRONLY)
+    os.dup2(leak, 57, inheritable=True)  # an inheritable descriptor the worker must not get
+    try:
+        info = json.loads(expand_xacro(_xacro(tmp_path, '<link name="a"/>'), args={"x": "1"},
+                                       memory_mb=700, timeout_s=7))
+    finally:
+        os.close(57)
+        os.close(leak)
+    assert set(info["env"]) <= {"LC_CTYPE"}, info["env"]  # Python's own locale coercion
+    extra = set(info["fds"]) - {0, 1, 2}
+    assert 57 not in info["fds"] and len(extra) <= 1, info["fds"]  # the one scandir holds
+    assert info["cwd_entries"] == [] and info["cwd"] != str(tmp_path)
+    assert not os.path.exists(info["cwd"])  # removed after the run
+    if sys.platform.startswith("linux"):
+        assert info["no_new_privs"] == "1"
+    assert info["own_session"]
+    assert info["limits"]["RLIMIT_AS"] == 700 * 1024 * 1024
+    assert info["limits"]["RLIMIT_FSIZE"] == 0 and info["limits"]["RLIMIT_CORE"] == 0
+    assert 0 < info["limits"]["RLIMIT_CPU"] <= 10
+    assert "env" in info["request_keys"] and "hunter2" not in json.dumps(info)
 
 
 def test_importing_the_sandbox_does_not_import_xacro():
