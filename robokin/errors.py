@@ -17,6 +17,7 @@ __all__ = [
     "SolverUnavailableError",
     "ConfigError",
     "ModelError",
+    "MissingDependencyError",
 ]
 
 
@@ -92,3 +93,17 @@ class SolverUnavailableError(RobokinError):
 
 class ConfigError(RobokinError):
     """A bad configuration file or option."""
+
+
+class MissingDependencyError(RobokinError):
+    """An optional dependency that is not installed; the message is the pip line that installs it.
+
+    Attributes:
+        package: the missing distribution (``distributed``).
+        extra: robokin's extra that brings it (``dask``).
+        feature: what needs it (``--dask``).
+    """
+
+    def __init__(self, package: str, extra: str, feature: str) -> None:
+        self.package, self.extra, self.feature = package, extra, feature
+        super().__init__(f'{feature} needs {package}, which is not installed: pip install "robokin[{extra}]"')

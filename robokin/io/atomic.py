@@ -16,7 +16,7 @@ from collections.abc import Iterable
 
 from ..errors import RobokinError
 
-__all__ = ["atomic_write_text"]
+__all__ = ["atomic_write_text", "atomic_write_bytes"]
 
 
 def atomic_write_text(path: str | os.PathLike[str], text: str, *,
@@ -33,6 +33,12 @@ def atomic_write_text(path: str | os.PathLike[str], text: str, *,
         RobokinError: ``path`` is one of ``protect``, its folder does not exist, or writing failed
             (then ``path`` is untouched).
     """
+    atomic_write_bytes(path, text.encode(encoding), protect=protect)
+
+
+def atomic_write_bytes(path: str | os.PathLike[str], data: bytes, *,
+                       protect: Iterable[str | os.PathLike[str]] = ()) -> None:
+    """Write ``data`` to ``path`` atomically (a picture, an ``.npz``); see :func:`atomic_write_text`."""
     target = os.path.realpath(os.fspath(path))
     shown = os.fspath(path)
     _refuse_inputs(target, shown, protect)
@@ -45,7 +51,6 @@ def atomic_write_text(path: str | os.PathLike[str], text: str, *,
         mode = 0o666 & ~_umask()
     except OSError as exc:
         raise RobokinError(f"cannot write {shown}: {exc.strerror}") from None
-    data = text.encode(encoding)
     try:
         fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(target)}.", suffix=".tmp", dir=folder)
     except OSError as exc:

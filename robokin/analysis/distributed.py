@@ -1,0 +1,138 @@
+"""Running a batch of independent tasks locally or on a Dask cluster, with the same results.
+
+The pieces every batched command needs (``robokin workspace``, ``robokin ik --input``):
+
+- :func:`open_client` starts a ``distributed.LocalCluster`` (``workers=N``) or connects to a
+  scheduler (``address="tcp://host:8786"``), or yields None to run in this process;
+- :func:`map_ordered` runs ``fn(*shared, task)`` for every task and yields the results in task
+  order. On a cluster the ``shared`` objects (the robot) travel to every worker once, by a
+  broadcast scatter, and each task carries only a reference; at most a few tasks per worker
+  thread are queued, so results never pile up in memory.
+
+Results come back in task order whatever the cluster does, so a reduction over them in that
+order is bit-for-bit the local one. ``distributed`` is an optional extra: without it the error
+message is the pip line (``pip install "robokin[dask]"``).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+from collections import deque
+from collections.abc import Callable, Iterable, Iterator, Sequence
+from typing import Any
+
+from ..errors import MissingDependencyError, RobokinError
+
+__all__ = ["require_distributed", "open_client", "map_ordered", "portable", "worker_threads"]
+
+
+def require_distributed(feature: str = "running on a Dask cluster") -> Any:
+    """The ``distributed`` module, or MissingDependencyError with the pip line."""
+    try:
+        import distributed
+    except ImportError:
+        raise MissingDependencyError("distributed", "dask", feature) from None
+    return distributed
+
+
+@contextlib.contextmanager
+def open_client(address: str | None = None, workers: int | None = None, *,
+                processes: bool = True) -> Iterator[Any]:
+    """A ``distributed.Client`` for the duration of the block, or None to run locally.
+
+    Args:
+        address: a scheduler to connect to (``tcp://host:8786``); the cluster is left running.
+        workers: start a LocalCluster of this many single-threaded workers, closed at the end.
+        processes: LocalCluster workers as processes (True) or threads of this process (False).
+
+    Raises:
+        RobokinError: both or a bad value given, no connection to ``address``.
+        MissingDependencyError: ``distributed`` is not installed.
+    """
+    if address is not None and workers is not None:
+        raise RobokinError("give either a Dask scheduler address (--dask) or a number of workers (--workers), not both")
+    if address is None and workers is None:
+        yield None
+        return
+    feature = "--dask" if address is not None else "--workers"
+    distributed = require_distributed(feature)
+    if workers is not None:
+        if workers < 1:
+            raise RobokinError(f"--workers must be at least 1, not {workers}")
+        import logging
+
+        cluster = distributed.LocalCluster(n_workers=workers, threads_per_worker=1, processes=processes,
+                                           dashboard_address=None, silence_logs=logging.ERROR)
+        try:
+            with distributed.Client(cluster) as client:
+                yield client
+        finally:
+            cluster.close()
+        return
+    try:
+        client = distributed.Client(address, timeout="10s")
+    except (OSError, TimeoutError, ValueError, TypeError) as exc:
+        raise RobokinError(f"cannot connect to the Dask scheduler at {address!r}: {exc}") from None
+    with client:
+        yield client
+
+
+def worker_threads(client: Any) -> int:
+    """Worker threads of the cluster (1 when running locally)."""
+    if client is None:
+        return 1
+    return max(1, sum(client.nthreads().values()))
+
+
+def portable(robot: Any) -> Any:
+    """A copy of a Robot without its compiled cache (generated functions do not pickle); each
+    worker compiles it once, on first use, and keeps it with the scattered object."""
+    if dataclasses.is_dataclass(robot) and not isinstance(robot, type):
+        return dataclasses.replace(robot)
+    return robot
+
+
+def map_ordered(fn: Callable[..., Any], tasks: Iterable[Any], *, client: Any = None,
+                shared: Sequence[Any] = (), max_in_flight: int | None = None) -> Iterator[Any]:
+    """``fn(*shared, task)`` for every task, yielded in task order.
+
+    Args:
+        fn: a module-level function (it is pickled by reference for a cluster).
+        tasks: small task descriptions (chunk indices, ranges).
+        client: a ``distributed.Client``, or None to run in this process, one task after another.
+        shared: objects every task needs (the robot); scattered once to every worker.
+        max_in_flight: tasks submitted ahead of the one awaited (default 2 per worker thread).
+
+    Raises:
+        RobokinError: the cluster lost a worker or a task was cancelled; a task's own
+            RobokinError is re-raised as it is.
+    """
+    if client is None:
+        for task in tasks:
+            yield fn(*shared, task)
+        return
+    refs = [client.scatter(obj, broadcast=True, hash=False) for obj in shared]
+    limit = max_in_flight or 2 * worker_threads(client)
+    pending: deque = deque()
+    try:
+        for task in tasks:
+            pending.append(client.submit(fn, *refs, task, pure=False))
+            if len(pending) >= limit:
+                yield _result(pending.popleft())
+        while pending:
+            yield _result(pending.popleft())
+    finally:
+        if pending:
+            client.cancel(list(pending))
+
+
+def _result(future: Any) -> Any:
+    distributed = require_distributed()
+    try:
+        return future.result()
+    except RobokinError:
+        raise
+    except (distributed.client.FutureCancelledError, distributed.scheduler.KilledWorker,
+            distributed.comm.CommClosedError, OSError, TimeoutError) as exc:
+        raise RobokinError(f"the Dask cluster failed: {type(exc).__name__}: {exc}") from None
