@@ -1,8 +1,8 @@
 """The reachability map: for each reachable voxel, the share of a fixed set of orientations the tip
 reaches at the voxel's centre (Zacharias, Borst and Hirzinger, IROS 2007), by batch IK.
 
-The orientation set depends on which orientations the arm can change at all (the rank of the
-span of its angular velocities, from the pilot sample):
+The orientation set depends on which orientations the arm can take at all (the largest rank of
+the rotation rows of its Jacobian, from the pilot sample):
 
 - rank 3: K orientations spread uniformly over SO(3) by a super-Fibonacci spiral (Alexa, CVPR
   2022): quaternion i of K, with s = i + 1/2, r = sqrt(s/K), R = sqrt(1 - s/K),

@@ -194,8 +194,9 @@ class Pilot:
         flat: per axis, True where the tip never moves (extent below a billionth of the reach).
         layer: the mean coordinate per axis [m] (the plane of a flat axis).
         position_rank: the largest rank of the position rows of the Jacobian (3: a volume).
-        rotation_rank: the dimension of the span of the tip's angular velocities (3: every
-            orientation can change; 1: rotations about one fixed axis; 0: constant orientation).
+        rotation_rank: the largest rank of the rotation rows of the Jacobian: the dimension of the
+            set of orientations the tip takes (3: all of SO(3) locally; 1: rotations about one
+            fixed axis; 0: a constant orientation).
         rotation_axis: that fixed axis (unit, base frame) when ``rotation_rank`` is 1, else None.
         R_base_tip: the tip's orientation at the first pilot configuration, shape (3, 3).
     """
@@ -226,8 +227,11 @@ def pilot(robot: Robot, tip: str, base: str | None, variables: Sequence[int], lo
     tol = 1e-9 * scale
     s_v = np.linalg.svd(J[:, :3, :], compute_uv=False)
     position_rank = int((s_v > tol).sum(axis=-1).max()) if s_v.size else 0
-    W = np.concatenate(list(J[:, 3:, :]), axis=1)  # every angular-velocity column, shape (3, K*dof)
-    U, s_w, _ = np.linalg.svd(W, full_matrices=False)
-    rotation_rank = int((s_w > 1e-9 * max(1.0, float(s_w[0]) if s_w.size else 1.0)).sum()) if s_w.size else 0
-    axis = tuple(float(c) for c in U[:, 0]) if rotation_rank == 1 else None
+    s_w = np.linalg.svd(J[:, 3:, :], compute_uv=False)
+    rotation_rank = int((s_w > 1e-9).sum(axis=-1).max()) if s_w.size else 0
+    axis = None
+    if rotation_rank == 1:  # every rotation axis parallel, so the axis never turns: the span's direction
+        W = np.concatenate(list(J[:, 3:, :]), axis=1)  # every angular-velocity column, shape (3, K*dof)
+        U = np.linalg.svd(W, full_matrices=False)[0]
+        axis = tuple(float(c) for c in U[:, 0])
     return Pilot(flat, layer, position_rank, rotation_rank, axis, T[0, :3, :3].copy())  # type: ignore[arg-type]
