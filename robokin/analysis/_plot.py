@@ -39,10 +39,11 @@ def save_figure(fig: Any, path: str | os.PathLike[str], protect: Iterable[str | 
 
     fmt = _format_of(path)
     buffer = io.BytesIO()
-    # a fixed SVG hash salt and no date keep the same picture byte-for-byte the same file
+    # a fixed SVG hash salt and no date keep the same picture byte-for-byte the same file; SVG
+    # text stays text (searchable, smaller) instead of glyph outlines
     metadata = {"Date": None} if fmt == "svg" else {"Software": None}
     import matplotlib
 
-    with matplotlib.rc_context({"svg.hashsalt": "robokin"}):
+    with matplotlib.rc_context({"svg.hashsalt": "robokin", "svg.fonttype": "none"}):
         fig.savefig(buffer, format=fmt, dpi=dpi, metadata=metadata)
     atomic_write_bytes(path, buffer.getvalue(), protect=protect)

@@ -38,13 +38,14 @@ def require_distributed(feature: str = "running on a Dask cluster") -> Any:
 
 @contextlib.contextmanager
 def open_client(address: str | None = None, workers: int | None = None, *,
-                processes: bool = True) -> Iterator[Any]:
+                processes: bool = True, timeout: float = 10.0) -> Iterator[Any]:
     """A ``distributed.Client`` for the duration of the block, or None to run locally.
 
     Args:
         address: a scheduler to connect to (``tcp://host:8786``); the cluster is left running.
         workers: start a LocalCluster of this many single-threaded workers, closed at the end.
         processes: LocalCluster workers as processes (True) or threads of this process (False).
+        timeout: seconds to wait for the connection to ``address``.
 
     Raises:
         RobokinError: both or a bad value given, no connection to ``address``.
@@ -62,8 +63,10 @@ def open_client(address: str | None = None, workers: int | None = None, *,
             raise RobokinError(f"--workers must be at least 1, not {workers}")
         import logging
 
+        # no dashboard; the scheduler's small HTTP server on a free port, not on 8787
         cluster = distributed.LocalCluster(n_workers=workers, threads_per_worker=1, processes=processes,
-                                           dashboard_address=None, silence_logs=logging.ERROR)
+                                           dashboard_address=None, silence_logs=logging.ERROR,
+                                           scheduler_kwargs={"dashboard": False, "dashboard_address": "127.0.0.1:0"})
         try:
             with distributed.Client(cluster) as client:
                 yield client
@@ -71,7 +74,7 @@ def open_client(address: str | None = None, workers: int | None = None, *,
             cluster.close()
         return
     try:
-        client = distributed.Client(address, timeout="10s")
+        client = distributed.Client(address, timeout=f"{timeout}s")
     except (OSError, TimeoutError, ValueError, TypeError) as exc:
         raise RobokinError(f"cannot connect to the Dask scheduler at {address!r}: {exc}") from None
     with client:
@@ -85,12 +88,13 @@ def worker_threads(client: Any) -> int:
     return max(1, sum(client.nthreads().values()))
 
 
-def portable(robot: Any) -> Any:
-    """A copy of a Robot without its compiled cache (generated functions do not pickle); each
-    worker compiles it once, on first use, and keeps it with the scattered object."""
-    if dataclasses.is_dataclass(robot) and not isinstance(robot, type):
-        return dataclasses.replace(robot)
-    return robot
+def portable(obj: Any) -> Any:
+    """A Robot as a copy without its compiled cache (generated functions do not pickle, and a
+    worker compiles faster than a pickle of the code travels); anything else as it is. Each
+    worker compiles the robot once, on first use, and keeps it with the scattered object."""
+    from ..model import Robot
+
+    return dataclasses.replace(obj) if isinstance(obj, Robot) else obj
 
 
 def map_ordered(fn: Callable[..., Any], tasks: Iterable[Any], *, client: Any = None,
@@ -101,7 +105,8 @@ def map_ordered(fn: Callable[..., Any], tasks: Iterable[Any], *, client: Any = N
         fn: a module-level function (it is pickled by reference for a cluster).
         tasks: small task descriptions (chunk indices, ranges).
         client: a ``distributed.Client``, or None to run in this process, one task after another.
-        shared: objects every task needs (the robot); scattered once to every worker.
+        shared: objects every task needs (the robot); scattered once to every worker (a Robot
+            without its compiled cache, see :func:`portable`).
         max_in_flight: tasks submitted ahead of the one awaited (default 2 per worker thread).
 
     Raises:
@@ -112,7 +117,7 @@ def map_ordered(fn: Callable[..., Any], tasks: Iterable[Any], *, client: Any = N
         for task in tasks:
             yield fn(*shared, task)
         return
-    refs = [client.scatter(obj, broadcast=True, hash=False) for obj in shared]
+    refs = [client.scatter(portable(obj), broadcast=True, hash=False) for obj in shared]
     limit = max_in_flight or 2 * worker_threads(client)
     pending: deque = deque()
     try:

@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ..errors import UnknownNameError
+from ..errors import ModelError, UnknownNameError
 from ._plot import new_figure, save_figure
 
 if TYPE_CHECKING:
@@ -33,7 +33,8 @@ class Skeleton:
     Attributes:
         poses: link name -> T_base_link, shape (4, 4).
         segments: (parent link, child link, start (3,), end (3,)) per joint of the tree.
-        axes: (joint name, kind "R" or "P", point (3,), unit direction (3,)) per elementary motion.
+        axes: (joint name, kind "R" or "P", point (3,), unit direction (3,)) per elementary motion,
+            at the frame the motion leads to (for a 1-dof joint: the child link's origin).
         frames: the links whose frames are drawn.
         size: the largest distance between two link origins (at least 0.1 m), for arrow lengths.
     """
@@ -87,7 +88,7 @@ def skeleton(robot: Robot, q: Any = None, *, base: str | None = None,
 
     qv = as_configuration(cr, q)
     if qv.ndim != 1:
-        raise ValueError("plot one configuration: q must have shape (dof,)")
+        raise ModelError(f"plot one configuration: q must have shape ({cr.dof},), not {qv.shape}")
     segments = []
     axes = []
     for link in cr.links[1:]:
@@ -97,16 +98,17 @@ def skeleton(robot: Robot, q: Any = None, *, base: str | None = None,
         T = poses[parent] @ link.T_parent_joint
         for m in link.motions:
             motion = cr.motions[m]
-            direction = T[:3, :3] @ np.asarray(motion.axis)
-            axes.append((motion.joint, motion.kind, T[:3, 3].copy(), direction / np.linalg.norm(direction)))
             value = motion.multiplier * qv[motion.variable] + motion.offset
             T = T @ _motion_matrix(motion.kind, np.asarray(motion.axis), value)
+            # drawn where the motion leaves the frame (its own motion does not turn its axis)
+            direction = T[:3, :3] @ np.asarray(motion.axis)
+            axes.append((motion.joint, motion.kind, T[:3, 3].copy(), direction / np.linalg.norm(direction)))
     return Skeleton(poses, segments, axes, list(dict.fromkeys(names)))
 
 
 def plot_skeleton(robot: Robot, q: Any, path: str | os.PathLike[str], *, base: str | None = None,
                   frames: Sequence[str] | None = None, view: tuple[float, float] = (-60.0, 25.0),
-                  labels: bool = True, protect: Iterable[str | os.PathLike[str]] = ()) -> Skeleton:
+                  labels: bool = True, protect: Iterable[str | os.PathLike[str]] = ()) -> Any:
     """Draw the skeleton (see :func:`skeleton`) to ``path`` (.png or .svg), written atomically.
 
     Args:
@@ -114,7 +116,7 @@ def plot_skeleton(robot: Robot, q: Any, path: str | os.PathLike[str], *, base: s
         labels: write link names beside their frames.
 
     Returns:
-        The drawn skeleton.
+        The matplotlib Figure (its data is :func:`skeleton`'s).
     """
     sk = skeleton(robot, q, base=base, frames=frames)
     fig = new_figure(7.0, 6.5)
@@ -154,4 +156,4 @@ def plot_skeleton(robot: Robot, q: Any, path: str | os.PathLike[str], *, base: s
     base_name = base or robot.compiled.link_names[0]
     ax.set_title(f"{robot.name}: skeleton in {base_name} (frames: x red, y green, z blue)", fontsize="medium")
     save_figure(fig, path, protect=protect)
-    return sk
+    return fig

@@ -12,7 +12,7 @@ from __future__ import annotations
 import os
 import warnings
 from collections.abc import Iterable
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -53,12 +53,15 @@ def projection(values: np.ndarray, axis: int, how: str) -> np.ndarray:
 
 
 def plot_workspace(ws: Workspace, path: str | os.PathLike[str], *, color: str = "auto",
-                   protect: Iterable[str | os.PathLike[str]] = ()) -> None:
+                   protect: Iterable[str | os.PathLike[str]] = ()) -> Any:
     """Draw the workspace grid to ``path`` (.png or .svg), written atomically.
 
     Args:
         color: ``"share"``, ``"manipulability"``, ``"count"``, or ``"auto"`` (share when the map
             was computed, else manipulability when it was, else count).
+
+    Returns:
+        The matplotlib Figure (one axes per view, then the colour bar).
     """
     from matplotlib.colors import LogNorm
 
@@ -114,3 +117,4 @@ def plot_workspace(ws: Workspace, path: str | os.PathLike[str], *, color: str = 
     fig.suptitle(f"{ws.robot}: workspace of {ws.tip} in {ws.base}\n{ws.samples:,} samples, voxel {ws.voxel:g} m, "
                  f"{unit} {value:.4g} ± {ws.reachable.uncertainty:.2g} {power}", fontsize="medium")
     save_figure(fig, path, protect=protect)
+    return fig

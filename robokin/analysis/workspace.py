@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ..errors import RobokinError
-from .distributed import map_ordered, portable, worker_threads
+from .distributed import map_ordered, worker_threads
 from .workspace_dexterous import IKFunction, default_ik, ik_successes, orientation_set
 from .workspace_grid import Accumulator, VoxelGrid, grid_for, nice_voxel
 from .workspace_measure import Measure, measure_of, unseen_voxels
@@ -207,7 +207,7 @@ def workspace(robot: Robot, tip: str, *, base: str | None = None, samples: int =
                          CHUNK_SIZE, random_state, grid, manipulability_share)
 
     total = Accumulator(grid)
-    shared = (portable(robot) if client is not None else robot, spec)
+    shared = (robot, spec)
     for part in map_ordered(run_chunks, _tasks(chunk_count(samples, CHUNK_SIZE)), client=client, shared=shared):
         total.merge(part)
         if progress is not None:
@@ -249,7 +249,7 @@ def _dexterous(robot: Robot, spec: WorkspaceSpec, occupied: np.ndarray, orientat
     centres = grid.centres(keys)
     block = max(1, min(VOXELS_PER_IK_TASK, -(-len(keys) // (4 * worker_threads(client)))))
     tasks = [centres[i:i + block] for i in range(0, len(keys), block)]
-    shared = (portable(robot) if client is not None else robot, spec.tip, spec.base, ik, orientations)
+    shared = (robot, spec.tip, spec.base, ik, orientations)
     reached = np.zeros(len(keys), dtype=np.int64)
     done = 0
     for hits in map_ordered(ik_successes, tasks, client=client, shared=shared):

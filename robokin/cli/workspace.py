@@ -179,8 +179,9 @@ def _print_text(ws: Workspace) -> None:
     out.print(f"  {unit:<10} {fmt_num(value, 4)} ± {fmt_num(d[f'{unit}_uncertainty'], 2)} {power} "
               f"({m.voxels:,} voxels, {m.boundary:,} of them on the boundary)")
     if m.more_samples_would_change_it:
+        factor = 4 if m.unseen < m.voxels else 10
         out.print(f"             more samples would change it: about {m.unseen:,.0f} voxels are not reached yet "
-                  f"(try --samples {ws.samples * 4:.0e})")
+                  f"(try --samples {ws.samples * factor}, or a larger --voxel)")
     elif m.voxels and m.boundary / 2 * m.cell > 0.05 * max(value or 0.0, 1e-300):
         out.print("             a smaller --voxel (with more samples) would narrow the uncertainty")
     if ws.dexterous is not None:
