@@ -177,10 +177,17 @@ class PinocchioMap:
                 values[joint.name] = float(x)
             else:
                 coords.setdefault(joint.name, {})[suffix] = float(x)
+        def value(name: str, depth: int = 0) -> float:
+            """A joint's value; a mimic's from its source's, which may itself be a mimic."""
+            if name not in values:
+                assert depth < len(self.joints), f"mimic cycle through {name!r}"
+                source, multiplier, offset = self.joints[name].mimic  # type: ignore[misc]
+                values[name] = multiplier * value(source, depth + 1) + offset
+            return values[name]
+
         for joint in self.joints.values():
             if joint.mimic is not None:
-                source, multiplier, offset = joint.mimic
-                values[joint.name] = multiplier * values[source] + offset
+                value(joint.name)
         out = self.pin.neutral(self.model)
         for jid in range(1, self.model.njoints):
             name = self.model.names[jid]

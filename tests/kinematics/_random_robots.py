@@ -24,7 +24,7 @@ def random_robots(draw, max_links: int = 8, types: list[str] | None = None) -> R
     n = draw(st.integers(1, max_links))
     types = types or TYPES
     joints = []
-    one_dof: list[str] = []
+    one_dof: list[str] = []   # every 1-dof joint so far, mimic joints included: mimics of mimics arise
     for i in range(n):
         parent = draw(st.integers(0, i))
         jtype = draw(st.sampled_from(types))
@@ -39,9 +39,86 @@ def random_robots(draw, max_links: int = 8, types: list[str] | None = None) -> R
         joints.append(Joint(name=name, type=jtype, parent=f"l{parent}", child=f"l{i + 1}", origin=origin,
                             axis=draw(st.sampled_from(AXES)), mimic=mimic,
                             limit=JointLimit(lower=-3.0, upper=3.0, effort=1.0, velocity=1.0)))
-        if jtype in ("revolute", "continuous", "prismatic") and mimic is None:
+        if jtype in ("revolute", "continuous", "prismatic"):
             one_dof.append(name)
     return Robot(name="random", links=tuple(Link(name=f"l{i}") for i in range(n + 1)), joints=tuple(joints))
+
+
+#: mimic multipliers away from 1 (either sign) and offsets away from 0: with these, composing a
+#: chain wrongly (an offset not scaled by the multiplier that follows it, a multiplier applied
+#: twice) changes the answer by far more than the tolerance
+_multipliers = st.tuples(st.sampled_from([-1.0, 1.0]), st.floats(0.3, 0.8) | st.floats(1.3, 2.5)).map(
+    lambda t: t[0] * t[1])
+_offsets = st.tuples(st.sampled_from([-1.0, 1.0]), st.floats(0.2, 1.5)).map(lambda t: t[0] * t[1])
+
+
+@st.composite
+def mimic_chain_robots(draw, pinocchio: bool = False) -> Robot:  # type: ignore[no-untyped-def]
+    """A random tree holding a mimic-of-mimic chain (2 to 4 levels deep) with non-unit multipliers
+    and non-zero offsets, mimic joints sometimes written before their source and sometimes on
+    another branch. ``pinocchio``: only joints Pinocchio's URDF reader reads as robokin does
+    (planar only with normal z, rpy origins).
+    """
+    types = ["revolute", "continuous", "prismatic", "fixed", "floating"] + ([] if pinocchio else ["planar"])
+    kinds = ["revolute", "continuous", "prismatic"]
+    n_chain = draw(st.integers(3, 5))       # the source and 2 to 4 mimic levels
+    n_other = draw(st.integers(0, 4))
+    n = n_chain + n_other
+    chain_slots = sorted(draw(st.permutations(range(n)))[:n_chain])
+    order = draw(st.permutations(range(n_chain)))  # which chain member sits in which slot
+    chain_at = {slot: order[k] for k, slot in enumerate(chain_slots)}
+    joints: list[Joint] = []
+    for i in range(n):
+        parent = draw(st.integers(0, i))
+        if i in chain_at:
+            level = chain_at[i]
+            jtype = draw(st.sampled_from(kinds))
+            mimic = None if level == 0 else Mimic(joint=f"c{level - 1}", multiplier=draw(_multipliers),
+                                                 offset=draw(_offsets))
+            name = f"c{level}"
+        else:
+            jtype, mimic, name = draw(st.sampled_from(types)), None, f"j{i}"
+        if pinocchio and jtype == "planar":
+            axis = (0, 0, 1)
+        else:
+            axis = draw(st.sampled_from(AXES))
+        origin = Pose(xyz=(draw(floats), draw(floats), draw(floats)), rpy=(draw(angles), draw(angles), draw(angles)))
+        joints.append(Joint(name=name, type=jtype, parent=f"l{parent}", child=f"l{i + 1}", origin=origin,
+                            axis=axis, mimic=mimic,
+                            limit=JointLimit(lower=-3.0, upper=3.0, effort=1.0, velocity=1.0)))
+    return Robot(name="mimics", links=tuple(Link(name=f"l{i}") for i in range(n + 1)), joints=tuple(joints))
+
+
+def urdf_text(robot: Robot) -> str:
+    """The URDF of a robot built here, written with ElementTree (not robokin's writer), so that a
+    reader other than robokin (Pinocchio) sees the same robot. Quaternion origins become rpy."""
+    import xml.etree.ElementTree as ET
+
+    root = ET.Element("robot", name=robot.name or "r")
+    for link in robot.links:
+        ET.SubElement(root, "link", name=link.name or "")
+    for j in robot.joints:
+        el = ET.SubElement(root, "joint", name=j.name or "", type=j.type or "")
+        if j.origin is not None:
+            o = j.origin
+            rpy = (Rotation.from_quat(o.quat_xyzw).as_euler("xyz") if o.quat_xyzw is not None
+                   else (o.rpy or (0.0, 0.0, 0.0)))
+            ET.SubElement(el, "origin", xyz=" ".join(repr(float(v)) for v in (o.xyz or (0, 0, 0))),
+                          rpy=" ".join(repr(float(v)) for v in rpy))
+        ET.SubElement(el, "parent", link=j.parent or "")
+        ET.SubElement(el, "child", link=j.child or "")
+        if j.axis is not None:
+            ET.SubElement(el, "axis", xyz=" ".join(repr(float(v)) for v in j.axis))
+        if j.limit is not None and j.type in ("revolute", "prismatic", "continuous"):
+            lim = j.limit
+            attrs = {"effort": repr(lim.effort), "velocity": repr(lim.velocity)}
+            if j.type != "continuous":
+                attrs |= {"lower": repr(lim.lower), "upper": repr(lim.upper)}
+            ET.SubElement(el, "limit", attrs)
+        if j.mimic is not None:
+            ET.SubElement(el, "mimic", joint=j.mimic.joint or "", multiplier=repr(j.mimic.effective_multiplier),
+                          offset=repr(j.mimic.effective_offset))
+    return ET.tostring(root, encoding="unicode")
 
 
 def _unit(v) -> np.ndarray:  # type: ignore[no-untyped-def]
