@@ -1,10 +1,12 @@
 """Inline suppressions: ``<!-- robokin: disable=CODE[,CODE...] -->`` and ``<!-- robokin: disable-file -->``.
 
 A ``disable`` comment right before an element covers that element and its children: a finding
-is covered when its element path starts with the element's path or its line lies within the
-element's lines. ``disable-file`` anywhere covers the whole file. Codes may be codes, groups (code
-prefixes such as ``IN``) or rule names; without ``=CODES`` every rule is meant. In a DH table
-(YAML, TOML, CSV) the same words go in a ``#`` comment; ``disable`` then covers the next line.
+is covered when its element path is the element's path or starts with it and ``/``; a finding
+without an element path, when its line lies within the element's lines (so a sibling on the same
+line, as in a URDF written on one line, is not covered). ``disable-file`` anywhere covers the
+whole file. Codes may be codes, groups (code prefixes such as ``IN``) or rule names; without
+``=CODES`` every rule is meant. In a DH table (YAML, TOML, CSV) the same words go in a ``#``
+comment; ``disable`` then covers the next line.
 
 Suppressions that cover nothing, and codes that name no rule, are reported by the engine
 (``RK01 unused-suppression``, ``RK02 suppression-unknown-code``).
@@ -57,9 +59,8 @@ class Suppression:
             return False
         if self.file_level or self.whole_document:
             return True
-        if self.element and diag.element and (
-                diag.element == self.element or diag.element.startswith(self.element + "/")):
-            return True
+        if self.element and diag.element:  # both placed in the tree: the path decides, not the line
+            return diag.element == self.element or diag.element.startswith(self.element + "/")
         return self.start_line <= diag.line <= self.end_line and diag.line > 0
 
 

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
+
 from robokin.checks import check
 from robokin.checks.diagnostic import Diagnostic
 from robokin.checks.suppressions import apply_suppressions, parse_suppressions
@@ -110,3 +112,74 @@ def test_non_directive_comments_and_text_are_ignored():
 def test_dh_table_hash_comments(tmp_path):
     sups = parse_suppressions("# robokin: disable-file=DH01\nname: x\n# robokin: disable=DH02\njoints: []\n", "dh")
     assert [(s.file_level, s.codes, s.start_line) for s in sups] == [(True, ("DH01",), 0), (False, ("DH02",), 4)]
+
+
+# --- scope: an element and its children, never a sibling -------------------------------------
+
+def _findings(tmp_path, body: str, select: list[str]) -> list[tuple[str, int, str]]:
+    f = tmp_path / "scope.urdf"
+    f.write_text(f'<?xml version="1.0"?>\n<robot name="s">\n{body}\n</robot>\n')
+    return sorted((d.code, d.line, d.element) for d in check(f, select=select))
+
+
+_BOX0 = '<geometry><box size="0 1 1"/></geometry>'
+
+
+def test_disable_before_the_first_visual_does_not_cover_the_second(tmp_path):
+    body = (f'<link name="a">\n'
+            f'  <!-- robokin: disable=GE01 -->\n'
+            f'  <visual>{_BOX0}</visual>\n'
+            f'  <visual>{_BOX0}</visual>\n'
+            f'  <visual>{_BOX0}</visual>\n'
+            f'</link>')
+    assert _findings(tmp_path, body, ["GE01", "RK"]) == [
+        ("GE01", 6, "link[@name='a']/visual[2]/geometry/box"),
+        ("GE01", 7, "link[@name='a']/visual[3]/geometry/box")]
+
+
+def test_disable_before_a_later_visual_covers_only_that_one(tmp_path):
+    body = (f'<link name="a">\n'
+            f'  <visual>{_BOX0}</visual>\n'
+            f'  <!-- robokin: disable=GE01 -->\n'
+            f'  <visual>{_BOX0}</visual>\n'
+            f'  <collision>{_BOX0}</collision>\n'
+            f'</link>')
+    assert _findings(tmp_path, body, ["GE01", "RK"]) == [
+        ("GE01", 4, "link[@name='a']/visual/geometry/box"),
+        ("GE01", 7, "link[@name='a']/collision/geometry/box")]
+
+
+def _mass(name: str, value: str = "-1") -> str:
+    return (f'<link name="{name}"><inertial><mass value="{value}"/>'
+            '<inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>')
+
+
+def _effort(name: str, child: str) -> str:
+    return (f'<joint name="{name}" type="revolute"><parent link="base"/><child link="{child}"/>'
+            '<axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="-1" velocity="1"/></joint>')
+
+
+@pytest.mark.parametrize("names", [("arm", "arm_2"), ("arm", "arm']"), ("a", "a/b"), ("arm_2", "arm")])
+def test_sibling_links_sharing_a_name_prefix_do_not_cover_each_other(tmp_path, names):
+    first, second = names
+    body = f"<!-- robokin: disable=MS01 -->\n{_mass(first)}\n{_mass(second)}"
+    found = _findings(tmp_path, body, ["MS01", "RK"])
+    assert [(code, line) for code, line, _ in found] == [("MS01", 5)], found
+
+
+def test_sibling_joints_sharing_a_name_prefix_do_not_cover_each_other(tmp_path):
+    body = ('<link name="base"/><link name="l1"/><link name="l2"/><link name="l3"/>\n'
+            f'<!-- robokin: disable=JL04 -->\n{_effort("elbow", "l1")}\n{_effort("elbow_2", "l2")}\n'
+            f'{_effort("elbow_", "l3")}')
+    found = _findings(tmp_path, body, ["JL04", "RK"])
+    assert [(code, line) for code, line, _ in found] == [("JL04", 6), ("JL04", 7)], found
+
+
+def test_siblings_on_one_line_do_not_cover_each_other(tmp_path):
+    """A file written on one line (as generators write them): the disable covers the next element
+    only, not every finding on its line."""
+    body = f"<!-- robokin: disable=MS01 -->{_mass('arm')}{_mass('arm_2')}{_mass('hand')}"
+    found = _findings(tmp_path, body, ["MS01", "RK"])
+    assert [element for _, _, element in found] == ["link[@name='arm_2']/inertial/mass",
+                                                    "link[@name='hand']/inertial/mass"]
+
