@@ -4,7 +4,6 @@ hostile files, units in messages, one finding per problem."""
 from __future__ import annotations
 
 import textwrap
-import time
 
 from robokin.checks.engine import check_paths
 from robokin.checks.registry import all_rules
@@ -37,20 +36,20 @@ def _chain(n: int, close: bool) -> Robot:
 
 def test_a_long_loop_is_found_once_without_recursion() -> None:
     robot = _chain(20000, close=True)
-    t0 = time.perf_counter()
-    cycles = find_cycles({j.parent: [j] for j in robot.joints})
-    assert time.perf_counter() - t0 < 1.0
+    cycles = find_cycles({j.parent: [j] for j in robot.joints})  # its speed: benchmarks/limits.py
     assert len(cycles) == 1 and len(cycles[0]) == 19999 and cycles[0][-1].name == "back"
 
 
-def test_all_rules_on_a_large_robot_are_fast() -> None:
+def test_all_rules_on_a_large_robot_find_nothing_in_a_plain_chain() -> None:
+    """3,000 links welded in one chain (no loops, one root, nothing physical to judge): no rule
+    may report anything, nor recurse 3,000 deep (its speed: benchmarks/limits.py)."""
     robot = _chain(3000, close=False)
     rules = [r for r in all_rules() if "urdf" in r.kinds and not r.code.startswith("RK")]
-    t0 = time.perf_counter()
+    found = []
     for rule_cls in rules:
         ctx = CheckContext(path="x.urdf", kind="urdf", robot=robot, options=dict(rule_cls.options))
-        list(rule_cls().check(ctx))
-    assert time.perf_counter() - t0 < 1.0
+        found += [(rule_cls.code, f.message) for f in rule_cls().check(ctx)]
+    assert found == []
 
 
 def test_cycle_reports_the_loop_and_no_root(tmp_path) -> None:
@@ -123,9 +122,7 @@ def test_hostile_files_are_xml_findings(tmp_path) -> None:
              "deep.urdf": ("<robot name='r'>" + "<a>" * 300 + "</a>" * 300 + "</robot>", "XML03")}
     for name, (text, code) in cases.items():
         path = _write(tmp_path, text, name)
-        t0 = time.perf_counter()
-        found = check_paths([path]).diagnostics
-        assert time.perf_counter() - t0 < 1.0, name
+        found = check_paths([path]).diagnostics  # how fast: benchmarks/limits.py
         codes = {d.code for d in found}
         assert code in codes and not codes & {"RK00", "RK03"}, (name, found)
         assert all("TOP-SECRET" not in d.message for d in found)

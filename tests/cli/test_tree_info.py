@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import shutil
 import subprocess
 
 import numpy as np
 import pytest
 
+from ..references import require_check_urdf
 from .conftest import ROBOTS
 
 URDFS = sorted(p for p in ROBOTS.glob("*.urdf"))
@@ -55,10 +55,10 @@ def test_tree_json_matches_urdf_parser_py(run, path):
     assert all(order[j["parent"]] < order[j["child"]] for j in data["joints"])
 
 
-@pytest.mark.skipif(shutil.which("check_urdf") is None, reason="urdfdom's check_urdf is not installed")
 @pytest.mark.parametrize("path", URDFS, ids=lambda p: p.name)
 def test_urdfdom_format_is_byte_identical_to_check_urdf(run, path):
-    expected = subprocess.run(["check_urdf", str(path)], capture_output=True, text=True, check=True).stdout
+    check_urdf = require_check_urdf()
+    expected = subprocess.run([check_urdf, str(path)], capture_output=True, text=True, check=True).stdout
     assert run("tree", path, "--format", "urdfdom").stdout == expected
 
 

@@ -11,6 +11,7 @@ import pytest
 from robokin.dh import fk_dh
 from robokin.io.dh import read_dh_table
 
+from ..references import require_pinocchio
 from ._tables import configurations
 
 ROBOTS = Path(__file__).resolve().parents[2] / "robots"
@@ -34,7 +35,7 @@ def test_there_are_five_tables() -> None:
 
 @pytest.mark.parametrize("path", TABLES, ids=IDS)
 def test_pinocchio_fk_equals_table(path: Path) -> None:
-    pin = pytest.importorskip("pinocchio")
+    pin = require_pinocchio()
     table = read_dh_table(path)
     model = pin.buildModelFromUrdf(str(_urdf(path)))
     data = model.createData()
@@ -51,7 +52,7 @@ def test_pinocchio_fk_equals_table(path: Path) -> None:
 
 @pytest.mark.parametrize("path", TABLES, ids=IDS)
 def test_yourdfpy_fk_equals_table(path: Path) -> None:
-    yourdfpy = pytest.importorskip("yourdfpy")
+    import yourdfpy  # a dependency of robokin itself
     table = read_dh_table(path)
     urdf = yourdfpy.URDF.load(str(_urdf(path)), load_meshes=False, build_scene_graph=True)
     root = urdf.base_link

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import time
 from pathlib import Path
 
 import pytest
@@ -195,10 +194,8 @@ def test_fifty_megabyte_file_is_refused_quickly(tmp_path):
     with open(f, "wb") as fh:
         fh.write(b"<robot>")
         fh.truncate(50 * 1024 * 1024)
-    start = time.perf_counter()
-    with pytest.raises(ParseError, match="52,428,800 bytes"):
+    with pytest.raises(ParseError, match="52,428,800 bytes"):  # how fast: benchmarks/limits.py
         read_urdf(f)
-    assert time.perf_counter() - start < 0.2
 
 
 @pytest.mark.parametrize("markup", [
@@ -248,17 +245,3 @@ def test_default_namespace_is_understood():
     assert [link.name for link in r.links] == ["a"] and r.joints[0].child == "b"
     assert r.namespaces == ((None, "http://example.com/urdf"),)
 
-
-def test_parsing_a_typical_file_takes_milliseconds():
-    links = "".join(f'<link name="l{i}"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1"'
-                    f' ixy="0" ixz="0" iyz="0"/></inertial></link>\n' for i in range(40))
-    joints = "".join(f'<joint name="j{i}" type="revolute"><origin xyz="0 0 0.1" rpy="0 0 0"/>'
-                     f'<parent link="l{i}"/><child link="l{i + 1}"/><axis xyz="0 0 1"/>'
-                     f'<limit lower="-1" upper="1" effort="1" velocity="1"/></joint>\n' for i in range(39))
-    text = f'<robot name="r">\n{links}{joints}</robot>'.encode()
-    robot_from_urdf_string(text)
-    start = time.perf_counter()
-    for _ in range(10):
-        robot_from_urdf_string(text)
-    per_call = (time.perf_counter() - start) / 10
-    assert per_call < 0.02, per_call

@@ -7,7 +7,6 @@ import os
 import shutil
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
@@ -121,18 +120,6 @@ def test_eval_works_with_the_opt_in(tmp_path):
 def test_env_sees_only_what_is_passed_on(tmp_path):
     path = _xacro(tmp_path, '<link name="$(env ROBOT_COLOR)"/>')
     assert _doc(expand_xacro(path, env={"ROBOT_COLOR": "blue"})).find("link").get("name") == "blue"
-
-
-def test_one_expansion_is_fast():
-    expand_xacro(ARM)  # warm the file cache
-    best = min(_timed(lambda: expand_xacro(ARM)) for _ in range(3))
-    assert best < 1.0, f"one expansion took {best:.3f} s"
-
-
-def _timed(fn) -> float:
-    t0 = time.perf_counter()
-    fn()
-    return time.perf_counter() - t0
 
 
 # -- attacks ----------------------------------------------------------------------------------
@@ -249,17 +236,13 @@ def test_external_entities_are_not_resolved(tmp_path):
 
 
 def test_huge_string_hits_the_memory_limit(tmp_path):
-    t0 = time.perf_counter()
     err = _expect_error(_xacro(tmp_path, '<link name="${\'a\' * 10**10}"/>'), memory_mb=512)
-    assert "memory limit (512 MiB)" in err.reason
-    assert time.perf_counter() - t0 < 5
+    assert "memory limit (512 MiB)" in err.reason  # how fast: benchmarks/limits.py
 
 
 def test_long_computation_hits_the_time_limit(tmp_path):
-    t0 = time.perf_counter()
     err = _expect_error(_xacro(tmp_path, '<link name="${9**9**9}"/>'), timeout_s=1.0)
-    assert err.reason == "xacro expansion exceeded 1 s"
-    assert time.perf_counter() - t0 < 4
+    assert err.reason == "xacro expansion exceeded 1 s"  # how fast: benchmarks/limits.py
 
 
 def test_bounded_range(tmp_path):

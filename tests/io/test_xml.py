@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import time
-
 import pytest
 
 from robokin.errors import ParseError
@@ -106,18 +104,14 @@ def test_entity_bomb_fails_fast():
     decls = '<!ENTITY a0 "lol">' + "".join(
         f'<!ENTITY a{i} "{f"&a{i - 1};" * 10}">' for i in range(1, 12))
     text = f'<?xml version="1.0"?><!DOCTYPE r [{decls}]><robot name="&a11;"><link>&a11;</link></robot>'
-    start = time.perf_counter()
-    with pytest.raises(ParseError, match="amplification"):
+    with pytest.raises(ParseError, match="amplification"):  # how fast: benchmarks/limits.py
         parse_xml(text)
-    assert time.perf_counter() - start < 1.0
 
 
 def test_size_cap_rejects_before_parsing():
     data = b"<robot>" + b" " * (33 * 1024 * 1024) + b"</robot>"
-    start = time.perf_counter()
-    with pytest.raises(ParseError, match="over the 33,554,432-byte limit"):
+    with pytest.raises(ParseError, match="over the 33,554,432-byte limit"):  # how fast: benchmarks/limits.py
         parse_xml(data)
-    assert time.perf_counter() - start < 0.5
 
 
 def test_depth_cap():

@@ -59,7 +59,7 @@ def mimic_chain_robots(draw, pinocchio: bool = False) -> Robot:  # type: ignore[
     another branch. ``pinocchio``: only joints Pinocchio's URDF reader reads as robokin does
     (planar only with normal z, rpy origins).
     """
-    types = ["revolute", "continuous", "prismatic", "fixed", "floating"] + ([] if pinocchio else ["planar"])
+    types = ["revolute", "continuous", "prismatic", "fixed", "floating", "planar"]
     kinds = ["revolute", "continuous", "prismatic"]
     n_chain = draw(st.integers(3, 5))       # the source and 2 to 4 mimic levels
     n_other = draw(st.integers(0, 4))

@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from ..references import require_pinocchio
 from ..robots_test_helpers import (
     PinocchioMap,
     matrix_from_rpy,
@@ -36,7 +37,7 @@ SEED = 20240611
 
 @pytest.fixture(scope="module")
 def pin():
-    return pytest.importorskip("pinocchio")
+    return require_pinocchio()
 
 
 def _expected_variables(path: Path) -> set[str]:
