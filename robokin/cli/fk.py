@@ -27,6 +27,10 @@ if TYPE_CHECKING:
     from ..kinematics import CompiledRobot
 
 
+#: above this many links the text output is plain columns instead of a rich table
+PLAIN_ROWS = 500
+
+
 class FkFormat(str, Enum):
     text = "text"
     json = "json"
@@ -144,9 +148,21 @@ def _print_text(poses: dict, deg: bool, base: str, single: bool) -> None:
         out.print(f"rpy \\[{unit}]  {'  '.join(fmt_num(v, 9) for v in d['rpy'])}")
         out.print(f"quat_xyzw  {'  '.join(fmt_num(v, 9) for v in d['quat_xyzw'])}")
         return
-    table = Table(title=escape(f"poses relative to {base}: xyz [m], rpy [{unit}], quaternion xyzw"),
-                  title_justify="left")
-    for col in ("link", "x", "y", "z", "roll", "pitch", "yaw", "qx", "qy", "qz", "qw"):
+    title = f"poses relative to {base}: xyz [m], rpy [{unit}], quaternion xyzw"
+    columns = ("link", "x", "y", "z", "roll", "pitch", "yaw", "qx", "qy", "qz", "qw")
+    if len(poses) > PLAIN_ROWS:  # rich's table layout costs ~1 ms a row: plain columns for big trees
+        import sys
+
+        width = max(len(n) for n in poses)
+        lines = [title, "  ".join([f"{columns[0]:<{width}}", *(f"{c:>12}" for c in columns[1:])])]
+        for name, T in poses.items():
+            d = pose_dict(T, deg)
+            lines.append("  ".join([f"{name:<{width}}", *(f"{fmt_num(v):>12}" for v in
+                                                          [*d["xyz"], *d["rpy"], *d["quat_xyzw"]])]))
+        sys.stdout.write("\n".join(lines) + "\n")
+        return
+    table = Table(title=escape(title), title_justify="left")
+    for col in columns:
         table.add_column(col, justify="left" if col == "link" else "right")
     for name, T in poses.items():
         d = pose_dict(T, deg)

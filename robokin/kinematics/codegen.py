@@ -18,10 +18,13 @@ For link L with parent P, joint origin (R_o, p_o) and motions M_1..M_k:
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 import numpy as np
+
+from ..errors import ModelError
 
 if TYPE_CHECKING:
     from .compiled import CompiledRobot
@@ -54,6 +57,7 @@ class _Emitter:
 
     def __init__(self) -> None:
         self.defs: list[tuple[str, str | tuple[list[Term], float]]] = []
+        self.joint: str | None = None   # the joint being emitted, named in overflow errors
 
     def _new(self, payload: str | tuple[list[Term], float]) -> str:
         var = f"t{len(self.defs) + 1}"
@@ -89,6 +93,10 @@ class _Emitter:
                 const += coef
             else:
                 terms.append((coef, tuple(names)))
+        if not math.isfinite(const) or any(not math.isfinite(c) for c, _ in terms):
+            raise ModelError(f"joint {self.joint!r}: composing the constant transforms up to it overflows to a "
+                             "non-finite number (origins, axes or mimic factors too large); robokin refuses a model "
+                             "whose kinematics cannot be computed in floating point")
         if not terms:
             return const
         if const == 0.0 and len(terms) == 1 and abs(terms[0][0]) == 1.0 and len(terms[0][1]) == 1:
@@ -213,6 +221,7 @@ def generate_fk(cr: CompiledRobot, targets: tuple[int, ...] | None, *, batch: bo
     motion_frames: dict[int, tuple[list[Sym], list[Sym]]] = {}
     for index in needed[1:]:
         link = cr.links[index]
+        em.joint = link.joint.name if link.joint is not None else link.name
         R_p, p_p = frames[link.parent]
         T_o = link.T_parent_joint
         R_o = [[_snap(T_o[i, j]) for j in range(3)] for i in range(3)]

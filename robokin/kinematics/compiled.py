@@ -27,6 +27,7 @@ from ..model import Joint, SourceSpan, variable_names_of
 
 if TYPE_CHECKING:
     from ..model import Robot
+    from .arrays import TreeArrays
     from .chain import Chain
 
 __all__ = ["Motion", "CompiledRobot", "compile_robot", "plane_basis"]
@@ -86,7 +87,6 @@ class CompiledRobot:
         joint_names: the joint variables, shape-defining for q: ``q.shape[-1] == dof``.
         motions: every elementary motion in topological order.
         lower, upper: variable limits, shape (dof,), [rad] or [m]; +-inf where unbounded.
-        selection: shape (n_motions, dof); ``selection[m, v]`` is motion m's multiplier on q[v].
         angular: shape (dof,), True where the variable is an angle [rad] (else a length [m]).
     """
 
@@ -97,7 +97,6 @@ class CompiledRobot:
     motions: tuple[Motion, ...]
     lower: np.ndarray
     upper: np.ndarray
-    selection: np.ndarray
     angular: np.ndarray
     _functions: dict = field(default_factory=dict, repr=False)
 
@@ -147,6 +146,15 @@ class CompiledRobot:
             ch = self._functions[key] = chain_of(self, base, tip)
         return ch
 
+    def arrays(self) -> TreeArrays:
+        """The tree as flat arrays for the compiled FK kernel (:mod:`robokin.kinematics.arrays`), cached."""
+        arrays = self._functions.get("arrays")
+        if arrays is None:
+            from .arrays import tree_arrays
+
+            arrays = self._functions["arrays"] = tree_arrays(self)
+        return arrays
+
     def __getstate__(self) -> dict:
         # generated functions are not picklable; they are rebuilt on first use after unpickling
         state = dict(self.__dict__)
@@ -171,11 +179,15 @@ def plane_basis(normal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def _unit_axis(joint: Joint) -> tuple[float, float, float]:
     axis = np.asarray(joint.effective_axis, dtype=float)
-    norm = float(np.linalg.norm(axis))
-    if not math.isfinite(norm) or norm < _AXIS_TOL:
+    if not np.all(np.isfinite(axis)):
+        raise ModelError(f"{_where(joint, joint.axis_span)}joint {joint.name!r}: axis "
+                         f"{tuple(joint.effective_axis)} is not finite")
+    scale = float(np.abs(axis).max())   # scaled first: the norm of (1e200, 1e200, 0) must not overflow
+    norm = scale * float(np.linalg.norm(axis / scale)) if scale > 0 else 0.0
+    if norm < _AXIS_TOL:
         raise ModelError(f"{_where(joint, joint.axis_span)}joint {joint.name!r}: axis "
                          f"{tuple(joint.effective_axis)} has zero length; a movable joint needs a direction")
-    unit = axis / norm
+    unit = (axis / scale) / (norm / scale)
     # keep exact components exact: a (0, 0, 1) axis must stay (0, 0, 1)
     return tuple(float(c) for c in unit)  # type: ignore[return-value]
 
@@ -230,10 +242,11 @@ def compile_robot(robot: Robot) -> CompiledRobot:
     tree = robot.tree_joints
     names = robot.joint_names
     variable_of: dict[str, int] = {}
+    position = {name: i for i, name in enumerate(names)}
     for joint in tree:
         vs = variable_names_of(joint)
         if len(vs) == 1:
-            variable_of[joint.name or ""] = names.index(vs[0])
+            variable_of[joint.name or ""] = position[vs[0]]
 
     links = [CompiledLink(robot.root, -1, None, np.eye(4), ())]
     link_index = {robot.root: 0}
@@ -258,14 +271,30 @@ def compile_robot(robot: Robot) -> CompiledRobot:
                                   tuple(range(first, len(motions)))))
         link_index[joint.child or ""] = index
 
+    _check_finite(links, motions)
     dof = len(names)
-    selection = np.zeros((len(motions), dof))
-    for m, motion in enumerate(motions):
-        selection[m, motion.variable] = motion.multiplier
     lower = np.array([b[0] for b in bounds], dtype=float).reshape(dof)
     upper = np.array([b[1] for b in bounds], dtype=float).reshape(dof)
     return CompiledRobot(robot.name or "", tuple(links), link_index, names, tuple(motions), lower, upper,
-                         selection, np.array(angular, dtype=bool).reshape(dof))
+                         np.array(angular, dtype=bool).reshape(dof))
+
+
+def _check_finite(links: list[CompiledLink], motions: list[Motion]) -> None:
+    """Refuse constants that are not finite, or whose composition along the tree overflows (two
+    origins of 1e308 m), naming the joint; generated code and kernels then never meet inf or nan."""
+    for m in motions:
+        if not (math.isfinite(m.multiplier) and math.isfinite(m.offset)):
+            raise ModelError(f"joint {m.joint!r}: its mimic multiplier {m.multiplier:g} or offset {m.offset:g} "
+                             "(composed along a chain of mimic joints) is not a finite number")
+    reach = [0.0] * len(links)   # an upper bound of |p_link| at any configuration, along the tree
+    for i, link in enumerate(links[1:], 1):
+        step = float(np.abs(link.T_parent_joint[:3, 3]).sum())
+        reach[i] = reach[link.parent] + step
+        if not (math.isfinite(reach[i]) and np.all(np.isfinite(link.T_parent_joint))):
+            joint = link.joint.name if link.joint is not None else link.name
+            raise ModelError(f"{_where(link.joint) if link.joint is not None else ''}joint {joint!r}: the joint "
+                             "origins up to it add up to a distance that is not a finite number; robokin refuses a "
+                             "model whose kinematics cannot be computed in floating point")
 
 
 def _mimic_source(robot: Robot, joint: Joint, variable_of: dict[str, int]) -> tuple[int, float, float] | None:

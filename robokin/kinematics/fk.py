@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
@@ -14,7 +15,7 @@ if TYPE_CHECKING:
     from ..model import Robot
     from .compiled import CompiledRobot
 
-__all__ = ["fk", "as_configuration"]
+__all__ = ["fk", "as_configuration", "use_kernel", "kernel_poses", "KERNEL_BATCH", "KERNEL_LINKS"]
 
 _BOTTOM = (0.0, 0.0, 0.0, 1.0)
 #: configurations per pass of the batched code: (N,) temporaries of 16 KiB stay in L1/L2 cache
@@ -53,12 +54,47 @@ def _index(cr: CompiledRobot, link: str) -> int:
         raise UnknownNameError("link", link, cr.link_index) from None
 
 
+#: configurations from which a batch goes to the compiled kernel even if numba is not loaded yet
+#: (importing numba and loading the kernel costs about 0.5 s, the generated code ~0.3 us a link)
+KERNEL_BATCH = 200_000
+#: links from which every FK goes to the compiled kernel (generated code grows with the tree)
+KERNEL_LINKS = 1_000
+
+
+def use_kernel(cr: CompiledRobot, n: int | None) -> bool:
+    """Whether FK of ``n`` configurations (None: one) runs on the compiled tree kernel: for very
+    large trees, for very large batches, and for any batch once the kernels are loaded."""
+    if len(cr.links) >= KERNEL_LINKS:
+        return True
+    if n is None:
+        return False
+    return n >= KERNEL_BATCH or "robokin.kinematics._tree_kernels" in sys.modules
+
+
+def kernel_poses(cr: CompiledRobot, q: np.ndarray, targets: tuple[int, ...] | None) -> np.ndarray:
+    """T_world_link by the compiled kernel: (K, 4, 4) for q (dof,), (K, N, 4, 4) for q (N, dof)."""
+    from . import _tree_kernels as TK
+
+    index = np.arange(len(cr.links), dtype=np.int64) if targets is None else np.array(targets, dtype=np.int64)
+    args = cr.arrays().kernel_args()
+    if q.ndim == 1:
+        out = np.empty((len(index), 4, 4))
+        TK.tree_fk_one(np.ascontiguousarray(q, dtype=float), *args, index, out)
+        return out
+    out = np.empty((len(index), q.shape[0], 4, 4))
+    TK.tree_fk_batch(np.ascontiguousarray(q, dtype=float), *args, index, out)
+    return out
+
+
 def _world_poses(cr: CompiledRobot, q: np.ndarray, targets: tuple[int, ...] | None) -> np.ndarray:
     """T_world_link for the targets: shape (L, 4, 4) for q (dof,), (L, N, 4, 4) for q (N, dof).
 
-    The batched result is a view of an entry-major buffer (each matrix entry contiguous over N),
+    Generated straight-line code, or the compiled kernel (see :func:`use_kernel`). The batched
+    generated result is a view of an entry-major buffer (each matrix entry contiguous over N),
     which is how the generated code writes it fastest.
     """
+    if use_kernel(cr, None if q.ndim == 1 else q.shape[0]):
+        return kernel_poses(cr, q, targets)
     if q.ndim == 1:
         rows = cr.function(targets, batch=False)(q.tolist())
         return np.array([r + _BOTTOM for r in rows]).reshape(len(rows), 4, 4)

@@ -7,8 +7,8 @@ velocity. For an elementary motion m with world axis a_m through point p_m:
     rotation:     J[:, m] = [a_m x (p_tip - p_m); a_m]
     translation:  J[:, m] = [a_m; 0]
 
-and the columns of the joint variables are ``J_motions @ selection`` (mimic joints add their
-multiplier times their motion's column to their source's column).
+and the column of a joint variable sums its motions' columns, each times the motion's multiplier
+(a mimic joint adds its multiplier times its motion's column to its source's column).
 
 Relative to a moving ``base`` link b (r = p_tip - p_b):
 
@@ -43,16 +43,18 @@ def _world_jacobian(cr: CompiledRobot, index: int, motion_rows: dict, p_tip: np.
     """World-frame J of link ``index`` (linear part at p_tip, shape (N, 3)), shape (N, 6, dof)."""
     n = p_tip.shape[0]
     chain = set(cr.ancestors(index))
-    J_m = np.zeros((n, 6, len(cr.motions)))
+    J = np.zeros((n, 6, cr.dof))
     for m, (axis, point) in motion_rows.items():
-        if cr.motions[m].link not in chain:
+        motion = cr.motions[m]
+        if motion.link not in chain:
             continue
-        if cr.motions[m].kind == "R":
-            J_m[:, :3, m] = np.cross(axis, p_tip - point)
-            J_m[:, 3:, m] = axis
+        v, mult = motion.variable, motion.multiplier
+        if motion.kind == "R":
+            J[:, :3, v] += mult * np.cross(axis, p_tip - point)
+            J[:, 3:, v] += mult * axis
         else:
-            J_m[:, :3, m] = axis
-    return J_m @ cr.selection
+            J[:, :3, v] += mult * axis
+    return J
 
 
 def jacobian(robot: Robot | CompiledRobot, q: Any, link: str, base: str | None = None,

@@ -1,0 +1,142 @@
+"""Compiled (numba) FK of every link of the tree, for N configurations in parallel.
+
+The same machine code serves every robot: it walks the arrays of :class:`TreeArrays` (parents,
+constant origins, elementary motions), so ``cache=True`` compiles it once per install. Per
+configuration each link's frame is composed from its parent's, kept in a small per-thread scratch
+array that stays in cache, and written to the output; there is no Python loop and no allocation
+per configuration.
+
+    T_world_link = T_world_parent @ C_link @ M_1(v_1) ... M_k(v_k),   v = mult * q[var] + off
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+__all__ = ["tree_fk_batch", "tree_fk_one"]
+
+_CHUNK = 64   # configurations per parallel task
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _frames(q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off, F):
+    """F [L, 12] <- T_world_link (top 3 rows, row-major) of every link for one configuration q [dof]."""
+    L = parent.shape[0]
+    for e in range(12):
+        F[0, e] = 0.0
+    F[0, 0] = F[0, 5] = F[0, 10] = 1.0
+    for link in range(1, L):
+        P = parent[link]
+        r00, r01, r02, p0 = F[P, 0], F[P, 1], F[P, 2], F[P, 3]
+        r10, r11, r12, p1 = F[P, 4], F[P, 5], F[P, 6], F[P, 7]
+        r20, r21, r22, p2 = F[P, 8], F[P, 9], F[P, 10], F[P, 11]
+        k = origin_kind[link]
+        if k != 0:
+            t0, t1, t2 = origin[link, 0, 3], origin[link, 1, 3], origin[link, 2, 3]
+            p0 += r00 * t0 + r01 * t1 + r02 * t2
+            p1 += r10 * t0 + r11 * t1 + r12 * t2
+            p2 += r20 * t0 + r21 * t1 + r22 * t2
+            if k == 2:  # a signed permutation: new column j = sign_j * old column perm_j
+                a0, a1, a2 = (r00, r10, r20), (r01, r11, r21), (r02, r12, r22)
+                cols = (a0, a1, a2)
+                b0, b1, b2 = cols[perm[link, 0]], cols[perm[link, 1]], cols[perm[link, 2]]
+                s0, s1, s2 = sign[link, 0], sign[link, 1], sign[link, 2]
+                r00, r10, r20 = s0 * b0[0], s0 * b0[1], s0 * b0[2]
+                r01, r11, r21 = s1 * b1[0], s1 * b1[1], s1 * b1[2]
+                r02, r12, r22 = s2 * b2[0], s2 * b2[1], s2 * b2[2]
+            elif k == 3:
+                c00, c01, c02 = origin[link, 0, 0], origin[link, 0, 1], origin[link, 0, 2]
+                c10, c11, c12 = origin[link, 1, 0], origin[link, 1, 1], origin[link, 1, 2]
+                c20, c21, c22 = origin[link, 2, 0], origin[link, 2, 1], origin[link, 2, 2]
+                r00, r01, r02 = (r00 * c00 + r01 * c10 + r02 * c20, r00 * c01 + r01 * c11 + r02 * c21,
+                                 r00 * c02 + r01 * c12 + r02 * c22)
+                r10, r11, r12 = (r10 * c00 + r11 * c10 + r12 * c20, r10 * c01 + r11 * c11 + r12 * c21,
+                                 r10 * c02 + r11 * c12 + r12 * c22)
+                r20, r21, r22 = (r20 * c00 + r21 * c10 + r22 * c20, r20 * c01 + r21 * c11 + r22 * c21,
+                                 r20 * c02 + r21 * c12 + r22 * c22)
+        for m in range(m_start[link], m_end[link]):
+            value = mult[m] * q[var[m]] + off[m]
+            code = axis_code[m]
+            if kind[m] == 0:
+                c = math.cos(value)
+                s = math.sin(value)
+                if code >= 3 and code < 6:
+                    s = -s
+                    code -= 3
+                if code == 0:      # about x: columns 1, 2
+                    r01, r02 = c * r01 + s * r02, c * r02 - s * r01
+                    r11, r12 = c * r11 + s * r12, c * r12 - s * r11
+                    r21, r22 = c * r21 + s * r22, c * r22 - s * r21
+                elif code == 1:    # about y: columns 2, 0
+                    r02, r00 = c * r02 + s * r00, c * r00 - s * r02
+                    r12, r10 = c * r12 + s * r10, c * r10 - s * r12
+                    r22, r20 = c * r22 + s * r20, c * r20 - s * r22
+                elif code == 2:    # about z: columns 0, 1
+                    r00, r01 = c * r00 + s * r01, c * r01 - s * r00
+                    r10, r11 = c * r10 + s * r11, c * r11 - s * r10
+                    r20, r21 = c * r20 + s * r21, c * r21 - s * r20
+                else:              # Rodrigues
+                    x, y, z = axis[m, 0], axis[m, 1], axis[m, 2]
+                    o = 1.0 - c
+                    a00, a01, a02 = c + o * x * x, o * x * y - s * z, o * x * z + s * y
+                    a10, a11, a12 = o * x * y + s * z, c + o * y * y, o * y * z - s * x
+                    a20, a21, a22 = o * x * z - s * y, o * y * z + s * x, c + o * z * z
+                    r00, r01, r02 = (r00 * a00 + r01 * a10 + r02 * a20, r00 * a01 + r01 * a11 + r02 * a21,
+                                     r00 * a02 + r01 * a12 + r02 * a22)
+                    r10, r11, r12 = (r10 * a00 + r11 * a10 + r12 * a20, r10 * a01 + r11 * a11 + r12 * a21,
+                                     r10 * a02 + r11 * a12 + r12 * a22)
+                    r20, r21, r22 = (r20 * a00 + r21 * a10 + r22 * a20, r20 * a01 + r21 * a11 + r22 * a21,
+                                     r20 * a02 + r21 * a12 + r22 * a22)
+            else:
+                x, y, z = axis[m, 0], axis[m, 1], axis[m, 2]
+                p0 += value * (r00 * x + r01 * y + r02 * z)
+                p1 += value * (r10 * x + r11 * y + r12 * z)
+                p2 += value * (r20 * x + r21 * y + r22 * z)
+        F[link, 0], F[link, 1], F[link, 2], F[link, 3] = r00, r01, r02, p0
+        F[link, 4], F[link, 5], F[link, 6], F[link, 7] = r10, r11, r12, p1
+        F[link, 8], F[link, 9], F[link, 10], F[link, 11] = r20, r21, r22, p2
+
+
+@njit(cache=True, nogil=True, error_model="numpy", parallel=True)
+def tree_fk_batch(Q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off, targets,
+                  out):
+    """out [K, N, 4, 4] <- T_world_link of the target links (``targets`` [K] link indices) for
+    every configuration of Q [N, dof]."""
+    N = Q.shape[0]
+    L = parent.shape[0]
+    K = targets.shape[0]
+    chunks = (N + _CHUNK - 1) // _CHUNK
+    for c in prange(chunks):
+        F = np.empty((L, 12))
+        for n in range(c * _CHUNK, min(N, (c + 1) * _CHUNK)):
+            _frames(Q[n], parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off, F)
+            for k in range(K):
+                t = targets[k]
+                for r in range(3):
+                    for col in range(4):
+                        out[k, n, r, col] = F[t, 4 * r + col]
+                out[k, n, 3, 0] = 0.0
+                out[k, n, 3, 1] = 0.0
+                out[k, n, 3, 2] = 0.0
+                out[k, n, 3, 3] = 1.0
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def tree_fk_one(q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off, targets,
+                out):
+    """out [K, 4, 4] <- T_world_link of the target links for one configuration q [dof]."""
+    L = parent.shape[0]
+    F = np.empty((L, 12))
+    _frames(q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off, F)
+    for k in range(targets.shape[0]):
+        t = targets[k]
+        for r in range(3):
+            for col in range(4):
+                out[k, r, col] = F[t, 4 * r + col]
+        out[k, 3, 0] = 0.0
+        out[k, 3, 1] = 0.0
+        out[k, 3, 2] = 0.0
+        out[k, 3, 3] = 1.0
