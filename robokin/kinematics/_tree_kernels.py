@@ -101,8 +101,8 @@ def _frames(q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, ax
 
 
 @njit(cache=True, nogil=True, error_model="numpy", parallel=True)
-def tree_fk_batch(Q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off, targets,
-                  out):
+def tree_fk_batch(Q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off,
+                  targets, out):
     """out [K, N, 4, 4] <- T_world_link of the target links (``targets`` [K] link indices) for
     every configuration of Q [N, dof]."""
     N = Q.shape[0]
@@ -112,7 +112,8 @@ def tree_fk_batch(Q, parent, origin, origin_kind, perm, sign, m_start, m_end, ki
     for c in prange(chunks):
         F = np.empty((L, 12))
         for n in range(c * _CHUNK, min(N, (c + 1) * _CHUNK)):
-            _frames(Q[n], parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off, F)
+            _frames(Q[n], parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult,
+                    off, F)
             for k in range(K):
                 t = targets[k]
                 for r in range(3):
@@ -125,8 +126,8 @@ def tree_fk_batch(Q, parent, origin, origin_kind, perm, sign, m_start, m_end, ki
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def tree_fk_one(q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off, targets,
-                out):
+def tree_fk_one(q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off,
+                targets, out):
     """out [K, 4, 4] <- T_world_link of the target links for one configuration q [dof]."""
     L = parent.shape[0]
     F = np.empty((L, 12))
