@@ -39,8 +39,8 @@ class TreeArrays:
     off: np.ndarray           # (M,)
 
     def kernel_args(self) -> tuple:
-        return (self.parent, self.origin, self.origin_kind, self.perm, self.sign, self.m_start, self.m_end, self.kind, self.axis,
-                self.axis_code, self.var, self.mult, self.off)
+        return (self.parent, self.origin, self.origin_kind, self.perm, self.sign, self.m_start, self.m_end,
+                self.kind, self.axis, self.axis_code, self.var, self.mult, self.off)
 
 
 def tree_arrays(cr: CompiledRobot) -> TreeArrays:
