@@ -15,7 +15,11 @@ from ..kinematics.transforms import rpy_from_matrix
 from ..model import Joint, Robot, variable_names_of
 
 __all__ = ["tree_dict", "info_dict", "urdfdom_tree", "dot_tree", "mermaid_tree", "require_root",
-           "serial_chains"]
+           "serial_chains", "tree_depth", "text_tree", "TEXT_INDENT_LEVELS"]
+
+#: How many levels :func:`text_tree` indents; deeper lines keep that indentation and carry their
+#: depth as ``[N]`` (so a line never grows with the depth of the tree).
+TEXT_INDENT_LEVELS = 12
 
 def require_root(robot: Robot) -> str:
     """The root link; ModelError when the description has none or several (run ``check``)."""
@@ -133,6 +137,49 @@ def mermaid_tree(robot: Robot) -> str:
     for j in robot.tree_joints:
         lines.append(f'  {ids[j.parent or ""]} -->|"{esc(j.name)} ({j.type})"| {ids[j.child or ""]}')
     return "\n".join(lines) + "\n"
+
+def tree_depth(robot: Robot) -> int:
+    """The number of joints on the longest root-to-leaf path (0 for a lone link)."""
+    depth = {robot.root: 0}
+    deepest = 0
+    for j in robot.tree_joints:  # parents come before their children
+        d = depth.get(j.parent or "", 0) + 1
+        depth[j.child or ""] = d
+        deepest = max(deepest, d)
+    return deepest
+
+
+def text_tree(robot: Robot, indent_levels: int = TEXT_INDENT_LEVELS) -> str:
+    """The link/joint tree as plain text, in time and size linear in the number of joints.
+
+    Guides as ``tree`` draws them (``├──``, ``└──``, ``│``) for the first ``indent_levels``
+    levels; below that every line keeps the indentation of the last level and starts with its
+    depth, ``[N]``. Used for trees too deep for a rich tree (whose rendering is quadratic in the
+    depth, and whose guides fill the terminal long before).
+    """
+    root = require_root(robot)
+    kids: dict[str, list[Joint]] = {}
+    for j in robot.tree_joints:
+        kids.setdefault(j.parent or "", []).append(j)
+    lines = [f"{robot.name or '?'}  {robot.dof} dof   {root}"]
+    # (joint, depth, guides of the ancestors, is the last child)
+    stack: list[tuple[Joint, int, str, bool]] = [
+        (j, 1, "", i == len(kids.get(root, [])) - 1) for i, j in enumerate(kids.get(root, []))][::-1]
+    while stack:
+        joint, depth, guides, last = stack.pop()
+        mark = "└── " if last else "├── "
+        label = f"{joint.name or '?'} {joint_summary(joint)} -> {joint.child or '?'}"
+        if depth <= indent_levels:
+            lines.append(f"{guides}{mark}{label}")
+            below = guides + ("    " if last else "│   ") if depth < indent_levels else guides + "    "
+        else:
+            lines.append(f"{guides}{mark}[{depth}] {label}")
+            below = guides
+        children = kids.get(joint.child or "", [])
+        stack.extend((c, depth + 1, below, i == len(children) - 1)
+                     for i, c in reversed(list(enumerate(children))))
+    return "\n".join(lines) + "\n"
+
 
 def joint_summary(joint: Joint) -> str:
     """One line: ``revolute  axis [0 0 1]  [-2.79, 2.79] rad``."""

@@ -12,8 +12,10 @@ the xacro file.
 
 from __future__ import annotations
 
+import errno
 import os
 import re
+import stat
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -121,14 +123,18 @@ def discover(paths: Iterable[str | os.PathLike[str]]) -> list[str]:
     """The files to check: files as given, folders searched (sorted) for ``*.urdf``,
     ``*.xacro`` and ``*.dh.*`` with hidden folders skipped; each file once.
 
+    Symbolic links to folders are not followed, and a symbolic link loop found in a folder is
+    skipped. Anything else with a matching name is checked, so that a FIFO or a device named
+    ``robot.urdf`` becomes a finding (the loader refuses it without opening it).
+
     Raises:
-        ConfigError: a path that does not exist.
+        ConfigError: a path that does not exist, or a symbolic link loop given by name.
     """
     out: list[str] = []
-    seen: set[Path] = set()
+    seen: set[str] = set()
 
     def add(p: str) -> None:
-        key = Path(p).resolve()
+        key = os.path.realpath(p)  # never raises on a loop, unlike Path.resolve
         if key not in seen:
             seen.add(key)
             out.append(p)
@@ -140,12 +146,24 @@ def discover(paths: Iterable[str | os.PathLike[str]]) -> list[str]:
                 dirs[:] = sorted(d for d in dirs if not d.startswith("."))
                 for name in sorted(files):
                     if _is_description(name) and not name.startswith("."):
-                        add(os.path.normpath(os.path.join(folder, name)))
+                        found = os.path.normpath(os.path.join(folder, name))
+                        if not _is_link_loop(found):
+                            add(found)
+        elif _is_link_loop(p):
+            raise ConfigError(f"{p}: a symbolic link loop")
         elif os.path.exists(p):
             add(p)
         else:
             raise ConfigError(f"{p}: no such file or folder")
     return out
+
+
+def _is_link_loop(path: str) -> bool:
+    try:
+        os.stat(path)
+    except OSError as exc:
+        return exc.errno == errno.ELOOP
+    return False
 
 
 # --- settings per file -----------------------------------------------------------------------
@@ -193,6 +211,8 @@ def _load(path: str, package_paths: Sequence[str], xacro_args: Mapping[str, str]
 
 def _raw_text(path: str) -> str | None:
     try:
+        if not stat.S_ISREG(os.stat(path).st_mode):
+            return None  # a FIFO or a device would block or never end
         with open(path, "rb") as fh:
             return fh.read(_RAW_SCAN_BYTES).decode("utf-8", "replace")
     except OSError:

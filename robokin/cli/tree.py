@@ -10,6 +10,10 @@ import typer
 
 from ._common import AllowEvalOpt, FileArg, PackagePathOpt, XacroArgOpt, console, load_robot, print_json
 
+#: Deeper trees are printed as plain text (analysis.tree.text_tree): rich's tree rendering is
+#: quadratic in the depth, and its guides fill a terminal at about this depth anyway.
+RICH_MAX_DEPTH = 24
+
 
 class TreeFormat(str, Enum):
     text = "text"
@@ -38,10 +42,13 @@ def tree(
         render = {TreeFormat.dot: t.dot_tree, TreeFormat.mermaid: t.mermaid_tree, TreeFormat.urdfdom: t.urdfdom_tree}
         sys.stdout.write(render[format](robot))
         return
+    root = t.require_root(robot)
+    if t.tree_depth(robot) > RICH_MAX_DEPTH:
+        sys.stdout.write(t.text_tree(robot))
+        return
     from rich.markup import escape
     from rich.tree import Tree
 
-    root = t.require_root(robot)
     top = Tree(f"[bold]{escape(robot.name or '?')}[/]  {robot.dof} dof   [bold cyan]{escape(root)}[/]")
     nodes = {root: top}
     for j in robot.tree_joints:

@@ -6,7 +6,9 @@ are imported only when a file needs them.
 
 from __future__ import annotations
 
+import errno
 import os
+import stat
 from collections.abc import Mapping, Sequence
 
 from ..errors import ParseError
@@ -18,7 +20,7 @@ from .urdf_writer import urdf_from_robot, write_urdf
 
 __all__ = [
     "load", "read_urdf", "robot_from_urdf_string", "urdf_from_robot", "write_urdf",
-    "atomic_write_text", "ParseProblem", "ACCEPTED_EXTENSIONS",
+    "atomic_write_text", "ParseProblem", "ACCEPTED_EXTENSIONS", "check_regular_file",
 ]
 
 _URDF = (".urdf", ".xml")
@@ -42,15 +44,13 @@ def load(path: str | os.PathLike[str], *, package_paths: Sequence[str | os.PathL
         allow_eval: let xacro's ``$(eval ...)`` run (still sandboxed); off by default.
 
     Raises:
-        ParseError: no such file, an unknown extension (the message lists the accepted ones), or
-            a description that cannot be read.
+        ParseError: no such file, not a regular file (a folder, a FIFO, a device, a symbolic link
+            loop), an unknown extension (the message lists the accepted ones), or a description
+            that cannot be read.
     """
     name = os.fspath(path)
     lower = name.lower()
-    if not os.path.exists(name):
-        raise ParseError("no such file", name)
-    if os.path.isdir(name):
-        raise ParseError("is a directory; give a description file", name)
+    check_regular_file(name)
     if lower.endswith(_XACRO):
         from .xacro_sandbox import expand_xacro
 
@@ -64,3 +64,36 @@ def load(path: str | os.PathLike[str], *, package_paths: Sequence[str | os.PathL
     if lower.endswith(_URDF):
         return read_urdf(name, problems=problems)
     raise ParseError(f"unknown file type; robokin reads {', '.join(ACCEPTED_EXTENSIONS)}", name)
+
+
+def check_regular_file(path: str) -> None:
+    """Refuse anything but an existing regular file (symbolic links followed).
+
+    A FIFO or a device (``robot.urdf -> /dev/zero``) would block a reader or never end; a folder
+    or a link loop cannot be read at all.
+
+    Raises:
+        ParseError: with ``kind = "io"`` and the reason in a few words.
+    """
+    try:
+        mode = os.stat(path).st_mode
+    except OSError as exc:
+        if exc.errno == errno.ELOOP:
+            reason = "a symbolic link loop"
+        elif isinstance(exc, FileNotFoundError):
+            reason = "a broken symbolic link" if os.path.islink(path) else "no such file"
+        else:
+            reason = f"cannot read: {exc.strerror or exc}"
+        raise _io_error(reason, path) from None
+    if stat.S_ISDIR(mode):
+        raise _io_error("is a directory; give a description file", path)
+    if not stat.S_ISREG(mode):
+        kind = "a FIFO" if stat.S_ISFIFO(mode) else "a device" if stat.S_ISCHR(mode) or \
+            stat.S_ISBLK(mode) else "a socket" if stat.S_ISSOCK(mode) else "special"
+        raise _io_error(f"not a regular file ({kind}); robokin reads only regular files", path)
+
+
+def _io_error(reason: str, path: str) -> ParseError:
+    error = ParseError(reason, path)
+    error.kind = "io"  # type: ignore[attr-defined]  # the file, not its content
+    return error

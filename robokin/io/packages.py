@@ -23,6 +23,7 @@ from __future__ import annotations
 import functools
 import os
 import re
+import stat as _stat
 from collections import deque
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
@@ -191,10 +192,12 @@ def package_xml_name(folder: str | Path) -> str | None:
     """
     path = os.path.join(os.fspath(folder), "package.xml")
     try:
-        stat = os.stat(path)
+        st = os.stat(path)
     except OSError:
         return None
-    return _package_xml_name_cached(path, stat.st_mtime_ns, stat.st_size)
+    if not _stat.S_ISREG(st.st_mode):
+        return None  # a FIFO or a device named package.xml would block the search
+    return _package_xml_name_cached(path, st.st_mtime_ns, st.st_size)
 
 
 @functools.lru_cache(maxsize=4096)

@@ -14,6 +14,7 @@ import io
 import math
 import os
 import re
+import stat
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
@@ -128,6 +129,8 @@ def raw_table(ctx: Any) -> RawTable | None:
         st = os.stat(path)
     except (OSError, TypeError, ValueError):
         return None
+    if not stat.S_ISREG(st.st_mode):
+        return None  # a FIFO or a device would block or never end
     return _raw_cached(os.fspath(path), st.st_mtime_ns, st.st_size)
 
 

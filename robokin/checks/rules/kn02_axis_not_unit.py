@@ -7,7 +7,7 @@ from collections.abc import Iterator
 
 from ..rule import CheckContext, Finding, Rule
 from ._util import is_finite, num, opt, q, span_of
-from .kn01_axis_zero import MOVING_AXIS_TYPES
+from .kn01_axis_zero import MOVING_AXIS_TYPES, ZERO_LENGTH, axis_length
 
 __all__ = ["JointAxisNotUnit"]
 
@@ -41,9 +41,9 @@ class JointAxisNotUnit(Rule):
             axis = joint.axis
             if joint.type not in MOVING_AXIS_TYPES or axis is None or not is_finite(*axis):
                 continue
-            norm = math.hypot(*(float(c) for c in axis))
-            if norm >= 1e-12 and abs(norm - 1.0) > tol:
+            norm, unit = axis_length(axis)
+            if unit is not None and norm >= ZERO_LENGTH and abs(norm - 1.0) > tol:
                 shown = " ".join(num(c) for c in axis)
-                unit = " ".join(num(float(c) / norm) for c in axis)
-                yield Finding(f"{joint.type} joint {q(joint.name)}: axis ({shown}) has length {num(norm)}, "
-                              f"not 1; write ({unit})", span_of(joint.axis_span, joint))
+                length = num(norm) if math.isfinite(norm) else "beyond the largest float"
+                yield Finding(f"{joint.type} joint {q(joint.name)}: axis ({shown}) has length {length}, "
+                              f"not 1; write ({' '.join(num(c) for c in unit)})", span_of(joint.axis_span, joint))
