@@ -25,7 +25,7 @@ from numba import njit, prange
 
 from ..kinematics._chain_kernels import chain_fk, chain_jacobian, pose_error
 
-__all__ = ["METHOD_LM", "METHOD_NEWTON", "solve_first", "solve_batch", "solve_all", "uniform01"]
+__all__ = ["METHOD_LM", "METHOD_NEWTON", "solve_first", "solve_batch", "solve_all", "uniform01", "row_keys"]
 
 METHOD_LM = 0
 METHOD_NEWTON = 1
@@ -50,6 +50,19 @@ def uniform01(state, target, attempt, i):
     z = _mix(z + np.uint64(attempt) * g + np.uint64(2))
     z = _mix(z + np.uint64(i) * g + np.uint64(3))
     return float(z >> np.uint64(11)) * (1.0 / 9007199254740992.0)
+
+
+@njit(**_OPTS)
+def row_keys(rows):
+    """A 63-bit key per row of rows [N, m] (float64), hashing the rows' bit patterns, shape [N] int64."""
+    N, m = rows.shape
+    out = np.empty(N, dtype=np.int64)
+    for i in range(N):
+        h = np.uint64(0x243F6A8885A308D3)
+        for j in range(m):
+            h = _mix(h ^ np.float64(rows[i, j]).view(np.uint64))
+        out[i] = np.int64(h >> np.uint64(1))
+    return out
 
 
 @njit(**_OPTS)

@@ -97,11 +97,11 @@ class IKProblem:
     def n_targets(self) -> int:
         return self.R_target.shape[0]
 
-    @property
+    @cached_property
     def position_only(self) -> bool:
         return bool(np.all(self.weights[3:] == 0.0))
 
-    @property
+    @cached_property
     def seed_chain(self) -> np.ndarray:
         """The seeds' chain variables, shape (N, n)."""
         return self.seed[:, self.chain.variables]
@@ -111,17 +111,13 @@ class IKProblem:
         """A 63-bit key per target, a hash of its pose and its seed, shape (N,) int64. Random restarts
         are keyed on it (with ``random_state`` and the attempt number), so a target gets the same
         restarts alone or anywhere in a batch."""
-        bits = np.ascontiguousarray(np.concatenate(
-            [self.R_target.reshape(self.n_targets, 9), self.p_target, self.seed_chain], axis=1)).view(np.uint64)
-        h = np.full(self.n_targets, 0x243F6A8885A308D3, dtype=np.uint64)
-        with np.errstate(over="ignore"):
-            for column in bits.T:
-                h = _mix64(h ^ column)
-        return (h >> np.uint64(1)).astype(np.int64)
+        from ._kernel import row_keys
 
-    def sample_bounds(self) -> tuple[np.ndarray, np.ndarray]:
-        """Bounds random restarts are drawn from, shape (n,) each: the limits, [-pi, pi] for an
-        unbounded angle, and an empty range (the seed's value is kept) for an unbounded length."""
+        rows = np.concatenate([self.R_target.reshape(self.n_targets, 9), self.p_target, self.seed_chain], axis=1)
+        return row_keys(np.ascontiguousarray(rows))
+
+    @cached_property
+    def _sample_bounds(self) -> tuple[np.ndarray, np.ndarray]:
         lo, hi = self.lower.copy(), self.upper.copy()
         unbounded = ~(np.isfinite(lo) & np.isfinite(hi))
         angle = unbounded & self.chain.angular
@@ -129,6 +125,11 @@ class IKProblem:
         length = unbounded & ~self.chain.angular
         lo[length], hi[length] = 0.0, 0.0
         return lo, hi
+
+    def sample_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """Bounds random restarts are drawn from, shape (n,) each: the limits, [-pi, pi] for an
+        unbounded angle, and an empty range (the seed's value is kept) for an unbounded length."""
+        return self._sample_bounds
 
     def reach(self) -> float:
         """An upper bound of the distance from the base origin the tip can reach [m]: the sum of the
@@ -140,13 +141,6 @@ class IKProblem:
             span = max(abs(self.lower[v]), abs(self.upper[v]))
             total += abs(ch.mult[e]) * span + abs(ch.off[e])
         return total
-
-
-def _mix64(z: np.ndarray) -> np.ndarray:
-    """splitmix64's finaliser over uint64 arrays (wrapping arithmetic)."""
-    z = (z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
-    z = (z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
-    return z ^ (z >> np.uint64(31))
 
 
 def _as_targets(target: Any) -> tuple[np.ndarray, np.ndarray, bool, bool]:
@@ -168,7 +162,7 @@ def _as_targets(target: Any) -> tuple[np.ndarray, np.ndarray, bool, bool]:
     T = T.reshape(-1, 4, 4)
     R = T[:, :3, :3]
     ortho = np.abs(R @ np.swapaxes(R, 1, 2) - np.eye(3)).max(axis=(1, 2))
-    det = np.linalg.det(R)
+    det = np.einsum("ni,ni->n", R[:, 0], np.cross(R[:, 1], R[:, 2]))
     bad = np.flatnonzero((ortho > _ROTATION_TOL) | (det < 0))
     if bad.size:
         which = f"target {bad[0]}" if batched else "the target"

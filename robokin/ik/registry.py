@@ -21,7 +21,8 @@ from ..errors import SolverUnavailableError, UnknownNameError
 if TYPE_CHECKING:
     from .backend import Backend
 
-__all__ = ["SolverEntry", "register", "unregister", "solver_entries", "get_backend", "ENTRY_POINT_GROUP"]
+__all__ = ["SolverEntry", "register", "unregister", "solver_entries", "get_backend", "get_entry", "registered",
+           "ENTRY_POINT_GROUP"]
 
 ENTRY_POINT_GROUP = "robokin.ik_solvers"
 
@@ -174,6 +175,11 @@ def solver_entries() -> list[SolverEntry]:
     """Every registered backend, built-ins first, then plugins, each group by name."""
     _load_plugins()
     return sorted(_REGISTRY.values(), key=lambda e: (e.origin != "builtin", e.name))
+
+
+def registered(name: str) -> SolverEntry | None:
+    """The entry called ``name`` among the built-ins and loaded plugins, or None (no error built)."""
+    return _REGISTRY.get(name)
 
 
 def get_entry(name: str) -> SolverEntry:

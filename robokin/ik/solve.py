@@ -10,7 +10,7 @@ import numpy as np
 from ..errors import ModelError, SolverUnavailableError
 from .backend import Candidates
 from .problem import build_problem
-from .registry import get_entry
+from .registry import get_entry, registered
 from .result import IKBatchResult, IKResult
 from .verify import verify
 
@@ -33,12 +33,14 @@ def select_backend(solver: str, problem: IKProblem) -> tuple[str, Backend]:
         ModelError: the named backend cannot solve this problem (the reason is given).
     """
     if solver == "auto":
-        try:
-            entry = get_entry("analytic")
-            if entry.available and entry.backend().applies(problem) is None:
-                return "analytic", entry.backend()
-        except (KeyError, SolverUnavailableError):
-            pass
+        entry = registered("analytic")
+        if entry is not None and entry.available:
+            try:
+                backend = entry.backend()
+                if backend.applies(problem) is None:
+                    return "analytic", backend
+            except SolverUnavailableError:
+                pass
         solver = "lm"
     backend = get_entry(solver).backend()
     reason = backend.applies(problem)
@@ -119,9 +121,30 @@ def _reason(problem: IKProblem, i: int, any_candidate: bool, any_in_limits: bool
     return text
 
 
+def _assemble_one(problem: IKProblem, candidates: Candidates, solver: str, start: float) -> IKResult:
+    """assemble() for one target and one candidate, the common case, without the general bookkeeping."""
+    x, in_limits, pos, rot, ok = verify(problem, candidates.x[0], np.zeros(1, dtype=np.int64))
+    q = problem.seed[0].copy()
+    q[problem.chain.variables] = x[0]
+    success = bool(ok[0])
+    reason = None if success else _reason(problem, 0, True, bool(in_limits[0]), float(pos[0]), float(rot[0]),
+                                          int(candidates.restarts[0]), candidates.notes[0] if candidates.notes
+                                          else None)
+    label = (str(candidates.branches[0, 0]),) if success and candidates.branches is not None else ()
+    return IKResult(success=success, q=q, solutions=q[None, :] if success else np.zeros((0, len(q))),
+                    position_error=float(pos[0]), rotation_error=float(rot[0]),
+                    solution_errors=np.array([[pos[0], rot[0]]]) if success else np.zeros((0, 2)),
+                    solver=solver, iterations=int(candidates.iterations[0]), restarts=int(candidates.restarts[0]),
+                    time_s=time.perf_counter() - start, reason=reason, base=problem.base, tip=problem.tip,
+                    joint_names=problem.compiled.joint_names, chain_joints=problem.chain.names, branches=label,
+                    position_only=problem.position_only)
+
+
 def assemble(problem: IKProblem, candidates: Candidates, solver: str, start: float) -> IKResult | IKBatchResult:
     """Verify the candidates and build the result (shared by every backend)."""
     N, K, n = candidates.x.shape
+    if N == 1 and K == 1 and not problem.batched and not np.any(np.isnan(candidates.x)):
+        return _assemble_one(problem, candidates, solver, start)
     flat = candidates.x.reshape(N * K, n)
     owner = np.repeat(np.arange(N), K)
     present = ~np.any(np.isnan(flat), axis=1) if n else np.ones(N * K, dtype=bool)

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -78,7 +79,7 @@ class Chain:
         """Number of chain variables."""
         return len(self.variables)
 
-    @property
+    @cached_property
     def continuous(self) -> np.ndarray:
         """Angular variables without bounds (continuous joints, planar and floating rotations)."""
         return self.angular & ~np.isfinite(self.lower) & ~np.isfinite(self.upper)

@@ -39,6 +39,8 @@ def run_attempts(problem: IKProblem, method: int, max_attempts: int, max_iterati
     """Run the compiled loop for every target: the first converged attempt of each, or its closest."""
     from .. import _kernel as K
 
+    if problem.n_targets == 1:
+        return _run_one(problem, method, max_attempts, max_iterations)
     args, lo_s, hi_s = _common(problem)
     N, n = problem.n_targets, problem.chain.n
     seeds = np.ascontiguousarray(np.clip(problem.seed_chain, problem.lower, problem.upper))
@@ -58,19 +60,10 @@ def run_attempts(problem: IKProblem, method: int, max_attempts: int, max_iterati
     scale = np.array([1.0 / problem.tol_pos, 1.0 / problem.tol_rot])
     while a0 < max_attempts and not np.all(done):
         a1 = min(max_attempts, a0 + block)
-        if N == 1:
-            a, it, ep, er = K.solve_first(*args, problem.R_target[0], problem.p_target[0], *tail, seeds[0],
-                                          problem.lower, problem.upper, lo_s, hi_s, method, problem.tol_pos,
-                                          problem.tol_rot, max_iterations, stall, LAMBDA_SCALE, LAMBDA_BIAS,
-                                          a0, a1, problem.random_state, keys[0], x_out[0])
-            attempt_out[0], errors[0] = a, (ep, er)
-            iters[0] += it
-        else:
-            active = ~done
-            K.solve_batch(*args, problem.R_target, problem.p_target, *tail, seeds, problem.lower, problem.upper,
-                          lo_s, hi_s, method, problem.tol_pos, problem.tol_rot, max_iterations, stall,
-                          LAMBDA_SCALE, LAMBDA_BIAS, a0, a1, problem.random_state, keys,
-                          active, x_out, attempt_out, iters, errors)
+        K.solve_batch(*args, problem.R_target, problem.p_target, *tail, seeds, problem.lower, problem.upper,
+                      lo_s, hi_s, method, problem.tol_pos, problem.tol_rot, max_iterations, stall,
+                      LAMBDA_SCALE, LAMBDA_BIAS, a0, a1, problem.random_state, keys,
+                      ~done, x_out, attempt_out, iters, errors)
         score = errors @ scale
         better = ~done & (score < best_score)
         best_x[better], best_score[better] = x_out[better], score[better]
@@ -82,6 +75,36 @@ def run_attempts(problem: IKProblem, method: int, max_attempts: int, max_iterati
             break
     restarts = np.where(attempt_out >= 0, attempt_out, a0 - 1).astype(np.int64)
     return Candidates(best_x[:, None, :], iters, restarts)
+
+
+def _run_one(problem: IKProblem, method: int, max_attempts: int, max_iterations: int) -> Candidates:
+    """run_attempts for one target, on the calling thread, with as little Python around it as can be."""
+    from .. import _kernel as K
+
+    args, lo_s, hi_s = _common(problem)
+    seed = np.clip(problem.seed_chain[0], problem.lower, problem.upper)
+    stall = STALL if method == K.METHOD_LM else max_iterations
+    key = problem.target_keys[0]
+    x, best_x = np.empty(problem.chain.n), seed
+    best_score, total, a0, block, deadline = np.inf, 0, 0, _FIRST_BLOCK, None
+    while a0 < max_attempts:
+        a1 = min(max_attempts, a0 + block)
+        a, it, ep, er = K.solve_first(*args, problem.R_target[0], problem.p_target[0], problem.weights, seed,
+                                      problem.lower, problem.upper, lo_s, hi_s, method, problem.tol_pos,
+                                      problem.tol_rot, max_iterations, stall, LAMBDA_SCALE, LAMBDA_BIAS,
+                                      a0, a1, problem.random_state, key, x)
+        total += it
+        if a >= 0:
+            return Candidates(x[None, None, :], np.array([total]), np.array([a]))
+        score = ep / problem.tol_pos + er / problem.tol_rot
+        if score < best_score:
+            best_score, best_x = score, x.copy()
+        a0, block = a1, min(2 * block, _MAX_BLOCK)
+        now = time.perf_counter()
+        deadline = deadline or now + problem.timeout
+        if now > deadline:
+            break
+    return Candidates(best_x[None, None, :], np.array([total]), np.array([a0 - 1]))
 
 
 def run_all(problem: IKProblem, method: int, max_attempts: int, max_iterations: int) -> Candidates:
