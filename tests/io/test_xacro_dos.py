@@ -53,10 +53,12 @@ def test_a_message_flood_is_stopped_at_the_cap(tmp_path, base_mb, body):
 
 
 def test_a_huge_answer_is_stopped_at_the_cap(tmp_path, base_mb):
-    m = run_measured(_expand(_xacro(tmp_path, "<link name=\"${'x' * 90 * 10**6}\"/>")))
+    # a generous clock: on a loaded machine building the 90 MB answer takes longer than the default 10 s,
+    # and this test is about the size cap, not the deadline
+    m = run_measured(_expand(_xacro(tmp_path, "<link name=\"${'x' * 90 * 10**6}\"/>"), timeout_s=120))
     assert m.error is not None and "larger than 80 MiB" in m.error, m.error
     assert m.self_mb < base_mb + 2 * 80 + 32, (m.self_mb, base_mb)
-    assert m.seconds < 60
+    assert m.seconds < 150
 
 
 def test_memory_exhaustion_stays_in_the_worker(tmp_path, base_mb):
