@@ -159,7 +159,7 @@ def workspace(robot: Robot, tip: str, *, base: str | None = None, samples: int =
               voxel: float | None = None, random_state: int = 0,
               limits: Mapping[str, tuple[float, float]] | None = None,
               manipulability_share: float = 0.125, dexterous: bool = False, orientations: int = 50,
-              solver: str = "auto", ik: IKFunction | None = None, client: Any = None,
+              solver: str = "auto", ik_attempts: int = 50, ik: IKFunction | None = None, client: Any = None,
               progress: Progress | None = None) -> Workspace:
     """Sample the workspace of ``tip`` relative to ``base``.
 
@@ -177,6 +177,8 @@ def workspace(robot: Robot, tip: str, *, base: str | None = None, samples: int =
         dexterous: also build the reachability map and the dexterous volume (batch IK).
         orientations: orientations tested per voxel for the map (K).
         solver: the IK solver for the map.
+        ik_attempts: IK attempts per target for the map (see
+            :class:`.workspace_dexterous.RobokinIK`).
         ik: replaces ``robokin.ik`` for the map: ``ik(robot, T (N, 4, 4), tip, base) -> (N,) bool``.
         client: a ``distributed.Client`` to run the chunks on; None runs them here.
         progress: called as ``progress(phase, done, total)`` after every task.
@@ -192,6 +194,15 @@ def workspace(robot: Robot, tip: str, *, base: str | None = None, samples: int =
         raise RobokinError(f"--random-state must be a non-negative integer, not {random_state}")
     if not 0.0 <= manipulability_share <= 1.0:
         raise RobokinError(f"the manipulability share must lie in [0, 1], not {manipulability_share:g}")
+    solve = None
+    if dexterous:
+        if orientations < 1:
+            raise RobokinError(f"--orientations must be at least 1, not {orientations}")
+        if ik is None and solver != "auto":
+            from ..ik.registry import get_backend
+
+            get_backend(solver)  # an unknown or unavailable solver fails now, not after the sampling
+        solve = ik or default_ik(solver, ik_attempts)
     variables = chain_variables(cr, tip, base)
     base_name = base if base is not None else cr.link_names[0]
     if not variables:
@@ -225,7 +236,7 @@ def workspace(robot: Robot, tip: str, *, base: str | None = None, samples: int =
     share = dex = oris = None
     if dexterous:
         oris = orientation_set(shape, orientations)
-        share, dex = _dexterous(robot, spec, occupied, oris, ik or default_ik(solver), client, progress)
+        share, dex = _dexterous(robot, spec, occupied, oris, solve, client, progress)
         if shape.rotation_rank == 2:
             notes.append("the tip's orientation turns about only two independent axes, so no voxel "
                          "reaches every orientation")

@@ -77,24 +77,33 @@ def orientation_set(pilot: Pilot, count: int) -> np.ndarray:
 
 class RobokinIK:
     """Batch IK by ``robokin.ik``: the verified success flags of its result (picklable, so it
-    travels to Dask workers)."""
+    travels to Dask workers).
 
-    def __init__(self, solver: str = "auto") -> None:
+    Args:
+        solver: the backend (``"auto"``).
+        max_attempts: attempts per target (the seed, then seeded random restarts). The map asks
+            many targets that are out of reach, and each of those spends every attempt, so the
+            default is well below ``robokin.ik``'s; a reachable target missed for want of attempts
+            lowers its voxel's share (the map is a lower bound).
+    """
+
+    def __init__(self, solver: str = "auto", max_attempts: int = 50) -> None:
         self.solver = solver
+        self.max_attempts = max_attempts
 
     def __call__(self, robot: Robot, T_targets: np.ndarray, tip: str, base: str | None) -> np.ndarray:
         import robokin
 
-        solve = getattr(robokin, "ik", None)
-        if solve is None:
-            raise RobokinError("--dexterous needs batch IK (robokin.ik), which this installation lacks")
-        result = solve(robot, T_targets, tip=tip, base=base, solver=self.solver)
+        result = robokin.ik(robot, T_targets, tip=tip, base=base, solver=self.solver,
+                            max_attempts=self.max_attempts)
         return np.asarray(result.success, dtype=bool).reshape(len(T_targets))
 
 
-def default_ik(solver: str = "auto") -> IKFunction:
-    """Batch IK by ``robokin.ik`` with this solver."""
-    return RobokinIK(solver)
+def default_ik(solver: str = "auto", max_attempts: int = 50) -> IKFunction:
+    """Batch IK by ``robokin.ik`` with this solver and budget."""
+    if max_attempts < 1:
+        raise RobokinError(f"--ik-attempts must be at least 1, not {max_attempts}")
+    return RobokinIK(solver, max_attempts)
 
 
 def ik_successes(robot: Robot, tip: str, base: str | None, ik: IKFunction,

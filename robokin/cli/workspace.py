@@ -88,6 +88,8 @@ def workspace(
     orientations: Annotated[int, typer.Option(
         "--orientations", "-k", help="Orientations tested per voxel with --dexterous.")] = 50,
     solver: Annotated[str, typer.Option("--solver", help="IK solver for --dexterous.")] = "auto",
+    ik_attempts: Annotated[int, typer.Option(
+        "--ik-attempts", help="IK attempts per target with --dexterous (more: fewer reachable poses missed).")] = 50,
     random_state: Annotated[int, typer.Option("--random-state", help="Seed of the samples.")] = 0,
     limit: Annotated[list[str] | None, typer.Option(
         "--limit", help="Sampling range NAME=LOWER:UPPER replacing the joint's limits (repeatable).")] = None,
@@ -123,7 +125,7 @@ def workspace(
     with open_client(dask, workers) as client, _progress() as progress:
         ws = run(robot, tip, base=base, samples=n, voxel=voxel, random_state=random_state, limits=limits,
                  manipulability_share=manipulability_share, dexterous=dexterous, orientations=orientations,
-                 solver=solver, client=client, progress=progress)
+                 solver=solver, ik_attempts=ik_attempts, client=client, progress=progress)
     if output is not None:
         ws.save(str(output), protect=tuple(protect))
     if plot is not None:

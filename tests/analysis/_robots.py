@@ -7,6 +7,9 @@ Every arm lies in the xy plane of its base (all joint axes along z) unless said 
 - ``three_r(l1, l2, l3)``: the same with a third joint, the tool l3 beyond it.
 - ``shell(a, b)``: yaw (z, continuous), pitch (y, [-pi/2, pi/2]), then a prismatic joint along x
   in [a, b]: the tip sweeps the spherical shell a <= r <= b.
+- ``shell_wrist(a, b, lt)``: the shell arm carrying a spherical wrist (continuous z, y, z joints
+  whose axes meet at the slider's end) and a tool lt along the last z axis: 6 dof, every
+  orientation at every wrist centre in the shell.
 """
 
 from __future__ import annotations
@@ -55,6 +58,20 @@ def shell(a: float, b: float) -> Robot:
             + _joint("r", "pitch", "tip", "0 0 0", a, b, axis="1 0 0", kind="prismatic")
             + "</robot>")
     return robot_from_urdf_string(text, "shell.urdf")
+
+
+def shell_wrist(a: float, b: float, lt: float) -> Robot:
+    text = ('<robot name="shell_wrist"><link name="base"/><link name="yaw"/><link name="pitch"/><link name="slide"/>'
+            '<link name="w1"/><link name="w2"/><link name="w3"/><link name="tool"/>'
+            + _joint("q1", "base", "yaw", "0 0 0", None, None)
+            + _joint("q2", "yaw", "pitch", "0 0 0", -math.pi / 2, math.pi / 2, axis="0 1 0")
+            + _joint("r", "pitch", "slide", "0 0 0", a, b, axis="1 0 0", kind="prismatic")
+            + _joint("q4", "slide", "w1", "0 0 0", None, None, axis="0 0 1")
+            + _joint("q5", "w1", "w2", "0 0 0", None, None, axis="0 1 0")
+            + _joint("q6", "w2", "w3", "0 0 0", None, None, axis="0 0 1")
+            + f'<joint name="tool_fix" type="fixed"><parent link="w3"/><child link="tool"/>'
+              f'<origin xyz="0 0 {lt!r}"/></joint></robot>')
+    return robot_from_urdf_string(text, "shell_wrist.urdf")
 
 
 class PlanarThreeRIK:

@@ -107,3 +107,25 @@ def test_missing_distributed_on_the_command_line(run, monkeypatch):
     assert r.exit_code == 2
     assert r.stderr.strip().splitlines() == [
         'robokin: error: --workers needs distributed, which is not installed: pip install "robokin[dask]"']
+
+
+def test_cluster_gives_the_local_reachability_map(cluster_client):
+    """The map's IK runs on the workers too; restarts are seeded per target, so the shares agree."""
+    from ._robots import three_r
+
+    robot = three_r(0.5, 0.4, 0.1)
+    kwargs = dict(samples=50_000, voxel=0.15, dexterous=True, orientations=6, manipulability_share=0.0)
+    local = workspace(robot, "tool", **kwargs)
+    remote = workspace(robot, "tool", client=cluster_client, **kwargs)
+    assert np.isfinite(local.share).sum() > 50 and 0 < np.nanmean(local.share) < 1
+    assert np.array_equal(local.share, remote.share, equal_nan=True)
+    assert local.summary() == remote.summary()
+
+
+def test_dask_address_on_the_command_line(run, cluster_client):
+    args = ("workspace", ROBOTS / "puma560.urdf", "--tip", "link6", "--samples", "300000", "--voxel", "0.1",
+            "--format", "json", "--random-state", "5")
+    local = run(*args)
+    cluster = run(*args, "--dask", cluster_client.scheduler.address)
+    assert local.exit_code == cluster.exit_code == 0, cluster.stderr
+    assert local.json() == cluster.json()

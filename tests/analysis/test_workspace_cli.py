@@ -142,15 +142,6 @@ def test_unbounded_length_asks_for_a_limit(run):
     assert tip_ok == 2
 
 
-def test_workers_give_the_local_answer(run):
-    args = ("workspace", ROBOTS / "puma560.urdf", "--tip", "link6", "--samples", "300000", "--voxel", "0.1",
-            "--format", "json", "--random-state", "5")
-    local = run(*args)
-    cluster = run(*args, "--workers", "2")
-    assert local.exit_code == cluster.exit_code == 0, cluster.stderr
-    assert local.json() == cluster.json()
-
-
 def test_plot_command(run, tmp_path):
     out = tmp_path / "puma.png"
     r = run("plot", ROBOTS / "puma560.dh.yaml", "0", "-45", "90", "0", "30", "0", "--deg", "-o", out,
@@ -178,3 +169,23 @@ def test_plot_user_errors(run, tmp_path, monkeypatch, args, message):
     lines = r.stderr.strip().splitlines()
     assert len(lines) == 1 and message in lines[0]
     assert not (tmp_path / "x.png").exists()
+
+
+def test_dexterous_on_the_command_line(run, tmp_path):
+    out = tmp_path / "map.npz"
+    r = run("workspace", ROBOTS / "planar3r.urdf", "--tip", "tool", "--samples", "50000", "--voxel", "0.1",
+            "--dexterous", "--orientations", "8", "--format", "json", "-o", out)
+    assert r.exit_code == 0, r.stderr
+    d = r.json()
+    assert d["orientations"] == 8 and d["dexterous_volume"] == 0.0
+    assert 0.0 < d["dexterous_area"] < d["area"]
+    with np.load(out) as z:
+        share, counts = z["share"], z["counts"]
+        assert np.array_equal(np.isfinite(share), counts > 0)
+        assert set(np.unique(share[np.isfinite(share)] * 8).round(9)) <= set(range(9))
+        assert (share == 1.0).sum() == d["dexterous_voxels"]
+        assert z["orientations"].shape == (8, 3, 3)
+    r = run("workspace", ROBOTS / "planar3r.urdf", "--tip", "tool", "--dexterous", "--solver", "nope")
+    assert r.exit_code == 2 and "unknown solver 'nope'" in r.stderr
+    r = run("workspace", ROBOTS / "planar3r.urdf", "--tip", "tool", "--dexterous", "--orientations", "0")
+    assert r.exit_code == 2 and "--orientations must be at least 1" in r.stderr

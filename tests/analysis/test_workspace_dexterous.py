@@ -25,7 +25,7 @@ from robokin.analysis.workspace import workspace
 from robokin.analysis.workspace_dexterous import orientation_set, super_fibonacci_quaternions
 from robokin.analysis.workspace_sampling import Pilot
 
-from ._robots import PlanarThreeRIK, shell, three_r
+from ._robots import PlanarThreeRIK, shell, shell_wrist, three_r
 
 L1, L2, L3 = 0.5, 0.4, 0.1
 
@@ -130,3 +130,69 @@ def test_rank_two_arm_has_no_dexterous_voxel():
     assert ws.rotation_rank == 2
     assert ws.dexterous_volume == 0.0
     assert any("two independent axes" in n for n in ws.notes)
+
+
+# -- the same maps on robokin's own batch IK ------------------------------------------------------
+
+def _expected_share(ws, reachable_k) -> np.ndarray:
+    """Per tested voxel, the share of the orientations reachable in closed form."""
+    keys = np.flatnonzero(np.isfinite(ws.share.ravel()))
+    centres = ws.grid.centres(keys)
+    ok = np.stack([reachable_k(centres, R) for R in ws.orientations], axis=1)
+    return keys, ok.mean(axis=1)
+
+
+def _compare_with_closed_form(ws, reachable_k, missed_share):
+    keys, expected = _expected_share(ws, reachable_k)
+    got = ws.share.ravel()[keys]
+    K = len(ws.orientations)
+    # no orientation is reported reached that cannot be (every IK answer is verified by FK) ...
+    assert np.all(got <= expected + 1e-12)
+    # ... and few reachable ones are missed (numeric IK with a bounded number of restarts)
+    missed = (expected - got).sum() * K
+    assert missed <= missed_share * expected.sum() * K, (missed, expected.sum() * K)
+    return keys, expected, got
+
+
+def test_planar_three_r_map_by_batch_ik():
+    """The planar 3R's map by ``robokin.ik``: every voxel's share against the closed form, and
+    the dexterous ring of radii 0.2 and 0.8 m."""
+    K = 12
+    ws = workspace(three_r(L1, L2, L3), "tool", samples=200_000, voxel=0.05, dexterous=True, orientations=K,
+                   manipulability_share=0.0)
+
+    def reachable(p, R):
+        phi = math.atan2(R[1, 0], R[0, 0])
+        w = np.linalg.norm(p[:, :2] - L3 * np.array([math.cos(phi), math.sin(phi)]), axis=1)
+        return (w >= abs(L1 - L2)) & (w <= L1 + L2)
+
+    keys, expected, got = _compare_with_closed_form(ws, reachable, 0.002)
+    exact = math.pi * ((L1 + L2 - L3) ** 2 - (abs(L1 - L2) + L3) ** 2)
+    assert abs(ws.dexterous.value - exact) <= ws.dexterous.uncertainty < 0.25 * exact
+    r = np.linalg.norm(ws.grid.centres(keys)[:, :2], axis=1)
+    assert r[got == 1.0].max() <= L1 + L2 - L3 + 0.05 and r[got == 1.0].min() >= abs(L1 - L2) + L3 - 0.05
+
+
+def test_spatial_six_dof_map_by_batch_ik():
+    """A 6-dof arm over SO(3): the shell arm (wrist centre anywhere in a <= |w| <= b) with a
+    spherical wrist and a tool lt beyond it. The tip reaches position p with orientation R when
+    w = p - lt R e_z lies in the shell; over all R, w runs over the sphere of radius lt about p,
+    so the dexterous workspace is the shell a + lt <= |p| <= b - lt, of volume
+    4/3 pi ((b - lt)^3 - (a + lt)^3)."""
+    a, b, lt = 0.3, 0.9, 0.1
+    ws = workspace(shell_wrist(a, b, lt), "tool", samples=300_000, voxel=0.2, dexterous=True, orientations=12,
+                   manipulability_share=0.0)
+    assert ws.rotation_rank == 3 and ws.orientations.shape == (12, 3, 3)
+
+    def reachable(p, R):
+        w = np.linalg.norm(p - lt * R[:, 2], axis=1)
+        return (w >= a) & (w <= b)
+
+    keys, expected, got = _compare_with_closed_form(ws, reachable, 0.01)
+    r = np.linalg.norm(ws.grid.centres(keys), axis=1)
+    shell_of_dexterity = (r >= a + lt) & (r <= b - lt)
+    assert shell_of_dexterity.sum() > 50 and np.all(expected[shell_of_dexterity] == 1.0)
+    found = got == 1.0
+    assert np.all(expected[found] == 1.0)
+    assert found.sum() >= 0.95 * (expected == 1.0).sum()
+    assert ws.dexterous.voxels == found.sum()
