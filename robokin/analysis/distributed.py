@@ -6,8 +6,9 @@ The pieces every batched command needs (``robokin workspace``, ``robokin ik --in
   scheduler (``address="tcp://host:8786"``), or yields None to run in this process;
 - :func:`map_ordered` runs ``fn(*shared, task)`` for every task and yields the results in task
   order. On a cluster the ``shared`` objects (the robot) travel to every worker once, by a
-  broadcast scatter, and each task carries only a reference; at most a few tasks per worker
-  thread are queued, so results never pile up in memory.
+  broadcast scatter, and each task carries only a reference; each worker process keeps the first
+  copy it received, so it compiles the robot once; at most a few tasks per worker thread are
+  queued, so results never pile up in memory.
 
 Results come back in task order whatever the cluster does, so a reduction over them in that
 order is bit-for-bit the local one. ``distributed`` is an optional extra: without it the error
@@ -18,7 +19,9 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
-from collections import deque
+import threading
+import uuid
+from collections import OrderedDict, deque
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from typing import Any
 
@@ -63,10 +66,14 @@ def open_client(address: str | None = None, workers: int | None = None, *,
             raise RobokinError(f"--workers must be at least 1, not {workers}")
         import logging
 
-        # no dashboard; the scheduler's small HTTP server on a free port, not on 8787
-        cluster = distributed.LocalCluster(n_workers=workers, threads_per_worker=1, processes=processes,
-                                           dashboard_address=None, silence_logs=logging.ERROR,
-                                           scheduler_kwargs={"dashboard": False, "dashboard_address": "127.0.0.1:0"})
+        import dask
+
+        # no dashboard; the scheduler's small HTTP server on a free port, not on 8787; no active
+        # memory manager, which would drop the workers' replicas of the broadcast robot
+        with dask.config.set({"distributed.scheduler.active-memory-manager.start": False}):
+            cluster = distributed.LocalCluster(
+                n_workers=workers, threads_per_worker=1, processes=processes, dashboard_address=None,
+                silence_logs=logging.ERROR, scheduler_kwargs={"dashboard": False, "dashboard_address": "127.0.0.1:0"})
         try:
             with distributed.Client(cluster) as client:
                 yield client
@@ -118,11 +125,12 @@ def map_ordered(fn: Callable[..., Any], tasks: Iterable[Any], *, client: Any = N
             yield fn(*shared, task)
         return
     refs = [client.scatter(portable(obj), broadcast=True, hash=False) for obj in shared]
+    token = uuid.uuid4().hex
     limit = max_in_flight or 2 * worker_threads(client)
     pending: deque = deque()
     try:
         for task in tasks:
-            pending.append(client.submit(fn, *refs, task, pure=False))
+            pending.append(client.submit(_call_shared, fn, token, *refs, task, pure=False))
             if len(pending) >= limit:
                 yield _result(pending.popleft())
         while pending:
@@ -130,6 +138,29 @@ def map_ordered(fn: Callable[..., Any], tasks: Iterable[Any], *, client: Any = N
     finally:
         if pending:
             client.cancel(list(pending))
+
+
+#: per worker process: token of a map_ordered call -> its shared objects as first received
+_PROCESS_SHARED: OrderedDict[str, tuple] = OrderedDict()
+_PROCESS_SHARED_LOCK = threading.Lock()
+_PROCESS_SHARED_SIZE = 8
+
+
+def _call_shared(fn: Callable[..., Any], token: str, *args: Any) -> Any:
+    """Run ``fn(*shared, task)`` on a worker with the shared objects this process received first
+    for this call. A scheduler may drop a worker's replica of scattered data and fetch it again
+    (Dask's active memory manager does), which would give a second copy of the robot to compile;
+    keying on the call's token keeps one per process."""
+    *shared, task = args
+    with _PROCESS_SHARED_LOCK:
+        kept = _PROCESS_SHARED.get(token)
+        if kept is None:
+            kept = _PROCESS_SHARED[token] = tuple(shared)
+            while len(_PROCESS_SHARED) > _PROCESS_SHARED_SIZE:
+                _PROCESS_SHARED.popitem(last=False)
+        else:
+            _PROCESS_SHARED.move_to_end(token)
+    return fn(*kept, task)
 
 
 def _result(future: Any) -> Any:
