@@ -220,8 +220,12 @@ class _Writer:
             return key
         uri, _, local = key[1:].partition("}")
         prefix = _KNOWN_NAMESPACES.get(uri) or self.prefixes.get(uri)
-        if prefix is None:
-            prefix = f"ns{len(self.prefixes)}"
+        if prefix is None:  # a fresh prefix, never one the document already declares
+            used = {p for p, _ in self.declarations if p is not None} | set(_KNOWN_NAMESPACES.values())
+            n = len(self.prefixes)
+            while f"ns{n}" in used:
+                n += 1
+            prefix = f"ns{n}"
             self.prefixes[uri] = prefix
             self.declarations.append((prefix, uri))
         return f"{prefix}:{local}"
