@@ -15,12 +15,17 @@ def rpy_from_matrix(R: np.ndarray) -> np.ndarray:
 
     R shape (..., 3, 3) (a 4x4 is accepted); returns (..., 3). Pitch in [-pi/2, pi/2]; at the
     gimbal lock (|pitch| = pi/2) roll is set to 0 and yaw carries the rotation.
+
+    Yaw comes from the first column; roll and pitch from Rz(yaw)^T R = Ry(pitch) Rx(roll), whose
+    second row is (0, cos roll, -sin roll): entries of size ~1 even near the lock, where
+    atan2(R21, R22) would divide two numbers of size cos(pitch) and lose their digits.
     """
     R = np.asarray(R, dtype=float)[..., :3, :3]
-    pitch = np.arctan2(-R[..., 2, 0], np.hypot(R[..., 0, 0], R[..., 1, 0]))
     lock = np.hypot(R[..., 0, 0], R[..., 1, 0]) < 1e-12
-    roll = np.where(lock, 0.0, np.arctan2(R[..., 2, 1], R[..., 2, 2]))
     yaw = np.where(lock, np.arctan2(-R[..., 0, 1], R[..., 1, 1]), np.arctan2(R[..., 1, 0], R[..., 0, 0]))
+    cy, sy = np.cos(yaw), np.sin(yaw)
+    pitch = np.arctan2(-R[..., 2, 0], cy * R[..., 0, 0] + sy * R[..., 1, 0])
+    roll = np.where(lock, 0.0, np.arctan2(sy * R[..., 0, 2] - cy * R[..., 1, 2], cy * R[..., 1, 1] - sy * R[..., 0, 1]))
     return np.stack([roll, pitch, yaw], axis=-1)
 
 

@@ -189,3 +189,23 @@ def test_tangent_map_is_not_the_identity_where_it_matters(name, robots_dir, load
     D = tangent_map(pmap, q)
     assert D.shape == (pmap.model.nv, robot.dof)
     assert np.abs(D - np.eye(*D.shape)).max() > 0.1
+
+
+@pytest.mark.parametrize("part,rows", [("full", slice(0, 6)), ("position", slice(0, 3)), ("rotation", slice(3, 6))])
+def test_manipulability_is_the_product_of_pinocchios_singular_values(part, rows, robots_dir, load_robot):
+    from robokin.kinematics import manipulability
+
+    require_pinocchio()
+    path = robots_dir / "panda.urdf"
+    robot = load_robot(path)
+    pmap = PinocchioMap(path, robot.joint_names)
+    Q = random_configurations(robot.joint_names, read_joints(path), 6, 17)
+    tip, base = "panda_link8", "panda_link2"
+    for where in (None, base):
+        expected = [np.prod(np.linalg.svd(pinocchio_jacobians(pmap, q, tip, where)["base"][rows], compute_uv=False))
+                    for q in Q]
+        got = manipulability(robot, Q, tip, base=where, part=part)
+        assert got.shape == (6,)
+        np.testing.assert_allclose(got, expected, rtol=1e-9, atol=1e-15)
+        assert manipulability(robot, Q[0], tip, base=where, part=part) == pytest.approx(expected[0], rel=1e-9)
+    assert min(expected) > 1e-6  # away from singularities: a wrong row block would not agree by chance
