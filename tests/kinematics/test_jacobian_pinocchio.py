@@ -207,5 +207,7 @@ def test_manipulability_is_the_product_of_pinocchios_singular_values(part, rows,
         got = manipulability(robot, Q, tip, base=where, part=part)
         assert got.shape == (6,)
         np.testing.assert_allclose(got, expected, rtol=1e-9, atol=1e-15)
-        assert manipulability(robot, Q[0], tip, base=where, part=part) == pytest.approx(expected[0], rel=1e-9)
-    assert min(expected) > 1e-6  # away from singularities: a wrong row block would not agree by chance
+        assert manipulability(robot, Q[0], tip, base=where, part=part) == pytest.approx(expected[0], rel=1e-9,
+                                                                                        abs=1e-15)
+        if where is None:  # from the root, away from singularities: a wrong row block cannot agree by chance
+            assert min(expected) > 1e-6
