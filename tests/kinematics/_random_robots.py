@@ -12,7 +12,10 @@ from scipy.spatial.transform import Rotation
 
 from robokin.model import Joint, JointLimit, Link, Mimic, Pose, Robot
 
-AXES = [(0, 0, 1), (0, 1, 0), (1, 0, 0), (0, 0, -1), (-1, 0, 0), (0, 0.6, 0.8), (0.48, -0.6, 0.64)]
+#: joint axes: along +-x, +-y, +-z (the generated code's one-hot case), slanted, and two that are not
+#: unit vectors (URDF consumers normalize the axis: robokin, Pinocchio, urdfdom's users alike)
+AXES = [(0, 0, 1), (0, 1, 0), (1, 0, 0), (0, 0, -1), (-1, 0, 0), (0, 0.6, 0.8), (0.48, -0.6, 0.64),
+        (0, 0, 2.5), (0.3, -0.4, 0)]
 TYPES = ["revolute", "continuous", "prismatic", "fixed", "planar", "floating"]
 
 floats = st.floats(-2.0, 2.0, allow_nan=False)
