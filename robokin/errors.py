@@ -18,11 +18,29 @@ __all__ = [
     "ConfigError",
     "ModelError",
     "MissingDependencyError",
+    "PARSE_ERROR_KINDS",
 ]
 
 
 class RobokinError(Exception):
     """Root of every error robokin raises on purpose."""
+
+
+#: ParseError.kind values of the XML layer -> meaning.
+PARSE_ERROR_KINDS = {
+    "io": "the file cannot be read (missing, a folder, permissions)",
+    "empty": "the file is empty or only whitespace",
+    "binary": "binary data (NUL bytes), not text",
+    "not-xml": "text that is not XML (it does not start with '<')",
+    "encoding": "bytes that are not valid in the declared encoding",
+    "malformed": "XML that is not well-formed (libxml2's parser domain)",
+    "entity": "an entity reference or declaration robokin refuses (XXE, bombs, undeclared entities)",
+    "size": "over robokin's byte cap",
+    "depth": "over robokin's nesting cap",
+    "elements": "over robokin's element-count cap",
+    "limit": "over one of libxml2's own resource limits (depth 256, a text node over 10 MB)",
+    "root": "the root element is not <robot>",
+}
 
 
 class ParseError(RobokinError):
@@ -33,14 +51,18 @@ class ParseError(RobokinError):
         line: 1-based line, or None when unknown.
         column: 1-based column, or None when unknown.
         reason: what is wrong, without the location.
+        kind: what sort of failure, for programs that sort them (None: unclassified). The XML
+            layer uses :data:`PARSE_ERROR_KINDS`; a value problem raised by the URDF reader
+            carries its problem kind (``"number"``, ``"count"``, ``"doctype"``, ...).
     """
 
     def __init__(self, reason: str, path: str | None = None, line: int | None = None,
-                 column: int | None = None) -> None:
+                 column: int | None = None, *, kind: str | None = None) -> None:
         self.reason = reason
         self.path = path
         self.line = line
         self.column = column
+        self.kind = kind
         super().__init__(self._format())
 
     def _format(self) -> str:

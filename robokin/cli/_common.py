@@ -41,13 +41,55 @@ def parse_xacro_args(items: list[str] | None) -> dict[str, str]:
     return out
 
 
+#: what a command computes -> the problem scopes that make it refuse the file
+_REFUSED_SCOPES = {
+    "kinematics": ("hostile", "kinematics"),   # fk, ik, info, workspace, urdf2dh, tree text/json
+    "structure": ("hostile",),                 # names and references only: tree's urdfdom/dot/mermaid, convert
+}
+
+
 def load_robot(path: Path, package_paths: list[Path] | None = None, xacro_args: list[str] | None = None,
-               allow_eval: bool = False) -> Robot:
-    """Load a description for a command; errors become RobokinError (exit 2)."""
+               allow_eval: bool = False, computes: str = "kinematics") -> Robot:
+    """Load a description for a command: every file urdfdom reads loads.
+
+    The file is read leniently. A problem that touches what the command computes (``computes``:
+    ``"kinematics"``, a joint's origin, axis, parent, child, limits or mimic; ``"structure"``,
+    names and references, which no value problem touches) refuses the file: a RobokinError at
+    file:line:column (exit 2), as does hostile input. Every other problem is one warning line on
+    stderr, ``file:line:col: warning: ...``, once per distinct message; the value it concerns reads
+    as absent and is kept as written (``convert`` writes it back).
+    """
+    from ..errors import ParseError
     from ..io import load
 
-    return load(str(path), package_paths=tuple(str(p) for p in package_paths or ()),
-                xacro_args=parse_xacro_args(xacro_args), allow_eval=allow_eval)
+    problems: list[Any] = []
+    robot = load(str(path), package_paths=tuple(str(p) for p in package_paths or ()),
+                 xacro_args=parse_xacro_args(xacro_args), allow_eval=allow_eval, problems=problems)
+    refused = _REFUSED_SCOPES[computes]
+    for p in problems:
+        if getattr(p, "scope", "description") in refused:
+            sp = p.span
+            raise ParseError(p.message, str(path), (sp.line or None) if sp else None,
+                             (sp.column or None) if sp else None, kind=p.kind)
+    warn_problems(str(path), problems)
+    return robot
+
+
+def warn_problems(path: str, problems: list[Any]) -> None:
+    """One ``file:line:col: warning: message`` line on stderr per distinct problem message (the
+    first place it occurs; ``(N times)`` when it recurs)."""
+    counts: dict[str, int] = {}
+    first: dict[str, Any] = {}
+    for p in problems:
+        counts[p.message] = counts.get(p.message, 0) + 1
+        first.setdefault(p.message, p)
+    for message, p in first.items():
+        sp = p.span
+        where = path
+        if sp is not None and sp.line:
+            where += f":{sp.line}" + (f":{sp.column}" if sp.column else "")
+        times = f" ({counts[message]} times)" if counts[message] > 1 else ""
+        typer.echo(f"{where}: warning: {message}{times}", err=True)
 
 
 def console() -> Console:

@@ -24,7 +24,7 @@ def convert(
 
     if output.suffix not in (".urdf", ".xml"):
         raise UsageError(f"-o {output}: expected a .urdf file")
-    robot = load_robot(file, package_path, arg, allow_eval)
+    robot = load_robot(file, package_path, arg, allow_eval, computes="structure")  # bad values are kept as written
     if robot.source_format == "dh":  # the same document as dh2urdf: header, placeholder masses
         from ..dh.urdf_text import urdf_text_from_dh
 

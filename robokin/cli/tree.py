@@ -34,7 +34,10 @@ def tree(
     """Print the link/joint tree: joint names, types, axes and limits."""
     from ..analysis import tree as t
 
-    robot = load_robot(file, package_path, arg, allow_eval)
+    # urdfdom, dot and mermaid print names and references only; text and json also print the
+    # joints' axes, origins and limits, so an unreadable one of those refuses the file there
+    names_only = format in (TreeFormat.dot, TreeFormat.mermaid, TreeFormat.urdfdom)
+    robot = load_robot(file, package_path, arg, allow_eval, computes="structure" if names_only else "kinematics")
     if format is TreeFormat.json:
         print_json(t.tree_dict(robot))
         return

@@ -3,7 +3,9 @@
 The reader's rules, applied everywhere:
 
 - An absent attribute is ``None`` (URDF's defaults are properties of the model, never invented).
-- An attribute robokin does not model goes to ``extra_attrs`` (namespaced ones in Clark notation,
+- An attribute robokin does not model goes to ``extra_attrs``, and so does the text of a modeled
+  attribute whose value is outside URDF's grammar (the model holds None; writing it back keeps
+  the text) (namespaced ones in Clark notation,
   ``{uri}local``); an unknown child element, or a second copy of a singular one, goes to ``extra``
   as a :class:`RawElement`.
 - Elements that hold one value for their parent (``<mass value>``, ``<parent link>``,
@@ -11,6 +13,8 @@ The reader's rules, applied everywhere:
   their own; anything unusual on them is kept on the parent: an attribute ``a`` of ``<mass>`` as
   ``extra_attrs`` key ``"mass/a"``, a child element ``<c>`` as a RawElement with tag ``"mass/c"``.
 - Every element gets ``span`` with its line, column and :func:`element_path`.
+- A value problem inside a joint's origin, parent, child, axis, limit (bounds, effort, velocity)
+  or mimic gets scope ``"kinematics"``: the commands that compute kinematics refuse it.
 - Verbatim elements are lxml's serialization of the element, declaring only the namespaces it
   uses; unresolved entity references (``&name;``) are dropped from them, so what is written back
   is always well-formed without the DOCTYPE.
@@ -19,11 +23,13 @@ The reader's rules, applied everywhere:
 from __future__ import annotations
 
 import copy
+import dataclasses
 from typing import Any
 
 from ..model import (
     Box,
     Calibration,
+    Capsule,
     Collision,
     Cylinder,
     Dynamics,
@@ -60,14 +66,18 @@ _SIMPLE: dict[str, tuple[type, dict[str, str]]] = {
     "sphere": (Sphere, {"radius": _NUM}),
     "mesh": (Mesh, {"filename": _STR, "scale": _V3}),
     "inertia": (Inertia, {k: _NUM for k in ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")}),
-    "limit": (JointLimit, {"lower": _NUM, "upper": _NUM, "effort": _NUM, "velocity": _NUM}),
+    "capsule": (Capsule, {"radius": _NUM, "length": _NUM}),
+    "limit": (JointLimit, {k: _NUM for k in (
+        "lower", "upper", "effort", "velocity", "acceleration", "deceleration", "jerk")}),
     "dynamics": (Dynamics, {"damping": _NUM, "friction": _NUM}),
     "calibration": (Calibration, {"rising": _NUM, "falling": _NUM, "reference_position": _NUM}),
     "mimic": (Mimic, {"joint": _STR, "multiplier": _NUM, "offset": _NUM}),
     "safety_controller": (SafetyController, {k: _NUM for k in (
         "soft_lower_limit", "soft_upper_limit", "k_position", "k_velocity")}),
 }
-_SHAPES = ("box", "cylinder", "sphere", "mesh")
+_SHAPES = ("box", "cylinder", "sphere", "mesh", "capsule")
+#: ``<limit>`` attributes that are not kinematics (URDF 1.2's, ignored by urdfdom below 1.2)
+_DYNAMIC_LIMITS = ("acceleration", "deceleration", "jerk")
 
 
 def top_order_key(kind: str, name: str | None) -> str:
@@ -114,7 +124,18 @@ class Context:
                 n = 3 if kind == _V3 else 4
                 values[key] = read_vector(text, n, element=tag, attribute=key, span=span,
                                           problems=self.problems)
+            if kind not in (None, _STR) and values[key] is None:
+                extra.append((prefix + key, text))  # outside the grammar: kept as written
         return values, extra
+
+    def mark_scope(self, since: int, scope: str, except_attributes: tuple[str, ...] = ()) -> None:
+        """Give the problems recorded after index ``since`` the scope ``scope``."""
+        if self.problems is None:
+            return
+        for i in range(since, len(self.problems)):
+            p = self.problems[i]
+            if p.attribute not in except_attributes:
+                self.problems[i] = dataclasses.replace(p, scope=scope)
 
     def children(self, el: Any, el_path: str) -> list[tuple[str, Any, str]]:
         """(tag, element, path) of the child elements, comments and PIs left out."""
@@ -262,6 +283,8 @@ def read_link(ctx: Context, el: Any, el_path: str) -> Link:
 
 
 _JOINT_SIMPLE = ("origin", "limit", "dynamics", "calibration", "mimic", "safety_controller")
+#: the joint children that kinematics reads (their first copy; later ones are kept verbatim)
+_KINEMATIC = ("origin", "parent", "child", "axis", "limit", "mimic")
 
 
 def read_joint(ctx: Context, el: Any, el_path: str) -> Joint:
@@ -270,6 +293,7 @@ def read_joint(ctx: Context, el: Any, el_path: str) -> Joint:
     extra: list[RawElement] = []
     seen: set[str] = set()
     for tag, child, cpath in ctx.children(el, el_path):
+        since = len(ctx.problems) if ctx.problems is not None else 0
         if tag in seen:
             extra.append(read_raw(ctx, child, cpath))
         elif tag in _JOINT_SIMPLE:
@@ -280,6 +304,8 @@ def read_joint(ctx: Context, el: Any, el_path: str) -> Joint:
             values["axis"], values["axis_span"] = ctx.value(child, cpath, "xyz", _V3, extra_attrs, extra)
         else:
             extra.append(read_raw(ctx, child, cpath))
+        if tag in _KINEMATIC and tag not in seen:
+            ctx.mark_scope(since, "kinematics", _DYNAMIC_LIMITS if tag == "limit" else ())
         seen.add(tag)
     attrs, kids = _canonical(extra_attrs, extra, ("parent", "child", "axis"))
     return Joint(span=sp, extra_attrs=attrs, extra=kids, **values)

@@ -5,8 +5,14 @@ type or a missing name are kept as written for ``robokin check`` to report. Malf
 raises :class:`robokin.errors.ParseError`. A value outside URDF's grammar (``1_000``, ``0,5``,
 ``nan``, ``1e999``, a vector with the wrong count), xacro markup in a plain URDF, or a DOCTYPE with
 declarations is a :class:`ParseProblem`: appended to ``problems`` when a list is given (the value
-becomes None), raised as a ParseError with file:line:column otherwise. A bare ``<!DOCTYPE robot>``
-is only recorded.
+becomes None, its text is kept for writing back), raised as a ParseError with file:line:column
+otherwise. A bare ``<!DOCTYPE robot>`` is only recorded. What TinyXML2 (urdfdom) reads and libxml2
+would refuse (an XML declaration that is misplaced or not version 1.0, undeclared namespace
+prefixes) is a problem of scope ``"document"`` in the list and never raises.
+
+xacro markup means xacro elements (the ``xacro:`` prefix or a namespace whose URI names xacro)
+and ``${...}`` or ``$(...)`` in attribute values or text. A declared ``xmlns:xacro`` is not
+markup (xacro keeps it in the URDF it writes), and neither is anything inside a comment.
 
 Transmissions, gazebo and sensor elements and anything unknown at the top level are kept verbatim
 in ``Robot.other``; see :mod:`robokin.io._urdf_elements` for how the rest is kept.
@@ -22,12 +28,9 @@ from ..errors import ParseError
 from ..model import Robot, SourceSpan
 from ._urdf_elements import Context, local_tag, read_joint, read_link, read_material, read_raw, top_order_key
 from .problems import ParseProblem
-from .xml import MAX_BYTES, XmlDocument, element_path, parse_xml
+from .xml import MAX_BYTES, XmlDocument, element_path, parse_xml, qualified_tag
 
 __all__ = ["robot_from_urdf_string", "read_urdf"]
-
-_XACRO_SUBSTITUTIONS = ("$(arg ", "$(find ", "$(env ", "$(optenv ", "$(eval ", "$(dirname")
-
 
 def read_urdf(path: str | os.PathLike[str], *, problems: list[ParseProblem] | None = None) -> Robot:
     """Read the URDF file at ``path``; see :func:`robot_from_urdf_string`.
@@ -60,10 +63,14 @@ def robot_from_urdf_string(text: str | bytes, path: str | None = None, *,
     root = doc.root
     if local_tag(root) != "robot":
         line, column = doc.position(root)
-        raise ParseError(f"the root element is <{local_tag(root)}>, expected <robot>", path, line, column)
+        raise ParseError(f"the root element is <{local_tag(root)}>, expected <robot>", path, line, column,
+                         kind="root")
     ctx = Context(doc, problems)
     span_root = ctx.span(root, "")
     _note_doctype(doc, ctx, span_root)
+    if problems is not None:
+        problems.extend(ParseProblem(n.kind, n.message, SourceSpan(path, n.line or 0, n.column or 0, ""),
+                                     scope="document") for n in doc.notes)
     if source_format == "urdf":
         _note_xacro_markup(doc, ctx)
     values, extra_attrs = ctx.attributes(root, span_root, {"name": "str", "version": "str"})
@@ -104,18 +111,18 @@ def _read_capped(name: str) -> bytes:
     try:
         size = os.stat(name).st_size
     except FileNotFoundError:
-        raise ParseError("no such file", name) from None
+        raise ParseError("no such file", name, kind="io") from None
     except OSError as exc:
-        raise ParseError(f"cannot read: {exc.strerror}", name) from None
+        raise ParseError(f"cannot read: {exc.strerror}", name, kind="io") from None
     if Path(name).is_dir():
-        raise ParseError("is a directory, not a file", name)
+        raise ParseError("is a directory, not a file", name, kind="io")
     if size > MAX_BYTES:
-        raise ParseError(f"file is {size:,} bytes, over the {MAX_BYTES:,}-byte limit", name)
+        raise ParseError(f"file is {size:,} bytes, over the {MAX_BYTES:,}-byte limit", name, kind="size")
     try:
         with open(name, "rb") as fh:
             return fh.read(MAX_BYTES + 1)
     except OSError as exc:
-        raise ParseError(f"cannot read: {exc.strerror}", name) from None
+        raise ParseError(f"cannot read: {exc.strerror}", name, kind="io") from None
 
 
 def _report(ctx: Context, problem: ParseProblem, reason_if_raised: str) -> None:
@@ -123,7 +130,8 @@ def _report(ctx: Context, problem: ParseProblem, reason_if_raised: str) -> None:
         ctx.problems.append(problem)
         return
     sp = problem.span
-    raise ParseError(reason_if_raised, ctx.path, sp.line if sp else None, sp.column if sp else None)
+    raise ParseError(reason_if_raised, ctx.path, sp.line if sp else None, sp.column if sp else None,
+                     kind=problem.kind)
 
 
 def _note_doctype(doc: XmlDocument, ctx: Context, span_root: SourceSpan) -> None:
@@ -136,8 +144,8 @@ def _note_doctype(doc: XmlDocument, ctx: Context, span_root: SourceSpan) -> None
     span = SourceSpan(ctx.path, line, column, "")
     entities = f" declaring entities {', '.join(doc.entities)}" if doc.entities else ""
     message = f"DOCTYPE{entities} ignored: URDF has no DTD and robokin never resolves entities"
-    problem = ParseProblem("doctype", message, span)
-    if "[" in doc.doctype:
+    problem = ParseProblem("doctype", message, span, scope="hostile" if doc.internal_subset else "document")
+    if doc.internal_subset:
         _report(ctx, problem, message + "; remove the DOCTYPE")
     elif ctx.problems is not None:
         ctx.problems.append(problem)
@@ -150,24 +158,44 @@ def _note_xacro_markup(doc: XmlDocument, ctx: Context) -> None:
     el, what = found
     span = ctx.span(el, element_path(el))
     message = f"xacro markup ({what}) in a URDF file; it is not expanded"
-    _report(ctx, ParseProblem("xacro-markup", message, span),
+    _report(ctx, ParseProblem("xacro-markup", message, span, scope="document"),
             message + ": give the file a .xacro extension to expand it")
 
 
 def _find_xacro_markup(doc: XmlDocument) -> tuple[Any, str] | None:
-    """The first element showing xacro markup and what it is, or None."""
-    root = doc.root
-    for prefix, uri in root.nsmap.items():
-        if prefix == "xacro" or "xacro" in uri:
-            return root, f"xmlns:{prefix}" if prefix else "xmlns"
-    for el in root.iter():
-        if not isinstance(el.tag, str):
-            continue
-        if el.prefix == "xacro" or "/xacro" in el.tag.partition("}")[0]:
-            return el, f"<{el.prefix}:{el.tag.rpartition('}')[2]}>"
-        for key, value in el.attrib.items():
-            if "${" in value or any(s in value for s in _XACRO_SUBSTITUTIONS):
-                return el, f"{key}={value!r}"
-        if el.text and "${" in el.text:
-            return el, f"text {el.text.strip()[:40]!r}"
+    """The first element showing xacro markup and what it is, or None.
+
+    Markup is a xacro element (prefix ``xacro``, also undeclared, or a namespace URI naming
+    xacro), or ``${...}`` / ``$(...)`` in an attribute value or in text (an element's text, or
+    the text after any node). Namespace declarations and comments are not looked at.
+    """
+    for node in doc.root.iter():
+        el = node if isinstance(node.tag, str) else node.getparent()
+        if isinstance(node.tag, str):
+            if _is_xacro_element(node):
+                return node, f"<{qualified_tag(node)}>"
+            for key, value in node.attrib.items():
+                if _has_substitution(value):
+                    return node, f"{key}={value!r}"
+            if node.text and _has_substitution(node.text):
+                return node, f"text {node.text.strip()[:40]!r}"
+        if node.tail and el is not None and _has_substitution(node.tail):
+            return el, f"text {node.tail.strip()[:40]!r}"
     return None
+
+
+def _is_xacro_element(el: Any) -> bool:
+    tag = el.tag
+    if tag[:1] == "{":
+        uri = tag[1:].partition("}")[0]
+        return el.prefix == "xacro" or "xacro" in uri.lower()
+    return tag.startswith("xacro:")  # an undeclared xacro prefix
+
+
+def _has_substitution(text: str) -> bool:
+    """``${...}`` or ``$(...)`` in ``text``: an opening ``${`` or ``$(`` with its closing brace after it."""
+    for opening, closing in (("${", "}"), ("$(", ")")):
+        i = text.find(opening)
+        if i >= 0 and text.find(closing, i + 2) >= 0:
+            return True
+    return False

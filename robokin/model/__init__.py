@@ -4,6 +4,7 @@ from .elements import (
     JOINT_TYPE_DOF,
     Box,
     Calibration,
+    Capsule,
     Collision,
     Cylinder,
     Dynamics,
@@ -30,7 +31,7 @@ from .elements import (
 from .robot import Robot, variable_names_of
 
 __all__ = [
-    "JOINT_TYPE_DOF", "Box", "Calibration", "Collision", "Cylinder", "Dynamics", "Geometry",
+    "JOINT_TYPE_DOF", "Box", "Calibration", "Capsule", "Collision", "Cylinder", "Dynamics", "Geometry",
     "Inertia", "Inertial", "Joint", "JointLimit", "JointType", "Link", "Material", "Mesh", "Mimic",
     "Pose", "RawElement", "Robot", "SafetyController", "Shape", "SourceSpan", "Sphere", "Visual",
     "matrix_from_quat_xyzw", "matrix_from_rpy", "variable_names_of",

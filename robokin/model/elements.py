@@ -19,7 +19,7 @@ if TYPE_CHECKING:
     import numpy as np
 
 __all__ = [
-    "SourceSpan", "RawElement", "Pose", "Box", "Cylinder", "Sphere", "Mesh", "Shape", "Geometry",
+    "SourceSpan", "RawElement", "Pose", "Box", "Cylinder", "Sphere", "Mesh", "Capsule", "Shape", "Geometry",
     "Material", "Visual", "Collision", "Inertia", "Inertial", "Link", "JointType", "JointLimit",
     "Dynamics", "Calibration", "Mimic", "SafetyController", "Joint",
 ]
@@ -158,7 +158,16 @@ class Mesh(_Element):
     scale: Vec3 | None = None
 
 
-Shape = Box | Cylinder | Sphere | Mesh
+@dataclass(frozen=True, kw_only=True)
+class Capsule(_Element):
+    """``<capsule radius length>`` (URDF 1.1+): a cylinder of ``length`` along the local z axis
+    capped by two hemispheres of ``radius``, [m]."""
+
+    radius: float | None = None
+    length: float | None = None
+
+
+Shape = Box | Cylinder | Sphere | Mesh | Capsule
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -260,12 +269,20 @@ JOINT_TYPE_DOF = {"revolute": 1, "continuous": 1, "prismatic": 1, "fixed": 0, "f
 @dataclass(frozen=True, kw_only=True)
 class JointLimit(_Element):
     """``<limit>``: lower/upper in [rad] (revolute) or [m] (prismatic); effort [N m] or [N];
-    velocity [rad/s] or [m/s]."""
+    velocity [rad/s] or [m/s].
+
+    URDF 1.2 adds acceleration and deceleration [rad/s^2] or [m/s^2] and jerk [rad/s^3] or
+    [m/s^3]; urdfdom ignores them below 1.2 (robokin keeps them as written either way). In 1.2
+    an absent deceleration means the acceleration limit, absent others mean unlimited.
+    """
 
     lower: float | None = None
     upper: float | None = None
     effort: float | None = None
     velocity: float | None = None
+    acceleration: float | None = None
+    deceleration: float | None = None
+    jerk: float | None = None
 
 
 @dataclass(frozen=True, kw_only=True)

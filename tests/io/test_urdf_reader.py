@@ -124,7 +124,7 @@ def test_lenient_about_semantics():
     assert ("note", 'a & b <c> "q"') in base.extra_attrs
     assert ("mass/unit", "kg") in base.inertial.extra_attrs
     assert [e.tag for e in base.inertial.extra] == ["inertia", "note", "mass/provenance"]
-    assert [e.tag for e in base.visuals[0].geometry.extra] == ["capsule"]
+    assert [type(shape).__name__ for shape in base.visuals[0].geometry.shapes] == ["Box", "Sphere", "Capsule"]
     assert [e.tag for e in j1.extra] == ["extension", "axis", "child/why"]
     assert j1.axis == (0.0, 0.0, 0.0)
     assert r.extra_attrs == (("{http://example.com/ext}vendor", "acme"), ("colour", "green"))
@@ -199,17 +199,22 @@ def test_fifty_megabyte_file_is_refused_quickly(tmp_path):
 
 
 @pytest.mark.parametrize("markup", [
-    '<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro"><link name="a"/></robot>',
+    '<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro"><xacro:property name="w" value="1"/>'
+    '<link name="a"/></robot>',
+    '<robot name="r"><xacro:include filename="x.xacro"/><link name="a"/></robot>',  # undeclared prefix
     '<robot name="r"><link name="${prefix}base"/></robot>',
+    '<robot name="r"><link name="a"/>$(arg tail)</robot>',
     '<robot name="r"><link name="a"><visual><geometry><mesh filename="$(find pkg)/m.stl"/>'
     '</geometry></visual></link></robot>',
 ])
 def test_xacro_markup_in_urdf(markup):
+    """Real markup is a problem (a refusal without a problem list)."""
     with pytest.raises(ParseError, match=r"\.xacro extension"):
         robot_from_urdf_string(markup, "x.urdf")
     problems: list[ParseProblem] = []
     r = robot_from_urdf_string(markup, "x.urdf", problems=problems)
-    assert [p.kind for p in problems] == ["xacro-markup"] and r.name == "r"
+    assert [p.kind for p in problems if p.kind != "namespace"] == ["xacro-markup"] and r.name == "r"
+    assert all(p.scope == "document" for p in problems)
     # the expansion of a xacro file is not checked for markup it may legitimately keep
     robot_from_urdf_string(markup, "x.xacro", source_format="xacro")
 
@@ -245,3 +250,18 @@ def test_default_namespace_is_understood():
     assert [link.name for link in r.links] == ["a"] and r.joints[0].child == "b"
     assert r.namespaces == ((None, "http://example.com/urdf"),)
 
+
+@pytest.mark.parametrize("text", [
+    # what xacro writes: the declaration stays, the markup is gone
+    '<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro"><link name="a"/></robot>',
+    # old markup left in comments
+    '<robot name="r" xmlns:xacro="http://ros.org/wiki/xacro">\n  <!-- <xacro:include filename="$(find p)/a.xacro"/> -->'
+    '\n  <!-- size="${w}" --><link name="a"/></robot>',
+    # a dollar sign that opens nothing
+    '<robot name="r"><link name="cost$5"><visual><geometry><mesh filename="a$(b.stl"/></geometry></visual></link></robot>',
+])
+def test_a_declared_xacro_namespace_and_comments_are_not_markup(text):
+    problems: list[ParseProblem] = []
+    robot_from_urdf_string(text, "x.urdf", problems=problems)
+    assert problems == []
+    robot_from_urdf_string(text, "x.urdf")  # strict: no refusal either

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import re
 from collections.abc import Iterator
 
 from ..rule import CheckContext, Finding, Rule
@@ -10,28 +9,27 @@ from ._util import file_span
 
 __all__ = ["XmlNotWellFormed", "is_cap_error", "is_root_error", "is_entity_error"]
 
-#: How robokin.io.xml words its cap errors (size, element count, nesting depth).
-_CAP = re.compile(r"over the [^.]*limit|nested deeper than|too large|too deep|excessive depth|xml_parse_huge")
+#: ParseError kinds of the caps: robokin's (size, nesting depth, element count) and libxml2's own.
+_CAP_KINDS = ("size", "depth", "elements", "limit")
 
 
 def is_root_error(error: BaseException | None) -> bool:
     """True when a read error says the root element is not ``<robot>`` (SC01 reports it)."""
-    return error is not None and str(getattr(error, "reason", error)).startswith("the root element is")
+    return getattr(error, "kind", None) == "root"
 
 
 def is_entity_error(error: BaseException | None) -> bool:
     """True when a read error is about entities (an XXE probe, an entity bomb): XML02 reports it."""
-    return error is not None and "entit" in str(getattr(error, "reason", error)).lower()
+    return getattr(error, "kind", None) == "entity"
 
 
 def is_cap_error(error: BaseException | None) -> bool:
-    """True when a read error is a size or depth cap rather than broken XML (see XML03)."""
-    if error is None:
-        return False
-    if getattr(error, "kind", None) in ("size", "depth", "cap", "limit"):
-        return True
-    text = str(getattr(error, "reason", error)).lower()
-    return bool(_CAP.search(text))
+    """True when a read error is a size or depth cap rather than broken XML (see XML03).
+
+    Told by the error's ``kind`` (set from libxml2's error domain and code by robokin.io.xml),
+    never by its wording.
+    """
+    return getattr(error, "kind", None) in _CAP_KINDS
 
 
 class XmlNotWellFormed(Rule):
