@@ -5,7 +5,6 @@ from __future__ import annotations
 import csv
 import io
 import json
-import math
 import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -98,7 +97,7 @@ def run_batch(robot: Robot, input: Path | None, output: Path | None, links: list
     kind = "jsonl" if output is None or output.suffix in (".jsonl", ".json") else output.suffix.lstrip(".")
     if kind not in ("jsonl", "csv"):
         raise UsageError(f"--output {output}: expected a .jsonl or .csv file")
-    angle = 180 / math.pi if deg else 1.0
+    angle = 1.0  # what is written for programs is radians, whatever --deg says of the input
 
     def write_all(out: io.TextIOBase) -> None:
         writer = csv.writer(out, lineterminator="\n") if kind == "csv" else None

@@ -92,7 +92,8 @@ def fk(
     values: Annotated[list[str] | None, typer.Argument(
         help="Joint values in tree order; missing ones are 0.", show_default=False)] = None,
     joint: Annotated[list[str] | None, typer.Option("--joint", "-j", help="NAME=VALUE (repeatable).")] = None,
-    deg: Annotated[bool, typer.Option("--deg", help="Angles in degrees: input joint angles and output rpy.")] = False,
+    deg: Annotated[bool, typer.Option("--deg", help=(
+        "Angles in degrees: input joint angles and the text table's rpy (JSON and files stay radians)."))] = False,
     link: Annotated[list[str] | None, typer.Option(
         "--link", "-l", help="Link to report (repeatable); default all.")] = None,
     base: Annotated[str | None, typer.Option("--base", help="Express poses in this link's frame.")] = None,
@@ -123,11 +124,10 @@ def fk(
         return
     q = configuration(cr, list(values or []), list(joint or []), deg)
     poses = poses_of(robot, q, links, base)
-    scale = [180 / math.pi if a and deg else 1.0 for a in cr.angular]
-    if format is FkFormat.json:
+    if format is FkFormat.json:  # JSON is radians and metres whatever --deg says (CONTRACT.md, Units)
         print_json({"robot": robot.name, "base": base or cr.link_names[0],
-                    "joints": {n: float(v * s) for n, v, s in zip(cr.joint_names, q, scale)},
-                    "poses": {name: pose_dict(T, deg) for name, T in poses.items()}})
+                    "joints": {n: float(v) for n, v in zip(cr.joint_names, q)},
+                    "poses": {name: pose_dict(T, False) for name, T in poses.items()}})
         return
     _print_text(poses, deg, base or cr.link_names[0], len(links) == 1)
 

@@ -69,8 +69,9 @@ def robot_from_urdf_string(text: str | bytes, path: str | None = None, *,
     span_root = ctx.span(root, "")
     _note_doctype(doc, ctx, span_root)
     if problems is not None:
-        problems.extend(ParseProblem(n.kind, n.message, SourceSpan(path, n.line or 0, n.column or 0, ""),
-                                     scope="document") for n in doc.notes)
+        problems.extend(ParseProblem(n.kind, n.message, SourceSpan(
+            path, n.line or 0, n.column or 0, element_path(n.element) if n.element is not None else ""),
+            scope="document") for n in doc.notes)
     if source_format == "urdf":
         _note_xacro_markup(doc, ctx)
     values, extra_attrs = ctx.attributes(root, span_root, {"name": "str", "version": "str"})

@@ -59,6 +59,7 @@ class XmlNote:
         message: what was found, and what to do about it.
         line, column: 1-based position (None when unknown).
         subject: the prefix of a namespace note, else None.
+        element: the element it is about (the first use of a prefix), else None.
     """
 
     kind: str
@@ -66,6 +67,7 @@ class XmlNote:
     line: int | None = None
     column: int | None = None
     subject: str | None = None
+    element: Any = field(default=None, compare=False, repr=False)
 
 
 @dataclass
@@ -349,7 +351,7 @@ def _namespace_notes(doc: XmlDocument, elements: list[Any], errors: list[Any]) -
             f"namespace prefix {prefix!r} is used but never declared ({len(found)} use"
             f"{'s' * (len(found) != 1)}: {shown}); robokin keeps these verbatim, but namespace-aware "
             f"parsers refuse the file: declare it on <robot>, xmlns:{prefix}=\"{uri}\"",
-            line, column, subject=prefix))
+            line, column, subject=prefix, element=found[0][0]))
     seen: set[str] = set()
     for e in errors:
         if e.type_name == "NS_ERR_UNDEFINED_NAMESPACE" and uses:

@@ -41,11 +41,15 @@ def test_fk_deg_joint_override_link_and_base(run):
     data = r.json()
     q = np.radians([30, -45, 0, 0, 90, 0])
     np.testing.assert_allclose(data["poses"]["link6"]["matrix"], robot.fk(q, link="link6", base="link1"), atol=1e-15)
-    assert data["joints"]["joint5"] == pytest.approx(90.0) and data["base"] == "link1"
+    # --deg is what the person types; JSON stays radians (CONTRACT.md, Units)
+    assert data["joints"]["joint5"] == pytest.approx(np.pi / 2) and data["joints"]["joint1"] == pytest.approx(np.pi / 6)
+    assert data["base"] == "link1"
     assert list(data["poses"]) == ["link6"]
-    rpy_deg = data["poses"]["link6"]["rpy"]
-    np.testing.assert_allclose(matrix_from_rpy(np.radians(rpy_deg)), robot.fk(q, link="link6", base="link1")[:3, :3],
-                               atol=1e-12)
+    rpy = data["poses"]["link6"]["rpy"]
+    np.testing.assert_allclose(matrix_from_rpy(rpy), robot.fk(q, link="link6", base="link1")[:3, :3], atol=1e-12)
+    plain = run("fk", ROBOTS / "puma560.urdf", *map(str, q), "--link", "link6", "--base", "link1",
+                "--format", "json").json()
+    assert plain["joints"] == pytest.approx(data["joints"]) and plain["poses"]["link6"]["rpy"] == pytest.approx(rpy)
 
 
 def test_fk_deg_leaves_prismatic_values_in_metres(run):

@@ -15,7 +15,8 @@ from ...model import Joint, Link, Pose, Robot, SourceSpan
 
 __all__ = [
     "opt", "q", "num", "span_of", "joint_units", "Topology", "topology", "iter_origins",
-    "iter_geometries", "is_finite", "file_span", "inertial_tensor", "moments_text", "resolve_mesh", "local_mesh_path",
+    "iter_geometries", "is_finite", "file_span", "inertial_tensor", "moments_text", "INERTIA_ZERO_FLOOR",
+    "is_zero_inertia", "resolve_mesh", "local_mesh_path",
 ]
 
 
@@ -200,6 +201,23 @@ def massive_links(robot: Any) -> Iterator[tuple[Link, float, Any]]:
         got = inertial_tensor(link)
         if got is not None:
             yield link, got[0], got[1]
+
+
+#: Principal moments at most this large are numerical noise [kg m^2]: a tensor whose moments are all
+#: within it is "zero" (IN03), not ill-conditioned or indefinite. An absolute floor, since a tensor's
+#: own scale cannot tell noise from signal: it is far below any physical link (a 1 g part of
+#: 0.03 mm radius has 1e-12) and far above the rounding left in CAD exports (a 1.34 kg head with
+#: ixy = 2.4e-35 and every other entry 0).
+INERTIA_ZERO_FLOOR = 1e-12
+
+
+def is_zero_inertia(I: Any) -> bool:
+    """True when every principal moment of the (3, 3) tensor is within :data:`INERTIA_ZERO_FLOOR`."""
+    import numpy as np
+
+    if np.max(np.abs(I)) > INERTIA_ZERO_FLOOR:  # the spectral norm is at least the largest entry
+        return False
+    return bool(np.max(np.abs(np.linalg.eigvalsh(0.5 * I + 0.5 * I.T))) <= INERTIA_ZERO_FLOOR)
 
 
 def moments_text(values: Iterable[float]) -> str:

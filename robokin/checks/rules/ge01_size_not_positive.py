@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from ...model import Box, Cylinder, Sphere
+from ...model import Box, Capsule, Cylinder, Sphere
 from ..rule import CheckContext, Finding, Rule
 from ._util import iter_shapes, num, q, span_of
 
@@ -12,11 +12,13 @@ __all__ = ["GeometrySizeNotPositive"]
 
 
 class GeometrySizeNotPositive(Rule):
-    """A box, cylinder or sphere with a size, radius or length that is zero or negative.
+    """A box, cylinder, sphere or capsule with a size, radius or length that is zero or negative.
 
     Why: a solid of no (or negative) extent has no volume to draw or collide with; collision
     checkers (FCL, Bullet, MuJoCo) reject it or produce NaN contacts, and inertia computed from
-    it is zero or negative.
+    it is zero or negative. An error in every URDF version; from URDF 1.2 urdfdom 6 refuses the
+    geometry too ("must be positive finite values"), and with it the whole link's visuals or
+    collisions. (Non-finite sizes are SC06's findings: robokin does not read nan or inf.)
 
     Fails:
         <collision><geometry><box size="0.1 0 0.3"/></geometry></collision>
@@ -39,10 +41,11 @@ class GeometrySizeNotPositive(Rule):
             if isinstance(shape, Box) and shape.size is not None and any(s <= 0 for s in shape.size):
                 size = " ".join(num(s) for s in shape.size)
                 yield Finding(f"{where}: box size ({size}) m has a side that is not positive", span_of(shape, item))
-            elif isinstance(shape, Cylinder):
+            elif isinstance(shape, (Cylinder, Capsule)):
+                what = type(shape).__name__.lower()
                 for attr in ("radius", "length"):
                     v = getattr(shape, attr)
                     if v is not None and v <= 0:
-                        yield Finding(f"{where}: cylinder {attr} {num(v)} m is not positive", span_of(shape, item))
+                        yield Finding(f"{where}: {what} {attr} {num(v)} m is not positive", span_of(shape, item))
             elif isinstance(shape, Sphere) and shape.radius is not None and shape.radius <= 0:
                 yield Finding(f"{where}: sphere radius {num(shape.radius)} m is not positive", span_of(shape, item))

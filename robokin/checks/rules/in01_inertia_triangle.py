@@ -6,7 +6,7 @@ from collections.abc import Iterator
 
 from .._geometry import drake_tolerance, principal_moments
 from ..rule import CheckContext, Finding, Rule
-from ._util import massive_links, moments_text, q, span_of
+from ._util import is_zero_inertia, massive_links, moments_text, q, span_of
 
 __all__ = ["InertiaTriangleInequality"]
 
@@ -40,6 +40,8 @@ class InertiaTriangleInequality(Rule):
         if ctx.robot is None:
             return
         for link, _, I in massive_links(ctx.robot):
+            if is_zero_inertia(I):
+                continue  # numerically zero: IN03's finding
             tol = drake_tolerance(I)
             a, b, c = principal_moments(I)
             if a < -tol:

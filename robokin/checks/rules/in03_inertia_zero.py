@@ -7,13 +7,19 @@ from collections.abc import Iterator
 import numpy as np
 
 from ..rule import CheckContext, Finding, Rule
-from ._util import massive_links, num, q, span_of
+from ._util import INERTIA_ZERO_FLOOR, is_zero_inertia, massive_links, num, q, span_of
 
 __all__ = ["InertiaZeroWithMass"]
 
 
 class InertiaZeroWithMass(Rule):
-    """A link with mass whose inertia tensor is all zeros.
+    """A link with mass whose inertia tensor is zero (every principal moment at most 1e-12 kg m^2).
+
+    A link with mass whose inertia tensor is all zeros, or numerically so: every principal
+    moment is within 1e-12 kg m^2 of zero. The tolerance is an absolute floor, since a tensor's
+    own scale cannot tell noise from signal; it lies far below any physical link (a 1 g part of
+    0.03 mm radius) and far above the rounding CAD exporters leave (``ixy="2.4e-35"`` with every
+    other entry 0 is a point mass, not an ill-conditioned tensor, IN04).
 
     Why: a point mass cannot be rotated by a torque without infinite angular acceleration.
     MuJoCo refuses moving bodies with zero inertia, Gazebo's solvers go unstable, ODE divides by
@@ -39,4 +45,8 @@ class InertiaZeroWithMass(Rule):
         for link, mass, I in massive_links(ctx.robot):
             if not np.any(I):
                 yield Finding(f"link {q(link.name)}: mass {num(mass)} kg but the inertia tensor is all zero",
+                              span_of(link.inertial.inertia, link.inertial, link))
+            elif is_zero_inertia(I):
+                yield Finding(f"link {q(link.name)}: mass {num(mass)} kg but the inertia tensor is numerically "
+                              f"zero (every principal moment within {INERTIA_ZERO_FLOOR:g} kg m^2)",
                               span_of(link.inertial.inertia, link.inertial, link))

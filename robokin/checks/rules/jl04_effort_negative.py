@@ -14,7 +14,9 @@ class JointEffortNegative(Rule):
     """A joint ``<limit effort>`` below zero.
 
     Why: effort is a magnitude (the largest |force| or |torque|). Gazebo and ros2_control clamp
-    commands to [-effort, effort], which is empty for a negative value; Drake rejects it.
+    commands to [-effort, effort], which is empty for a negative value; Drake rejects it. From
+    URDF 1.2 urdfdom refuses the joint too ("effort value is negative"); an error in every
+    version, since the range is empty in every version.
 
     Fails:
         <limit lower="-1" upper="1" effort="-10" velocity="1"/>

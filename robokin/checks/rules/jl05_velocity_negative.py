@@ -14,7 +14,8 @@ class JointVelocityNegative(Rule):
     """A joint ``<limit velocity>`` below zero.
 
     Why: velocity is a magnitude (the largest |speed|). Time parameterization in MoveIt, Gazebo
-    and ros2_control use [-velocity, velocity], which is empty for a negative value.
+    and ros2_control use [-velocity, velocity], which is empty for a negative value. From URDF
+    1.2 urdfdom refuses the joint too ("velocity value is negative"); an error in every version.
 
     Fails:
         <limit lower="-1" upper="1" effort="10" velocity="-2"/>

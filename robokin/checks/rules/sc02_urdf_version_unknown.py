@@ -6,25 +6,29 @@ from collections.abc import Iterator
 
 from ..rule import CheckContext, Finding, Rule
 from ._util import file_span
+from ._version import SUPPORTED, urdf_version
 
 __all__ = ["UrdfVersionUnknown", "KNOWN_VERSIONS"]
 
-#: The URDF versions consumers know (urdfdom accepts 1.0 and 1.1).
-KNOWN_VERSIONS = ("1.0", "1.1")
+#: The URDF versions consumers know (urdfdom 6 loads 1.0 to 1.2).
+KNOWN_VERSIONS = tuple(f"{major}.{minor}" for major, minor in SUPPORTED)
 
 
 class UrdfVersionUnknown(Rule):
-    """``<robot version>`` is not a URDF version that exists (1.0 or 1.1).
+    """``<robot version>`` is not a URDF version that exists (1.0, 1.1 or 1.2).
 
-    Why: urdfdom parses the version and refuses anything but 1.0 and 1.1 ("Invalid 'version'
-    specified"), so the file does not load in ROS tools; a typo such as ``1,0`` or ``v1`` is
-    usually meant as 1.0.
+    Why: urdfdom reads the version as ``MAJOR.MINOR`` (two integers) and refuses anything
+    outside 1.0 to 1.2 ("Invalid 'version' specified; versions from 1.0 upto 1.2 are currently
+    supported"), or text that is not two integers, so the file does not load in ROS tools; a
+    typo such as ``1,0`` or ``v1`` is usually meant as 1.0. URDF 1.1 added ``quat_xyzw`` and
+    capsules, 1.2 the acceleration, deceleration and jerk limits and stricter checks (see the
+    rules that name a version). urdfdom before 6.0 knows only 1.0 and 1.1.
 
     Fails:
         <robot name="r" version="2.0"><link name="base"/></robot>
 
     Passes:
-        <robot name="r" version="1.1"><link name="base"/></robot>
+        <robot name="r" version="1.2"><link name="base"/></robot>
 
     Options: none
     """
@@ -37,7 +41,7 @@ class UrdfVersionUnknown(Rule):
         robot = ctx.robot
         if robot is None or robot.version is None:
             return
-        if robot.version.strip() not in KNOWN_VERSIONS:
+        if urdf_version(robot) not in SUPPORTED:
             yield Finding(f"robot version {robot.version!r} is not a known URDF version "
                           f"({', '.join(KNOWN_VERSIONS)})",
                           robot.span_root or robot.span or file_span(ctx, 1, 1))

@@ -4,29 +4,31 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
+from ...model import Capsule
 from ..rule import CheckContext, Finding, Rule
-from ._util import iter_origins, span_of
+from ._util import iter_limits, iter_origins, iter_shapes, q, span_of
+from ._version import SUPPORTED, urdf_version, version_text
 
 __all__ = ["UrdfVersionLacksFeature"]
 
-
-def _version_tuple(text: str | None) -> tuple[int, int] | None:
-    try:
-        major, minor = (text or "1.0").strip().split(".")
-        return int(major), int(minor)
-    except ValueError:
-        return None
+#: ``<limit>`` attributes that exist from URDF 1.2
+_LIMITS_1_2 = ("acceleration", "deceleration", "jerk")
 
 
 class UrdfVersionLacksFeature(Rule):
-    """A feature the declared URDF version lacks (quat_xyzw before 1.1).
+    """A feature the declared URDF version lacks (quat_xyzw, capsule before 1.1; acceleration limits before 1.2).
 
-    A feature is used that the file's declared URDF version does not have (``quat_xyzw``
-    before 1.1).
+    The file uses something its declared URDF version (no ``version`` means 1.0) does not have.
+    urdfdom 6 ignores it, with a warning, and so do the consumers built on it:
 
-    Why: ``<origin quat_xyzw>`` exists only in URDF 1.1. A 1.0 file (no ``version`` means 1.0)
-    that uses it is read by 1.0 parsers, and older urdfdom, Gazebo and many converters, as if
-    the attribute were not there: the frame silently loses its rotation.
+    - ``<origin quat_xyzw>`` before 1.1: the frame silently loses its rotation (an error).
+    - ``<capsule>`` before 1.1: the geometry is dropped, and with it the visual or collision
+      (an error).
+    - ``<limit acceleration deceleration jerk>`` before 1.2: the limits are ignored (a warning;
+      Drake-ready files write ``drake:acceleration`` instead).
+
+    Why: the consumer reads a different robot than the one written; declare the version that
+    has the feature (``version="1.1"`` or ``"1.2"``), or drop the feature.
 
     Fails:
         <robot name="r">
@@ -51,11 +53,24 @@ class UrdfVersionLacksFeature(Rule):
         robot = ctx.robot
         if robot is None:
             return
-        version = _version_tuple(robot.version)
-        if version is None or version >= (1, 1):
+        version = urdf_version(robot)
+        if version is None or version not in SUPPORTED:
             return  # an unknown version is SC02's finding
-        shown = robot.version if robot.version is not None else "1.0 (no version attribute)"
-        for owner, pose in iter_origins(robot):
-            if pose.quat_xyzw is not None:
-                yield Finding(f"{owner}: origin uses quat_xyzw, which URDF {shown} does not have; "
-                              f"declare version=\"1.1\" or use rpy", span_of(pose))
+        shown = version_text(robot)
+        if version < (1, 1):
+            for owner, pose in iter_origins(robot):
+                if pose.quat_xyzw is not None:
+                    yield Finding(f"{owner}: origin uses quat_xyzw, which URDF {shown} does not have; "
+                                  f"declare version=\"1.1\" or use rpy", span_of(pose))
+            for link, kind, item, shape in iter_shapes(robot):
+                if isinstance(shape, Capsule):
+                    yield Finding(f"link {q(link.name)} {kind}: <capsule> needs URDF 1.1, the file is {shown}: "
+                                  f"urdfdom drops the geometry; declare version=\"1.1\"", span_of(shape, item))
+        if version < (1, 2):
+            for joint, limit in iter_limits(robot):
+                used = [a for a in _LIMITS_1_2 if getattr(limit, a) is not None]
+                if used:
+                    yield Finding(f"joint {q(joint.name)}: <limit> {', '.join(used)} need{'s' * (len(used) == 1)} "
+                                  f"URDF 1.2, the file is {shown}: urdfdom ignores "
+                                  f"{'them' if len(used) > 1 else 'it'}; declare version=\"1.2\"",
+                                  span_of(limit, joint), severity="warning")

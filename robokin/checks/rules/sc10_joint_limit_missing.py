@@ -6,6 +6,7 @@ from collections.abc import Iterator
 
 from ..rule import CheckContext, Finding, Rule
 from ._util import q, span_of
+from ._version import urdf_version
 
 __all__ = ["JointLimitMissing"]
 
@@ -19,6 +20,10 @@ class JointLimitMissing(Rule):
     Why: URDF requires ``<limit effort velocity>`` on revolute and prismatic joints. urdfdom
     refuses the joint ("does not specify limits", "no effort"), so ROS tools do not load the file;
     controllers and MoveIt need the velocity limit.
+
+    From URDF 1.2 an absent effort or velocity means unlimited and urdfdom 6 loads it: a warning
+    then (consumers built on older urdfdom still refuse it). A revolute or prismatic joint with
+    no ``<limit>`` at all is an error in every version.
 
     Fails:
         <joint name="elbow" type="revolute"><parent link="a"/><child link="b"/>
@@ -38,6 +43,7 @@ class JointLimitMissing(Rule):
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
         if ctx.robot is None:
             return
+        version = urdf_version(ctx.robot)
         for joint in ctx.robot.joints or ():
             if joint.type not in ("revolute", "prismatic"):
                 continue
@@ -47,6 +53,12 @@ class JointLimitMissing(Rule):
                               span_of(joint))
                 continue
             missing = [a for a in ("effort", "velocity") if getattr(limit, a) is None]
-            if missing:
+            if not missing:
+                continue
+            if version is not None and version >= (1, 2):
+                yield Finding(f"{joint.type} joint {q(joint.name)}: <limit> has no {' and no '.join(missing)} "
+                              f"(unlimited in URDF {ctx.robot.version}; urdfdom before 6.0 refuses it)",
+                              span_of(limit, joint), severity="warning")
+            else:
                 yield Finding(f"{joint.type} joint {q(joint.name)}: <limit> has no "
                               f"{' and no '.join(missing)}", span_of(limit, joint))

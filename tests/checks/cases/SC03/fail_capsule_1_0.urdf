@@ -1,0 +1,6 @@
+<?xml version="1.0"?>
+<robot name="case">
+  <link name="base"><inertial><mass value="1"/><inertia ixx="0.0017" ixy="0" ixz="0" iyy="0.0017" iyz="0" izz="0.0017"/></inertial>
+    <collision><geometry><capsule radius="0.1" length="0.3"/></geometry></collision> <!-- expect SC03 -->
+  </link>
+</robot>

@@ -1,0 +1,4 @@
+<?xml encoding="utf-8" ?> <!-- expect XML05 -->
+<robot name="case">
+  <link name="base"><inertial><mass value="1"/><inertia ixx="0.0017" ixy="0" ixz="0" iyy="0.0017" iyz="0" izz="0.0017"/></inertial></link>
+</robot>
