@@ -6,10 +6,18 @@ file; robokin's severity must be an error exactly where urdfdom refuses.
 
 from __future__ import annotations
 
+import subprocess
+
 import pytest
 
 from robokin.checks import check
-from tests.corpus.references import check_urdf
+from tests.references import require_check_urdf
+
+
+def check_urdf(path):
+    """urdfdom 6's verdict on a file (returncode 0: it loads), by the real check_urdf."""
+    return subprocess.run([require_check_urdf(), str(path)], capture_output=True, text=True, timeout=30)
+
 
 INERT = '<inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>'
 
@@ -108,18 +116,21 @@ def test_sc03_quaternion_before_1_1_stays_an_error(tmp_path):
     assert d.severity == "error" and "quat_xyzw" in d.message
 
 
-@pytest.mark.parametrize("shape, version, urdfdom_refuses", [
-    ('<box size="0.1 0 0.1"/>', "1.1", False), ('<box size="0.1 0 0.1"/>', "1.2", True),
-    ('<sphere radius="-1"/>', "1.2", True), ('<cylinder radius="0.1" length="0"/>', "1.2", True),
-    ('<capsule radius="0.1" length="-0.2"/>', "1.2", True),
+@pytest.mark.parametrize("shape, version, severity", [
+    ('<box size="0.1 0 0.1"/>', "1.1", "warning"), ('<box size="0.1 0 0.1"/>', "1.2", "error"),
+    ('<box size="0.1 -1 0.1"/>', "1.1", "error"), ('<sphere radius="0"/>', None, "warning"),
+    ('<sphere radius="0"/>', "1.2", "error"), ('<sphere radius="-1"/>', "1.0", "error"),
+    ('<cylinder radius="0.1" length="0"/>', "1.2", "error"),
+    ('<capsule radius="0.1" length="-0.2"/>', "1.2", "error"), ('<capsule radius="0" length="0.2"/>', "1.1", "warning"),
 ])
-def test_ge01_non_positive_sizes_in_every_version(tmp_path, shape, version, urdfdom_refuses):
+def test_ge01_zero_sizes_are_errors_where_urdfdom_refuses_them(tmp_path, shape, version, severity):
     path = tmp_path / "g.urdf"
-    path.write_text(f'<robot name="r" version="{version}"><link name="a">{INERT}'
+    v = "" if version is None else f' version="{version}"'
+    path.write_text(f'<robot name="r"{v}><link name="a">{INERT}'
                     f'<collision><geometry>{shape}</geometry></collision></link></robot>')
     [d] = _by_code(path, "GE01")
-    assert d.severity == "error"
-    # urdfdom loads the link anyway (parseLink's result is ignored), but it drops the collision
-    # from 1.2: its log says so
+    assert d.severity == severity
+    # urdfdom loads the link anyway (parseLink's result is ignored), but from 1.2 it drops the
+    # geometry, and its log says so
     out = check_urdf(path)
-    assert ("positive finite" in out.stderr + out.stdout) == urdfdom_refuses
+    assert ("positive finite" in out.stderr + out.stdout) == (version == "1.2")
