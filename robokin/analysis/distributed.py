@@ -124,7 +124,8 @@ def map_ordered(fn: Callable[..., Any], tasks: Iterable[Any], *, client: Any = N
         for task in tasks:
             yield fn(*shared, task)
         return
-    refs = [client.scatter(portable(obj), broadcast=True, hash=False) for obj in shared]
+    # each object as one piece (a list of one: a dict or list alone would be scattered item by item)
+    refs = [client.scatter([portable(obj)], broadcast=True, hash=False)[0] for obj in shared]
     token = uuid.uuid4().hex
     limit = max_in_flight or 2 * worker_threads(client)
     pending: deque = deque()

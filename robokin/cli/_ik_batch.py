@@ -116,10 +116,18 @@ def read_targets(path: Path, deg: bool) -> tuple[np.ndarray, bool]:
     return T, width == 3
 
 
-def run_batch(robot: Robot, input: Path | None, output: Path | None, *, tip: str, base: str | None, solver: str,
-              seed: np.ndarray | None, deg: bool, all_solutions: bool, **options: Any) -> None:
-    """Solve every target of ``input`` and write ``output`` (JSON lines on stdout without it)."""
+def solve_chunk(robot: Robot, kwargs: dict[str, Any], T: np.ndarray) -> Any:
+    """One chunk of targets: the task run locally or on a Dask worker."""
     import robokin
+
+    return robokin.ik(robot, T, **kwargs)
+
+
+def run_batch(robot: Robot, input: Path | None, output: Path | None, *, tip: str, base: str | None, solver: str,
+              seed: np.ndarray | None, deg: bool, all_solutions: bool, client: Any = None, **options: Any) -> None:
+    """Solve every target of ``input`` and write ``output`` (JSON lines on stdout without it);
+    the chunks run on ``client`` (a ``distributed.Client``) when one is given."""
+    from ..analysis.distributed import map_ordered
 
     if input is None:
         raise UsageError("--output needs --input with the targets")
@@ -131,10 +139,12 @@ def run_batch(robot: Robot, input: Path | None, output: Path | None, *, tip: str
     buffer = io.StringIO() if output is not None else sys.stdout
     writer = csv.writer(buffer, lineterminator="\n") if kind == "csv" else None
     names: tuple[str, ...] = ()
-    for start in _progress(range(0, len(T), CHUNK), len(T)):
+    kwargs = dict(tip=tip, base=base, solver=solver, seed=seed, position_only=position_only,
+                  all_solutions=all_solutions, **options)
+    starts = range(0, len(T), CHUNK)
+    results = map_ordered(solve_chunk, (T[i:i + CHUNK] for i in starts), client=client, shared=(robot, kwargs))
+    for start, res in zip(_progress(starts, len(T)), results):
         chunk = T[start:start + CHUNK]
-        res = robokin.ik(robot, chunk, tip=tip, base=base, solver=solver, seed=seed, position_only=position_only,
-                         all_solutions=all_solutions, **options)
         index = {n: i for i, n in enumerate(res.joint_names)}
         cols = [index[n] for n in res.chain_joints]
         if writer is not None and start == 0:

@@ -66,6 +66,10 @@ def ik(
         "--input", help="Batch: poses.csv, .npy or .jsonl, one target a row (16 matrix entries or x y z roll "
                         "pitch yaw).")] = None,
     output: Annotated[Path | None, typer.Option("--output", "-o", help="Batch output: q.csv or q.jsonl.")] = None,
+    dask: Annotated[str | None, typer.Option("--dask", help="Batch: run on the Dask scheduler at this address.")
+                    ] = None,
+    workers: Annotated[int | None, typer.Option("--workers", help="Batch: run on a local Dask cluster of N workers.")
+                       ] = None,
     format: Annotated[IkFormat, typer.Option("--format", "-f")] = IkFormat.text,
     package_path: PackagePathOpt = None,
     arg: XacroArgOpt = None,
@@ -96,11 +100,15 @@ def ik(
     if input is not None or output is not None:
         if any(v is not None for v in given.values()):
             raise UsageError("give the target either with --pose/--matrix/--xyz or with --input, not both")
+        from ..analysis.distributed import open_client
         from ._ik_batch import run_batch
 
-        run_batch(robot, input, output, tip=tip, base=base, solver=solver, seed=q_seed, deg=deg,
-                  all_solutions=all_solutions, **options)
+        with open_client(dask, workers) as client:
+            run_batch(robot, input, output, tip=tip, base=base, solver=solver, seed=q_seed, deg=deg,
+                      all_solutions=all_solutions, client=client, **options)
         return
+    if dask is not None or workers is not None:
+        raise UsageError("--dask and --workers run a batch: give the targets with --input")
     T, position_only = target_matrix(given["--pose"], given["--matrix"], given["--xyz"], given["--quat"], deg)
     res = robokin.ik(robot, T, tip=tip, base=base, solver=solver, seed=q_seed, all_solutions=all_solutions,
                      position_only=position_only, **options)

@@ -129,3 +129,31 @@ def test_dask_address_on_the_command_line(run, cluster_client):
     cluster = run(*args, "--dask", cluster_client.scheduler.address)
     assert local.exit_code == cluster.exit_code == 0, cluster.stderr
     assert local.json() == cluster.json()
+
+
+def test_batch_ik_on_the_cluster_writes_the_local_answers(run, cluster_client, tmp_path, monkeypatch):
+    """``robokin ik --input --output --dask``: the chunks go to the workers and the file written is
+    the local one, row for row (restarts are seeded per target)."""
+    import robokin.cli._ik_batch as batch
+
+    monkeypatch.setattr(batch, "CHUNK", 7)  # 20 targets in 3 tasks
+    robot = robokin.load(ROBOTS / "puma560.urdf")
+    cr = robot.compiled
+    Q = np.random.default_rng(4).uniform(cr.lower, cr.upper, (20, cr.dof))
+    T = robot.fk(Q, link="link6")
+    T[3, :3, 3] += 5.0  # one target out of reach
+    poses = tmp_path / "poses.npy"
+    np.save(poses, T.reshape(20, 16))
+    args = ("ik", ROBOTS / "puma560.urdf", "--tip", "link6", "--input", poses, "--max-attempts", "50")
+    local = run(*args, "--output", tmp_path / "local.jsonl")
+    remote = run(*args, "--output", tmp_path / "remote.jsonl", "--dask", cluster_client.scheduler.address)
+    assert local.exit_code == remote.exit_code == 0, remote.stderr
+    lines = (tmp_path / "local.jsonl").read_text().splitlines()
+    assert len(lines) == 20 and (tmp_path / "remote.jsonl").read_text().splitlines() == lines
+    assert '"success": false' in lines[3] and sum('"success": true' in line for line in lines) >= 18
+
+
+def test_cluster_flags_need_a_batch(run):
+    r = run("ik", ROBOTS / "puma560.urdf", "--tip", "link6", "--xyz", "0.3 0.1 0.4", "--workers", "2")
+    assert r.exit_code == 2
+    assert "--dask and --workers run a batch: give the targets with --input" in r.stderr
