@@ -6,7 +6,7 @@ For each arm (robots/ and the real arms of tests/corpus/arms.py, or ``PATH:BASE:
 
 1. targets: full 6-D poses T = FK(q) of random in-limit configurations q, and random in-limit
    seeds; every solver gets the same targets and seeds;
-2. every answer is verified here, not trusted: within the joint limits (1e-9) and FK(answer) within
+2. every answer is verified here, not trusted: within the joint limits (1e-6) and FK(answer) within
    1e-5 m and 1e-4 rad of the target by robokin's FK; a solver that says "solved" for an answer that
    fails this is counted as a *false success*;
 3. single-target time per call (median, p95) and sequential throughput; robokin's batch call solves
@@ -41,12 +41,15 @@ from robokin.ik.verify import residuals
 ROOT = Path(__file__).resolve().parents[1]
 ROBOTS = ROOT / "robots"
 POS_TOL, ROT_TOL = 1e-5, 1e-4
+#: slack on the limits: TRAC-IK (KDL) keeps limits as float32, so an answer on a limit exceeds it by up to
+#: ~5e-9 rad; that is counted as within, not as a false success
+LIMIT_SLACK = 1e-6
 DEFAULT_ARMS = [
     ("robots/panda.urdf", None, "panda_link8"),
     ("robots/puma560.urdf", None, "flange"),
     ("robots/ur5_dh.urdf", None, "flange"),
     ("robots/stanford_dh.urdf", None, "tool"),
-    ("robots/gripper_arm.urdf", None, "gripper_base"),
+    ("robots/gripper_arm.urdf", None, "tcp"),
 ]
 
 
@@ -82,7 +85,7 @@ def verified(arm: Arm, x: np.ndarray | None, k: int) -> bool:
     """Whether chain configuration x solves target k: within limits, FK within POS_TOL / ROT_TOL."""
     if x is None or not np.all(np.isfinite(x)):
         return False
-    if np.any(x < arm.lower - 1e-9) or np.any(x > arm.upper + 1e-9):
+    if np.any(x < arm.lower - LIMIT_SLACK) or np.any(x > arm.upper + LIMIT_SLACK):
         return False
     q = np.zeros(arm.robot.dof)
     q[arm.variables] = x
@@ -182,11 +185,10 @@ def rtb_row(arm: Arm) -> Row:
         return Row("RTB ik_LM (C++)", note="n/a: its chain differs")
 
     def solve(k: int) -> tuple[np.ndarray | None, bool]:
-        q, success, *_ = ets.ik_LM(arm.targets[k], q0=arm.seeds[k], ilimit=30, slimit=100, tol=1e-12,
-                                   joint_limits=True)
-        return np.asarray(q), bool(success)
+        sol = ets.ik_LM(arm.targets[k], q0=arm.seeds[k], ilimit=30, slimit=100, tol=1e-10, joint_limits=True)
+        return np.asarray(sol.q), bool(sol.success)
 
-    return measure(arm, "RTB ik_LM (C++)", solve, "30 iterations x 100 searches")
+    return measure(arm, "RTB ik_LM (C++)", solve, "Chan damping, 30 iterations x 100 searches, tol 1e-10")
 
 
 def pinocchio_row(arm: Arm) -> Row:

@@ -170,6 +170,7 @@ def _attempt(x, pre, pre_kind, kind, axis, axis_code, var, mult, off, Rt, pt, w,
     best_it = 0
     ep = np.inf
     er = np.inf
+    steps = 0
     for it in range(max_iter + 1):
         chain_fk(x, pre, pre_kind, kind, axis, axis_code, var, mult, off, R, p, axes_w, points_w, tmp)
         chain_jacobian(p, kind, var, mult, axes_w, points_w, J)
@@ -189,8 +190,20 @@ def _attempt(x, pre, pre_kind, kind, axis, axis_code, var, mult, off, Rt, pt, w,
             break
         if method == 1:
             _newton_step(Je, err, w, dx)
-        elif not _lm_step(Je, err, w, lam_scale * E + lam_bias, H, g, dx):
-            break
+        else:
+            if not _lm_step(Je, err, w, lam_scale * E + lam_bias, H, g, dx):
+                break
+            # variables on a bound that the step pushes outward are held there: solve again without them
+            # (an active set), so that clamping does not bend the step of the others
+            held = False
+            for i in range(n):
+                if (x[i] <= lower[i] and dx[i] < 0.0) or (x[i] >= upper[i] and dx[i] > 0.0):
+                    held = True
+                    for r in range(6):
+                        Je[r, i] = 0.0
+            if held and not _lm_step(Je, err, w, lam_scale * E + lam_bias, H, g, dx):
+                break
+        steps += 1
         for i in range(n):
             v = x[i] + dx[i]
             if v < lower[i]:
@@ -198,7 +211,7 @@ def _attempt(x, pre, pre_kind, kind, axis, axis_code, var, mult, off, Rt, pt, w,
             elif v > upper[i]:
                 v = upper[i]
             x[i] = v
-    return False, max_iter, ep, er
+    return False, steps, ep, er
 
 
 @njit(**_OPTS)

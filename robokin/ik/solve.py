@@ -140,6 +140,23 @@ def _assemble_one(problem: IKProblem, candidates: Candidates, solver: str, start
                     position_only=problem.position_only)
 
 
+def _assemble_single_candidates(problem: IKProblem, candidates: Candidates, solver: str, start: float,
+                                x: np.ndarray, in_limits: np.ndarray, pos: np.ndarray, rot: np.ndarray,
+                                ok: np.ndarray) -> IKBatchResult:
+    """The batch result when each target has one candidate: vectorised, a Python step only per failure."""
+    q = problem.seed.copy()
+    q[:, problem.chain.variables] = x
+    reasons: list[str | None] = [None] * len(ok)
+    for i in np.flatnonzero(~ok):
+        reasons[i] = _reason(problem, int(i), True, bool(in_limits[i]), float(pos[i]), float(rot[i]),
+                             int(candidates.restarts[i]), candidates.notes[i] if candidates.notes else None)
+    return IKBatchResult(success=ok.copy(), q=q, position_error=pos.copy(), rotation_error=rot.copy(),
+                         iterations=candidates.iterations.copy(), restarts=candidates.restarts.copy(),
+                         time_s=time.perf_counter() - start, reason=tuple(reasons), solver=solver, base=problem.base,
+                         tip=problem.tip, joint_names=problem.compiled.joint_names,
+                         chain_joints=problem.chain.names, position_only=problem.position_only)
+
+
 def assemble(problem: IKProblem, candidates: Candidates, solver: str, start: float) -> IKResult | IKBatchResult:
     """Verify the candidates and build the result (shared by every backend)."""
     N, K, n = candidates.x.shape
@@ -157,6 +174,9 @@ def assemble(problem: IKProblem, candidates: Candidates, solver: str, start: flo
         x[present], in_limits[present], pos[present], rot[present], ok[present] = verify(
             problem, flat[present], owner[present])
     x, in_limits, pos, rot, ok = (a.reshape(N, K, *a.shape[1:]) for a in (x, in_limits, pos, rot, ok))
+    if K == 1 and not problem.all_solutions and candidates.branches is None and np.all(present):
+        return _assemble_single_candidates(problem, candidates, solver, start, x[:, 0], in_limits[:, 0],
+                                           pos[:, 0], rot[:, 0], ok[:, 0])
     score = np.where(in_limits, pos / problem.tol_pos + rot / problem.tol_rot, np.inf)
     seeds = problem.seed_chain
     dof = problem.compiled.dof

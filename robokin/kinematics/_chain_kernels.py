@@ -79,32 +79,75 @@ def _apply_constant(R, p, C, kind):
 @njit(**_OPTS)
 def chain_fk(x, pre, pre_kind, kind, axis, axis_code, var, mult, off, R, p, axes_w, points_w, tmp):
     """T_base_tip(x) into R [3, 3] and p [3]; each motion's world axis and point into axes_w,
-    points_w [E, 3]. x [n] are the chain variables [rad, m]; tmp is a [3, 3] scratch array."""
-    for r in range(3):
-        p[r] = 0.0
-        for k in range(3):
-            R[r, k] = 1.0 if r == k else 0.0
+    points_w [E, 3]. x [n] are the chain variables [rad, m]; tmp is unused scratch [3, 3].
+
+    Scalar locals throughout: no array views in the loop (each would cost reference counting)."""
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0
+    p0, p1, p2 = 0.0, 0.0, 0.0
     E = kind.shape[0]
-    for e in range(E):
-        _apply_constant(R, p, pre[e], pre_kind[e])
+    for e in range(E + 1):
+        k = pre_kind[e]
+        if k != 0:
+            t0, t1, t2 = pre[e, 0, 3], pre[e, 1, 3], pre[e, 2, 3]
+            p0 += r00 * t0 + r01 * t1 + r02 * t2
+            p1 += r10 * t0 + r11 * t1 + r12 * t2
+            p2 += r20 * t0 + r21 * t1 + r22 * t2
+            if k == 2:
+                c00, c01, c02 = pre[e, 0, 0], pre[e, 0, 1], pre[e, 0, 2]
+                c10, c11, c12 = pre[e, 1, 0], pre[e, 1, 1], pre[e, 1, 2]
+                c20, c21, c22 = pre[e, 2, 0], pre[e, 2, 1], pre[e, 2, 2]
+                r00, r01, r02 = (r00 * c00 + r01 * c10 + r02 * c20, r00 * c01 + r01 * c11 + r02 * c21,
+                                 r00 * c02 + r01 * c12 + r02 * c22)
+                r10, r11, r12 = (r10 * c00 + r11 * c10 + r12 * c20, r10 * c01 + r11 * c11 + r12 * c21,
+                                 r10 * c02 + r11 * c12 + r12 * c22)
+                r20, r21, r22 = (r20 * c00 + r21 * c10 + r22 * c20, r20 * c01 + r21 * c11 + r22 * c21,
+                                 r20 * c02 + r21 * c12 + r22 * c22)
+        if e == E:
+            break
         value = mult[e] * x[var[e]] + off[e]
         code = axis_code[e]
-        if code < 6:
-            col = code % 3
-            sign = 1.0 if code < 3 else -1.0
-            for r in range(3):
-                axes_w[e, r] = sign * R[r, col]
-        else:
-            for r in range(3):
-                axes_w[e, r] = R[r, 0] * axis[e, 0] + R[r, 1] * axis[e, 1] + R[r, 2] * axis[e, 2]
-        for r in range(3):
-            points_w[e, r] = p[r]
-        if kind[e] == 0:
-            _rotate_columns(R, code, axis[e], math.cos(value), math.sin(value), tmp)
-        else:
-            for r in range(3):
-                p[r] += axes_w[e, r] * value
-    _apply_constant(R, p, pre[E], pre_kind[E])
+        ax, ay, az = axis[e, 0], axis[e, 1], axis[e, 2]
+        a0 = r00 * ax + r01 * ay + r02 * az
+        a1 = r10 * ax + r11 * ay + r12 * az
+        a2 = r20 * ax + r21 * ay + r22 * az
+        axes_w[e, 0], axes_w[e, 1], axes_w[e, 2] = a0, a1, a2
+        points_w[e, 0], points_w[e, 1], points_w[e, 2] = p0, p1, p2
+        if kind[e] != 0:
+            p0 += a0 * value
+            p1 += a1 * value
+            p2 += a2 * value
+            continue
+        c = math.cos(value)
+        s = math.sin(value)
+        if code >= 3 and code < 6:
+            s = -s
+            code -= 3
+        if code == 0:      # about x: columns 1, 2
+            r01, r02 = c * r01 + s * r02, c * r02 - s * r01
+            r11, r12 = c * r11 + s * r12, c * r12 - s * r11
+            r21, r22 = c * r21 + s * r22, c * r22 - s * r21
+        elif code == 1:    # about y: columns 2, 0
+            r02, r00 = c * r02 + s * r00, c * r00 - s * r02
+            r12, r10 = c * r12 + s * r10, c * r10 - s * r12
+            r22, r20 = c * r22 + s * r20, c * r20 - s * r22
+        elif code == 2:    # about z: columns 0, 1
+            r00, r01 = c * r00 + s * r01, c * r01 - s * r00
+            r10, r11 = c * r10 + s * r11, c * r11 - s * r10
+            r20, r21 = c * r20 + s * r21, c * r21 - s * r20
+        else:              # Rodrigues: c I + s [k]x + (1 - c) k k^T
+            o = 1.0 - c
+            b00, b01, b02 = c + o * ax * ax, o * ax * ay - s * az, o * ax * az + s * ay
+            b10, b11, b12 = o * ax * ay + s * az, c + o * ay * ay, o * ay * az - s * ax
+            b20, b21, b22 = o * ax * az - s * ay, o * ay * az + s * ax, c + o * az * az
+            r00, r01, r02 = (r00 * b00 + r01 * b10 + r02 * b20, r00 * b01 + r01 * b11 + r02 * b21,
+                             r00 * b02 + r01 * b12 + r02 * b22)
+            r10, r11, r12 = (r10 * b00 + r11 * b10 + r12 * b20, r10 * b01 + r11 * b11 + r12 * b21,
+                             r10 * b02 + r11 * b12 + r12 * b22)
+            r20, r21, r22 = (r20 * b00 + r21 * b10 + r22 * b20, r20 * b01 + r21 * b11 + r22 * b21,
+                             r20 * b02 + r21 * b12 + r22 * b22)
+    R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2] = r00, r01, r02, r10, r11, r12
+    R[2, 0], R[2, 1], R[2, 2] = r20, r21, r22
+    p[0], p[1], p[2] = p0, p1, p2
 
 
 @njit(**_OPTS)

@@ -24,7 +24,7 @@ __all__ = ["LMBackend", "NewtonBackend", "run_attempts", "LAMBDA_SCALE", "LAMBDA
 LAMBDA_SCALE = 0.03
 LAMBDA_BIAS = 1e-9
 #: an attempt ends when the error has not improved by 1 % for this many iterations
-STALL = 4
+STALL = 5
 _FIRST_BLOCK = 8       # attempts in the first kernel call; later blocks double up to _MAX_BLOCK
 _MAX_BLOCK = 128
 
