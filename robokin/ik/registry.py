@@ -218,6 +218,11 @@ def _register_builtins() -> None:
              install="pip install numba scipy",
              description="TRAC-IK-class: LM with restarts alternated with SQP (scipy SLSQP) in one budget; "
                          "objectives speed, distance, manip1, manip2")
+    register("robokin.ik.backends.analytic:AnalyticBackend", name="analytic", kind="analytic",
+             capabilities=frozenset({"pose", "position", "batch", "all"}), requires=("numba",),
+             install="pip install numba",
+             description="closed forms found from the geometry: planar 2R/3R, spherical wrist (Pieper), three "
+                         "parallel axes (UR-type), one joint more with a free joint; every solution, compiled")
     register("robokin.ik.backends.pinocchio_backend:PinocchioBackend", name="pinocchio", kind="numeric",
              capabilities=frozenset({"pose", "position"}), requires=("pinocchio",),
              install='pip install "robokin[pinocchio]"',

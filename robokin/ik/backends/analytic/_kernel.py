@@ -1,0 +1,281 @@
+"""The batch kernels: every closed-form solution of N targets, checked by FK, in two compiled passes.
+
+Pass 1 (:func:`solve_base`), per target (``prange`` over the batch; a serial twin for one target):
+for each value of the free joint (none, or the seed's value and/or a sweep), freeze it into the lines,
+reverse the chain where the family is stated tip to base, solve the family's closed form, map the
+angles back to chain variables ``x = (v - off) / mult`` and check the pose by the product of
+exponentials (the same lines, unidealised). It also counts, per solution, the copies 2 pi / |mult|
+apart that the limits admit (one for a continuous joint).
+
+Pass 2 (:func:`write_solutions`) writes, per target, every copy of every solution that reaches the
+pose within the tolerances and has an in-limit copy of each joint (``all_solutions``), or the copy
+nearest the seed of each (otherwise); a target with no such solution gets its raw candidates (the
+closest attempts, which the shared verification then reports), never NaN except as padding.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+from . import _parallel, _pieper, _planar
+from ._vec import add, dot, mm, mtv, mv, rot, row3, sub, transpose
+
+_OPTS = dict(cache=True, nogil=True, error_model="numpy")
+
+PLANAR2, PLANAR3, PIEPER, PARALLEL = 1, 2, 3, 4
+#: base solutions sharing every joint value to this [rad] (modulo 2 pi / |mult|) are one
+SAME = 1e-9
+#: slack on the limits, as in the shared verification [rad]
+LIMIT_SLACK = 1e-10
+MAX_BASE = 8
+
+
+@njit(**_OPTS)
+def _pose_errors(h, c, Tz, v, Rt, pt):
+    """(position error [m], rotation error [rad]) of the chain at motion values v against (Rt, pt)."""
+    R = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
+    p = (0.0, 0.0, 0.0)
+    for e in range(h.shape[0]):
+        Re = rot(row3(h, e), v[e])
+        ce = row3(c, e)
+        p = add(p, mv(R, sub(ce, mv(Re, ce))))
+        R = mm(R, Re)
+    Rz = ((Tz[0, 0], Tz[0, 1], Tz[0, 2]), (Tz[1, 0], Tz[1, 1], Tz[1, 2]), (Tz[2, 0], Tz[2, 1], Tz[2, 2]))
+    p = add(p, mv(R, (Tz[0, 3], Tz[1, 3], Tz[2, 3])))
+    R = mm(R, Rz)
+    d = sub(p, pt)
+    D = mm(transpose(Rt), R)
+    sx = 0.5 * (D[2][1] - D[1][2])
+    sy = 0.5 * (D[0][2] - D[2][0])
+    sz = 0.5 * (D[1][0] - D[0][1])
+    angle = math.atan2(math.sqrt(sx * sx + sy * sy + sz * sz), 0.5 * (D[0][0] + D[1][1] + D[2][2] - 1.0))
+    return math.sqrt(dot(d, d)), angle
+
+
+@njit(**_OPTS)
+def _family(family, case, h, c, Tz, R, p, fb, arm, sol, code):
+    if family == PIEPER:
+        return _pieper.solve(case, h, c, Tz, R, p, fb, arm, sol, code)
+    if family == PARALLEL:
+        return _parallel.solve(case, h, c, Tz, R, p, fb, arm, sol, code)
+    return _planar.solve(family == PLANAR3, h, c, Tz, R, p, fb, arm, sol, code)
+
+
+@njit(**_OPTS)
+def _copies(x, lo, hi, period, seed):
+    """(count, k_near): the copies x + k period within [lo, hi] (1 where unbounded), and the k of the one
+    nearest the seed (clamped into the admissible k; the nearest overall where there is none)."""
+    k_near = round((seed - x) / period)
+    if not (math.isfinite(lo) or math.isfinite(hi)):
+        return 1, 0.0
+    k_lo = math.ceil((lo - LIMIT_SLACK - x) / period) if math.isfinite(lo) else -1e300
+    k_hi = math.floor((hi + LIMIT_SLACK - x) / period) if math.isfinite(hi) else 1e300
+    if k_lo > k_hi:
+        return 0, (k_lo if abs(k_lo - k_near) < abs(k_hi - k_near) else k_hi)
+    k = min(max(k_near, k_lo), k_hi)
+    count = 1 if not (math.isfinite(lo) and math.isfinite(hi)) else int(k_hi - k_lo) + 1
+    return count, k
+
+
+@njit(**_OPTS)
+def _one_target(i, family, case, rev, free, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt, seed_x,
+                free_x, seed_first, tol_pos, tol_rot, all_solutions, base_x, base_code, base_count):
+    """Pass 1 for target i: base solutions into base_x[i] (B, n), their codes into base_code[i] (-1: none) and
+    the number of output rows each stands for into base_count[i] (0: not a solution; -1: a duplicate)."""
+    E = h.shape[0]
+    n = var.shape[0]
+    m = E - 1 if free >= 0 else E
+    hh, cc, TT = np.empty((m, 3)), np.empty((m, 3)), np.empty((4, 4))
+    fb, vfull, vseed = np.empty(m), np.empty(E), np.empty(E)
+    arm, sol, code = np.empty((4, 4)), np.empty((MAX_BASE, m)), np.empty(MAX_BASE, dtype=np.int64)
+    x = np.empty(n)
+    for e in range(E):
+        vseed[e] = mult[e] * seed_x[i, var[e]] + off[e]
+    R = row3(Rt[i], 0), row3(Rt[i], 1), row3(Rt[i], 2)
+    p = row3(pt, i)
+    Rc, pc = R, p
+    if rev:  # the target of the reversed chain is T^-1
+        Rc = transpose(R)
+        pc = mv(Rc, (-p[0], -p[1], -p[2]))
+    F = 1 if free < 0 else free_x.shape[0] + (1 if seed_first else 0)
+    B = base_x.shape[1]
+    nb = 0
+    for f in range(F):
+        vf = 0.0
+        # the lines with the free joint frozen: later lines move by its rotation
+        Rg = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
+        cf = (0.0, 0.0, 0.0)
+        if free >= 0:
+            if seed_first and f == 0:
+                vf = vseed[free]
+            else:
+                vf = mult[free] * free_x[f - (1 if seed_first else 0)] + off[free]
+            Rg = rot(row3(h, free), vf)
+            cf = row3(c, free)
+        k = 0
+        for e in range(E):
+            if e == free:
+                continue
+            he, ce = row3(h, e), row3(c, e)
+            if free >= 0 and e > free:
+                he = mv(Rg, he)
+                ce = add(cf, mv(Rg, sub(ce, cf)))
+            j = m - 1 - k if rev else k
+            if rev:  # mapped by T_zero^-1, direction negated
+                he = (-he[0], -he[1], -he[2])
+            hh[j, 0], hh[j, 1], hh[j, 2] = he
+            cc[j, 0], cc[j, 1], cc[j, 2] = ce
+            fb[j] = vseed[e]
+            k += 1
+        # T_zero of the reduced chain: G T_zero
+        for r in range(3):
+            for col in range(4):
+                s = 0.0
+                for q in range(3):
+                    s += Rg[r][q] * Tz[q, col]
+                TT[r, col] = s + (cf[r] - dot(Rg[r], cf) if col == 3 else 0.0)
+        TT[3, 0], TT[3, 1], TT[3, 2], TT[3, 3] = 0.0, 0.0, 0.0, 1.0
+        if rev:
+            Rz = ((TT[0, 0], TT[0, 1], TT[0, 2]), (TT[1, 0], TT[1, 1], TT[1, 2]), (TT[2, 0], TT[2, 1], TT[2, 2]))
+            pz = (TT[0, 3], TT[1, 3], TT[2, 3])
+            for j in range(m):
+                hj = mtv(Rz, row3(hh, j))
+                cj = mtv(Rz, sub(row3(cc, j), pz))
+                hh[j, 0], hh[j, 1], hh[j, 2] = hj
+                cc[j, 0], cc[j, 1], cc[j, 2] = cj
+            pi_ = mtv(Rz, (-pz[0], -pz[1], -pz[2]))
+            for r in range(3):
+                for col in range(3):
+                    TT[r, col] = Rz[col][r]
+                TT[r, 3] = pi_[r]
+        cnt = _family(family, case, hh, cc, TT, Rc, pc, fb, arm, sol, code)
+        for s_ in range(cnt):
+            if nb >= B:
+                break
+            k = 0
+            for e in range(E):
+                if e == free:
+                    vfull[e] = vf
+                    continue
+                j = m - 1 - k if rev else k
+                vfull[e] = sol[s_, j]
+                k += 1
+            for e in range(E):
+                x[var[e]] = (vfull[e] - off[e]) / mult[e]
+            ep, er = _pose_errors(h, c, Tz, vfull, Rt[i], p)
+            count = 1 if (ep <= tol_pos and er <= tol_rot) else 0
+            for v in range(n):
+                cv, kv = _copies(x[v], lower[v], upper[v], period[v], seed_x[i, v])
+                if not all_solutions:
+                    cv = min(cv, 1)
+                count *= cv
+                x[v] += kv * period[v]  # the copy nearest the seed (for the raw candidates and the dedup)
+            for q in range(nb):  # a repeated root: the same configuration twice
+                same = True
+                for v in range(n):
+                    d = (x[v] - base_x[i, q, v]) / period[v]
+                    if abs(d - round(d)) * period[v] > SAME:
+                        same = False
+                        break
+                if same:
+                    count = -1
+                    break
+            base_x[i, nb, :] = x
+            base_code[i, nb] = code[s_] + 8 * f
+            base_count[i, nb] = count
+            nb += 1
+    for q in range(nb, B):
+        base_code[i, q] = -1
+        base_count[i, q] = -1
+
+
+@njit(parallel=True, **_OPTS)
+def solve_base(family, case, rev, free, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt, seed_x, free_x,
+               seed_first, tol_pos, tol_rot, all_solutions, base_x, base_code, base_count):
+    """Pass 1 over the batch (parallel); see :func:`_one_target`."""
+    for i in prange(Rt.shape[0]):
+        _one_target(i, family, case, rev, free, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt, seed_x,
+                    free_x, seed_first, tol_pos, tol_rot, all_solutions, base_x, base_code, base_count)
+
+
+@njit(**_OPTS)
+def solve_base_one(family, case, rev, free, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt, seed_x,
+                   free_x, seed_first, tol_pos, tol_rot, all_solutions, base_x, base_code, base_count):
+    """Pass 1 for one target, on the calling thread."""
+    _one_target(0, family, case, rev, free, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt, seed_x,
+                free_x, seed_first, tol_pos, tol_rot, all_solutions, base_x, base_code, base_count)
+
+
+@njit(**_OPTS)
+def rows_of(base_count):
+    """Output rows per target, shape (N,): the copies of its solutions, or its raw candidates if none."""
+    N, B = base_count.shape
+    rows = np.zeros(N, dtype=np.int64)
+    for i in range(N):
+        good, raw = 0, 0
+        for q in range(B):
+            if base_count[i, q] > 0:
+                good += base_count[i, q]
+            if base_count[i, q] >= 0:
+                raw += 1
+        rows[i] = good if good > 0 else raw
+    return rows
+
+
+@njit(**_OPTS)
+def _write_target(i, lower, upper, period, base_x, base_code, base_count, out_x, out_code):
+    B, n = base_x.shape[1], base_x.shape[2]
+    any_good = False
+    for q in range(B):
+        if base_count[i, q] > 0:
+            any_good = True
+    r = 0
+    first = np.empty(n)
+    counts = np.empty(n, dtype=np.int64)
+    digit = np.empty(n, dtype=np.int64)
+    for q in range(B):
+        cnt = base_count[i, q]
+        if cnt < 0 or (any_good and cnt == 0):
+            continue
+        if not any_good or cnt == 1:
+            out_x[i, r, :] = base_x[i, q, :]
+            out_code[i, r] = base_code[i, q]
+            r += 1
+            continue
+        for v in range(n):  # the lowest in-limit copy and the number of copies of each joint
+            x = base_x[i, q, v]
+            lo, hi, P = lower[v], upper[v], period[v]
+            if math.isfinite(lo) and math.isfinite(hi):
+                k_lo = math.ceil((lo - LIMIT_SLACK - x) / P)
+                first[v] = x + k_lo * P
+                counts[v] = int(math.floor((hi + LIMIT_SLACK - x) / P) - k_lo) + 1
+            else:
+                first[v] = x
+                counts[v] = 1
+            digit[v] = 0
+        for _ in range(cnt):
+            for v in range(n):
+                out_x[i, r, v] = first[v] + digit[v] * period[v]
+            out_code[i, r] = base_code[i, q]
+            r += 1
+            for v in range(n):  # next combination (odometer)
+                digit[v] += 1
+                if digit[v] < counts[v]:
+                    break
+                digit[v] = 0
+
+
+@njit(parallel=True, **_OPTS)
+def write_solutions(lower, upper, period, base_x, base_code, base_count, out_x, out_code):
+    """Pass 2 over the batch: out_x (N, K, n) and out_code (N, K), pre-filled with NaN and -1."""
+    for i in prange(base_x.shape[0]):
+        _write_target(i, lower, upper, period, base_x, base_code, base_count, out_x, out_code)
+
+
+@njit(**_OPTS)
+def write_solutions_one(lower, upper, period, base_x, base_code, base_count, out_x, out_code):
+    """Pass 2 for one target."""
+    _write_target(0, lower, upper, period, base_x, base_code, base_count, out_x, out_code)

@@ -1,0 +1,154 @@
+"""``analytic``: the closed-form backend (every solution, inside the limits, a compiled batch)."""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING, ClassVar
+
+import numpy as np
+
+from ....errors import ModelError, UnknownNameError
+from ...backend import Backend, Candidates
+from .detect import PLANAR2, PLANAR3, Analysis, Family, analyse
+
+if TYPE_CHECKING:
+    from ...problem import IKProblem
+
+__all__ = ["AnalyticBackend", "DEFAULT_FREE_STEP", "free_values", "branch_labels"]
+
+#: spacing of the free joint's sweep [rad] unless ``free_step`` is given
+DEFAULT_FREE_STEP = 0.1
+_SIDES = (("left", "right"), ("up", "down"), ("no flip", "flip"))
+
+
+def branch_labels(family: Family) -> np.ndarray:
+    """The label of each branch code 0..7 (bit 0: first arm root, bit 1: second, bit 2: wrist), (8,) object."""
+    if family.code in (PLANAR2, PLANAR3):
+        return np.array([f"elbow {_SIDES[1][(b >> 1) & 1]}" for b in range(8)], dtype=object)
+    names = ("wrist", "elbow", "shoulder") if family.reversed else ("shoulder", "elbow", "wrist")
+    out = []
+    for b in range(8):
+        parts = {names[k]: f"{names[k]} {_SIDES[k][(b >> k) & 1]}" for k in range(3)}
+        out.append(", ".join(parts[w] for w in ("shoulder", "elbow", "wrist")))
+    return np.array(out, dtype=object)
+
+
+def free_values(lower: float, upper: float, step: float) -> np.ndarray:
+    """The sweep of a free joint [rad]: lower, lower + step, ... up to upper ([-pi, pi) where unbounded)."""
+    if not (math.isfinite(lower) and math.isfinite(upper)):
+        lower, upper = -math.pi, math.pi - 1e-12
+    count = int(math.floor((upper - lower) / step + 1e-9)) + 1
+    return lower + step * np.arange(count)
+
+
+def _free_option(problem: IKProblem) -> int | None:
+    """The motion index of the joint named by ``free_joint``, or None."""
+    name = problem.options.get("free_joint")
+    if name is None:
+        return None
+    ch = problem.chain
+    if name not in ch.joints:
+        raise UnknownNameError("joint of the chain (free_joint)", str(name), ch.joints)
+    return ch.joints.index(name)
+
+
+def _free_step(problem: IKProblem) -> float:
+    step = problem.options.get("free_step")
+    if step is None:
+        return DEFAULT_FREE_STEP
+    try:
+        value = float(step)
+    except (TypeError, ValueError):
+        value = math.nan
+    if not (math.isfinite(value) and value > 0):
+        raise ModelError(f"free_step must be a positive angle [rad], not {step!r}")
+    return value
+
+
+class AnalyticBackend(Backend):
+    """Closed forms chosen from the chain's geometry (see :mod:`.detect`), solved by compiled kernels."""
+
+    name: ClassVar[str] = "analytic"
+    kind: ClassVar[str] = "analytic"
+    description: ClassVar[str] = ("closed forms found from the geometry: planar 2R/3R, spherical wrist (Pieper), "
+                                  "three parallel axes (UR-type), and one joint more with a free joint; every "
+                                  "solution, within the limits; compiled batch")
+    capabilities: ClassVar[frozenset[str]] = frozenset({"pose", "position", "batch", "all"})
+    requires: ClassVar[tuple[str, ...]] = ("numba",)
+    install: ClassVar[str | None] = "pip install numba"
+
+    def analysis(self, problem: IKProblem) -> Analysis:
+        return analyse(problem.chain, problem.position_only, _free_option(problem))
+
+    def applies(self, problem: IKProblem) -> str | None:
+        reason = super().applies(problem)
+        if reason is not None:
+            return reason
+        if problem.position_only and not np.all(problem.weights[:3] > 0):
+            return "analytic solves whole positions or poses, not per-axis weights"
+        return self.analysis(problem).reason
+
+    def solve(self, problem: IKProblem) -> Candidates:
+        from . import _kernel as K
+
+        analysis = self.analysis(problem)
+        family, s = analysis.family, analysis.screws
+        if family is None or s is None:
+            raise ModelError(f"solver 'analytic' cannot solve this problem: {analysis.reason}")
+        ch = problem.chain
+        N, n = problem.n_targets, ch.n
+        period = np.empty(n)
+        period[ch.var] = 2.0 * math.pi / np.abs(ch.mult)
+        seeds = np.ascontiguousarray(problem.seed_chain, dtype=float)
+        geometry = (family.code, family.case, family.reversed, family.free, s.h, s.c, s.T_zero, ch.var, ch.mult,
+                    ch.off, problem.lower, problem.upper, period, problem.R_target, problem.p_target)
+        tol = (problem.tol_pos, problem.tol_rot, problem.all_solutions)
+        sweep = np.zeros(0)
+        if family.free >= 0:
+            v = ch.var[family.free]
+            sweep = free_values(problem.lower[v], problem.upper[v], _free_step(problem))
+        seed_first = True
+        first = sweep if problem.all_solutions else np.zeros(0)
+        base_x, base_code, base_count = self._pass1(K, geometry, seeds, first, seed_first, tol, family, N, n)
+        if family.free >= 0 and not problem.all_solutions:
+            missing = np.flatnonzero(~np.any(base_count > 0, axis=1))
+            if missing.size:  # the seed's value of the free joint has no solution: sweep it
+                sub = (*geometry[:13], np.ascontiguousarray(problem.R_target[missing]),
+                       np.ascontiguousarray(problem.p_target[missing]))
+                bx, bc, bn = self._pass1(K, sub, seeds[missing], sweep, True, tol, family, missing.size, n)
+                width = max(base_x.shape[1], bx.shape[1])
+                base_x, base_code, base_count = (_widen(a, width, fill) for a, fill in
+                                                 ((base_x, np.nan), (base_code, -1), (base_count, -1)))
+                base_x[missing], base_code[missing], base_count[missing] = (
+                    _widen(bx, width, np.nan), _widen(bc, width, -1), _widen(bn, width, -1))
+        rows = K.rows_of(base_count)
+        width = max(int(rows.max()) if N else 0, 1)
+        out_x = np.full((N, width, n), np.nan)
+        out_code = np.full((N, width), -1, dtype=np.int64)
+        write = K.write_solutions_one if N == 1 else K.write_solutions
+        write(problem.lower, problem.upper, period, base_x, base_code, base_count, out_x, out_code)
+        labels = np.append(branch_labels(family), "")
+        branches = labels[np.where(out_code >= 0, out_code % 8, 8)]
+        zeros = np.zeros(N, dtype=np.int64)
+        return Candidates(out_x, zeros, zeros.copy(), branches)
+
+    @staticmethod
+    def _pass1(K, geometry, seeds, sweep, seed_first, tol, family, N, n):  # type: ignore[no-untyped-def]
+        F = 1 if family.free < 0 else len(sweep) + (1 if seed_first else 0)
+        B = F * family.base_solutions
+        base_x = np.full((N, B, n), np.nan)
+        base_code = np.full((N, B), -1, dtype=np.int64)
+        base_count = np.full((N, B), -1, dtype=np.int64)
+        kernel = K.solve_base_one if N == 1 else K.solve_base
+        kernel(*geometry, seeds, np.ascontiguousarray(sweep, dtype=float), seed_first, *tol,
+               base_x, base_code, base_count)
+        return base_x, base_code, base_count
+
+
+def _widen(a: np.ndarray, width: int, fill: float) -> np.ndarray:
+    if a.shape[1] == width:
+        return a
+    out = np.full((a.shape[0], width, *a.shape[2:]), fill, dtype=a.dtype)
+    out[:, :a.shape[1]] = a
+    return out
+

@@ -1,0 +1,291 @@
+"""Which closed form a chain admits, read from its geometry (never from a robot's name).
+
+The chain is reduced to lines (:mod:`._screws`); then, with the tolerance :data:`TOLERANCE`
+(|h_a x h_b| for parallel axes, the distance between lines [m] for axes that meet):
+
+- **planar**: 2 or 3 parallel axes (2R: position and, where the tip allows, the angle in the plane;
+  3R: position and the angle in the plane);
+- **spherical wrist** (Pieper): 6 axes, the last three (or, by reversing the chain, the first three)
+  meet in one point, and the three positioning axes have a pair that meets or is parallel;
+- **three parallel axes** (UR-type): 6 axes, axes 2, 3, 4 parallel and axes 5, 6 meeting (or, reversed,
+  axes 3, 4, 5 parallel and axes 1, 2 meeting);
+- **free joint**: one axis more than one of the above (a 7-DOF arm such as an iiwa or a PA10, a planar
+  4R; a planar 3R asked for a position only): freezing one joint leaves one of the families for every
+  value of that joint. The frozen joint is the user's (``free_joint``) or the one nearest the middle of
+  the chain whose freezing qualifies.
+
+Every motion must be a rotation driven by its own variable (no prismatic joint, no two motions on one
+variable). The result is cached per chain.
+"""
+
+from __future__ import annotations
+
+import weakref
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from ._screws import Screws, fixed_screws, reversed_screws, screws_of
+
+if TYPE_CHECKING:
+    from ....kinematics.chain import Chain
+
+__all__ = ["TOLERANCE", "Family", "Analysis", "analyse", "PLANAR2", "PLANAR3", "PIEPER", "PARALLEL"]
+
+#: geometric tolerance: |h_a x h_b| [1] below it: parallel axes; distance [m] below it: axes meet
+TOLERANCE = 1e-6
+#: family codes of the compiled kernels
+PLANAR2, PLANAR3, PIEPER, PARALLEL = 1, 2, 3, 4
+#: positional cases of the spherical-wrist family (1-based axis numbers of the canonical chain)
+PIEPER_CASES = {1: "axes 1, 2 meet", 2: "axes 2, 3 meet", 3: "axes 2, 3 parallel", 4: "axes 1, 2 parallel"}
+_BASE_SOLUTIONS = {PLANAR2: 2, PLANAR3: 2, PIEPER: 8, PARALLEL: 8}
+_PROBES = (0.3, 1.9, -2.6)   # values a free joint is frozen at to see whether a family holds for all
+
+
+@dataclass(frozen=True)
+class Family:
+    """A closed form that applies to a chain.
+
+    Attributes:
+        code: PLANAR2, PLANAR3, PIEPER or PARALLEL.
+        case: the positional case of PIEPER (see PIEPER_CASES), else 0.
+        reversed: the family holds for the chain tip to base (a spherical shoulder, say).
+        free: the motion index of the free joint, or -1.
+        summary: one line for people, with 1-based joint numbers of the chain.
+    """
+
+    code: int
+    case: int
+    reversed: bool
+    free: int
+    summary: str
+
+    @property
+    def name(self) -> str:
+        return {PLANAR2: "planar 2R", PLANAR3: "planar 3R", PIEPER: "spherical wrist",
+                PARALLEL: "three parallel axes"}[self.code] + (" + free joint" if self.free >= 0 else "")
+
+    @property
+    def base_solutions(self) -> int:
+        """Solutions per value of the free joint, before 2 pi copies."""
+        return _BASE_SOLUTIONS[self.code]
+
+
+@dataclass(frozen=True, eq=False)
+class Analysis:
+    """What :func:`analyse` found: the family (or None and the reason) and the chain's lines."""
+
+    family: Family | None
+    reason: str | None
+    screws: Screws | None
+
+
+class _Geometry:
+    """Line relations of one set of screws, at TOLERANCE."""
+
+    def __init__(self, s: Screws) -> None:
+        self.s = s
+
+    def parallel(self, a: int, b: int) -> bool:
+        return float(np.linalg.norm(np.cross(self.s.h[a], self.s.h[b]))) <= TOLERANCE
+
+    def distance_to_line(self, x: np.ndarray, a: int) -> float:
+        d = x - self.s.c[a]
+        return float(np.linalg.norm(d - (d @ self.s.h[a]) * self.s.h[a]))
+
+    def coincident(self, a: int, b: int) -> bool:
+        return self.parallel(a, b) and self.distance_to_line(self.s.c[b], a) <= TOLERANCE
+
+    def point(self, axes: tuple[int, ...]) -> np.ndarray:
+        """The least-squares meeting point of the lines (not all parallel)."""
+        A, y = np.zeros((3, 3)), np.zeros(3)
+        for a in axes:
+            P = np.eye(3) - np.outer(self.s.h[a], self.s.h[a])
+            A += P
+            y += P @ self.s.c[a]
+        return np.linalg.lstsq(A, y, rcond=None)[0]
+
+    def meet(self, *axes: int) -> bool:
+        """The lines pass through one point, each non-parallel to the next (so the point is unique)."""
+        if any(self.parallel(a, b) for a, b in zip(axes[:-1], axes[1:])):
+            return False
+        x = self.point(axes)
+        return all(self.distance_to_line(x, a) <= TOLERANCE for a in axes)
+
+
+def _planar(s: Screws) -> tuple[int, int, str] | str:
+    g = _Geometry(s)
+    n = s.E
+    if not all(g.parallel(0, k) for k in range(1, n)):
+        return "the axes are not all parallel"
+    if any(g.coincident(k, k + 1) for k in range(n - 1)):
+        return "two consecutive parallel axes coincide"
+    if n == 2 and g.distance_to_line(s.T_zero[:3, 3], 1) <= TOLERANCE:
+        return "the tip lies on the last axis, so its position does not depend on the last joint"
+    code = PLANAR2 if n == 2 else PLANAR3
+    return code, 0, f"planar {n}R: axes {', '.join(str(k + 1) for k in range(n))} parallel"
+
+
+def _pieper_end(s: Screws) -> tuple[int, int, str] | str:
+    g = _Geometry(s)
+    if not g.meet(3, 4, 5):
+        return "axes 4, 5, 6 do not meet in a point"
+    W = g.point((3, 4, 5))
+    case = 0
+    if g.meet(0, 1):
+        O = g.point((0, 1))
+        if g.distance_to_line(O, 2) > TOLERANCE and g.distance_to_line(W, 2) > TOLERANCE:
+            case = 1
+    if not case and g.meet(1, 2):
+        O = g.point((1, 2))
+        if g.distance_to_line(O, 0) > TOLERANCE and np.linalg.norm(W - O) > TOLERANCE:
+            case = 2
+    if not case and g.parallel(1, 2) and not g.coincident(1, 2) and not g.parallel(0, 1) \
+            and g.distance_to_line(W, 2) > TOLERANCE:
+        case = 3
+    if not case and g.parallel(0, 1) and not g.coincident(0, 1) and not g.parallel(0, 2):
+        case = 4
+    if not case:
+        return ("axes 4, 5, 6 meet in a point, but the positioning axes 1, 2, 3 have no pair that meets or is "
+                "parallel (the general Pieper case, a quartic, is not implemented)")
+    return PIEPER, case, f"spherical wrist: axes 4, 5, 6 meet in a point; {PIEPER_CASES[case]}"
+
+
+def _parallel_end(s: Screws) -> tuple[int, int, str] | str:
+    g = _Geometry(s)
+    if not (g.parallel(1, 2) and g.parallel(2, 3)):
+        return "axes 2, 3, 4 are not parallel"
+    if g.coincident(1, 2) or g.coincident(2, 3):
+        return "two of the parallel axes 2, 3, 4 coincide"
+    if not g.meet(4, 5):
+        return "axes 2, 3, 4 are parallel but axes 5 and 6 do not meet"
+    if g.parallel(0, 1) or g.parallel(1, 4):
+        return "axes 2, 3, 4 are parallel, but so is axis 1 or axis 5"
+    return PARALLEL, 0, "three parallel axes: axes 2, 3, 4 parallel, axes 5, 6 meet"
+
+
+def _renumber(text: str, mapping) -> str:  # type: ignore[no-untyped-def]
+    """Axis numbers in ``text`` mapped by ``mapping`` (1-based -> 1-based), each list sorted."""
+    import re
+
+    def one_list(m: re.Match) -> str:
+        numbers = sorted(mapping(int(k)) for k in re.findall(r"\d+", m.group()))
+        return ", ".join(str(k) for k in numbers)
+
+    return re.sub(r"\d+(?:, \d+)*", one_list, text)
+
+
+def _six(s: Screws) -> tuple[Family | None, list[str]]:
+    reasons = []
+    for check in (_pieper_end, _parallel_end):
+        for rev in (False, True):
+            got = check(reversed_screws(s) if rev else s)
+            if isinstance(got, tuple):
+                code, case, text = got
+                if rev:
+                    name, _, detail = text.partition(": ")
+                    name = "spherical shoulder" if code == PIEPER else name
+                    text = f"{name}: {_renumber(detail, lambda k: s.E + 1 - k)}"
+                return Family(code, case, rev, -1, text), []
+            if not rev:
+                reasons.append(got)
+    return None, reasons
+
+
+def _direct(s: Screws, position_only: bool) -> tuple[Family | None, str]:
+    n = s.E
+    if n in (2, 3) and not (position_only and n == 3):
+        got = _planar(s)
+        if isinstance(got, str):
+            return None, f"a {n}R chain has a closed form here only when planar: {got}"
+        code, case, text = got
+        return Family(code, case, False, -1, text), ""
+    if n == 6 and not position_only:
+        fam, reasons = _six(s)
+        if fam is not None:
+            return fam, ""
+        return None, ("no three consecutive axes meet in a point or are parallel in a form solved here ("
+                      + "; ".join(reasons) + ")")
+    return None, ""
+
+
+def _with_free(s: Screws, position_only: bool, free: int | None) -> tuple[Family | None, str]:
+    n = s.E
+    order = [free] if free is not None else sorted(range(n), key=lambda j: (abs(j - (n - 1) / 2), j))
+    last = ""
+    for j in order:
+        found = []
+        for t in _PROBES:
+            fam, why = _direct(fixed_screws(s, j, t), position_only)
+            found.append(fam)
+            last = why or last
+        first = found[0]
+        if first is not None and all(f is not None and (f.code, f.case, f.reversed) ==
+                                     (first.code, first.case, first.reversed) for f in found):
+            name, _, detail = first.summary.partition(": ")
+            detail = _renumber(detail, lambda k, j=j: k + (k > j))
+            summary = f"{name} with joint {j + 1} free: {detail}, at every value of joint {j + 1}"
+            return Family(first.code, first.case, first.reversed, j, summary), ""
+    if free is not None:
+        return None, f"freezing joint {free + 1} does not leave a chain with a closed form ({last})"
+    return None, f"no joint whose freezing leaves a chain with a closed form ({last})"
+
+
+def classify(s: Screws, position_only: bool = False, free: int | None = None) -> tuple[Family | None, str]:
+    """The family of a chain of rotations, or (None, the reason); ``free`` names the free joint
+    (motion index) instead of choosing it."""
+    n = s.E
+    with_free = (n in (4, 7) and not position_only) or (n == 3 and position_only)
+    if free is not None:
+        if not with_free:
+            return None, (f"a free joint needs one joint more than a family solved here (planar 3R + 1, 6R + 1, or "
+                          f"planar 2R + 1 for a position); this chain has {n}")
+        return _with_free(s, position_only, free)
+    fam, why = _direct(s, position_only)
+    if fam is not None:
+        return fam, ""
+    if with_free:
+        return _with_free(s, position_only, None)
+    if why:
+        return None, why
+    if position_only:
+        return None, "position-only targets have a closed form here for planar 2R (and 3R with a free joint)"
+    return None, (f"the chain has {n} joints: the closed forms here are for planar 2R and 3R, 6R, and those with "
+                  "one joint more, which is then free")
+
+
+_CACHE: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _revolute_reason(chain: Chain) -> str | None:
+    if chain.n == 0:
+        return "the chain has no joint variable"
+    for e, kind in enumerate(chain.kind):
+        if kind != 0:
+            return f"joint {chain.joints[e]!r} is not a rotation: the closed forms here are for revolute chains"
+    if len(chain.kind) != chain.n or len(set(chain.var.tolist())) != chain.n:
+        shared = [chain.joints[e] for e in range(len(chain.kind))
+                  if list(chain.var).count(chain.var[e]) > 1]
+        return (f"joints {', '.join(map(repr, shared))} move with one variable (mimic): the closed forms need one "
+                "variable per joint")
+    if np.any(chain.mult == 0):
+        return "a joint of the chain has multiplier 0"
+    return None
+
+
+def analyse(chain: Chain, position_only: bool = False, free: int | None = None) -> Analysis:
+    """The closed form for ``chain`` (cached per chain object), or why there is none."""
+    per_chain = _CACHE.setdefault(chain, {})
+    key = (position_only, free)
+    got = per_chain.get(key)
+    if got is None:
+        reason = _revolute_reason(chain)
+        if reason is not None:
+            got = Analysis(None, reason, None)
+        else:
+            s = screws_of(chain)
+            fam, why = classify(s, position_only, free)
+            got = Analysis(fam, None if fam is not None else why, s)
+        per_chain[key] = got
+    return got
