@@ -13,7 +13,7 @@ import robokin
 from tests.cli.conftest import run  # noqa: F401 - the CLI runner fixture
 
 ROBOTS = Path(__file__).resolve().parents[2] / "robots"
-SOLVERS = ("lm", "newton", "trac", "pinocchio")
+SOLVERS = ("lm", "newton", "trac", "pinocchio", "analytic")
 
 
 @lru_cache(maxsize=None)

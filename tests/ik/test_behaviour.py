@@ -96,8 +96,8 @@ def test_continuous_joint_crosses_pi_and_is_reported_near_the_seed(solver: str) 
     seed[j] = 3.0
     try:
         res = robokin.ik(robot, T, tip=tip, seed=seed, solver=solver)
-    except ModelError as exc:  # pinocchio has no mimic joints; gripper_arm has some
-        assert solver == "pinocchio" and "mimic" in str(exc)
+    except ModelError as exc:  # pinocchio has no mimic joints; gripper_arm has some; nor a closed form here
+        assert (solver == "pinocchio" and "mimic" in str(exc)) or (solver == "analytic" and "cannot solve" in str(exc))
         return
     assert res.success
     assert abs(res.q[j] - seed[j]) <= np.pi
@@ -112,13 +112,14 @@ def test_same_random_state_same_answer_and_batch_equals_single(solver: str) -> N
     again = robokin.ik(robot, T, tip=TIP, **options)
     np.testing.assert_array_equal(batch.q, again.q)
     assert batch.success.all()
-    assert batch.restarts.max() > 0, "some targets should need restarts, or this test proves little"
+    closed_form = solver == "analytic"  # no restarts, nothing random
+    assert closed_form or batch.restarts.max() > 0, "some targets should need restarts, or this test proves little"
     for i in range(len(T)):
         single = robokin.ik(robot, T[i], tip=TIP, **options)
         np.testing.assert_array_equal(single.q, batch.q[i])
         assert single.restarts == batch.restarts[i]
     other = robokin.ik(robot, T, tip=TIP, **{**options, "random_state": 6})
-    assert not np.array_equal(other.q, batch.q)
+    assert np.array_equal(other.q, batch.q) if closed_form else not np.array_equal(other.q, batch.q)
 
 
 def test_position_only_and_free_axes() -> None:
@@ -194,7 +195,7 @@ def test_problem_validation_names_what_is_wrong() -> None:
         robokin.ik(robot, np.diag([2.0, 1, 1, 1]), tip=TIP)
     with pytest.raises(IKTargetError, match="shape"):
         robokin.ik(robot, np.eye(2), tip=TIP)
-    with pytest.raises(UnknownNameError, match="valid solvers: auto, lm"):
+    with pytest.raises(UnknownNameError, match="valid solvers: auto, analytic, lm"):
         robokin.ik(robot, T, tip=TIP, solver="ikfast9000")
     with pytest.raises(ModelError, match="seed has shape"):
         robokin.ik(robot, T, tip=TIP, seed=[0, 1])

@@ -51,8 +51,10 @@ def test_fk_ik_fk_round_trip(path: str, tip: str, solver: str) -> None:
             seed = np.clip(Q[k] + np.random.default_rng(k).normal(0, 0.05, robot.dof), lo, hi)
         problem = build_problem(robot, target, tip=tip, seed=seed)
         refusal = get_backend(solver).applies(problem)
-        if refusal is not None:  # a capability boundary, said plainly
-            assert solver == "pinocchio" and ("mimic" in refusal or "joint" in refusal), refusal
+        if refusal is not None:  # a capability boundary, said plainly: the backend must say why
+            assert solver in ("pinocchio", "analytic") and len(refusal) > 20, refusal
+            assert ("mimic" in refusal or "joint" in refusal) if solver == "pinocchio" else "ax" in refusal or \
+                "joint" in refusal, refusal
             return
         res = robokin.ik(robot, target, tip=tip, solver=solver, seed=seed, **options)
         assert res.success, f"{path} {tip} target {k}: {res.reason}"

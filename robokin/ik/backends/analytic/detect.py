@@ -210,10 +210,47 @@ def _direct(s: Screws, position_only: bool) -> tuple[Family | None, str]:
     return None, ""
 
 
-def _with_free(s: Screws, position_only: bool, free: int | None) -> tuple[Family | None, str]:
+def self_motion_shares(s: Screws, lower: np.ndarray, upper: np.ndarray, position_only: bool,
+                       samples: int = 32) -> np.ndarray:
+    """How much each joint moves along the self-motion of a redundant chain, shape (E,): the mean of
+    |n_j| over random configurations within the bounds (motion values [rad]), n the unit null vector of
+    the tip's Jacobian (6 x E, or 3 x E for a position). A joint that barely moves along it is a poor
+    free joint, since most of its sweep has no solution (the elbow of an S-R-S arm does not move at all)."""
+    from ._screws import screw_matrix
+
+    rng = np.random.default_rng(0)
+    lo = np.where(np.isfinite(lower), lower, -np.pi)
+    hi = np.where(np.isfinite(upper), upper, np.pi)
+    total = np.zeros(s.E)
+    for _ in range(samples):
+        v = rng.uniform(lo, hi)
+        T = np.eye(4)
+        h, c = np.empty((s.E, 3)), np.empty((s.E, 3))
+        for e in range(s.E):
+            h[e] = T[:3, :3] @ s.h[e]
+            c[e] = T[:3, :3] @ s.c[e] + T[:3, 3]
+            T = T @ screw_matrix(s.h[e], s.c[e], float(v[e]))
+        if position_only:
+            J = np.cross(h, (T @ s.T_zero)[:3, 3] - c).T
+        else:
+            J = np.vstack([h.T, np.cross(c, h).T])
+        total += np.abs(np.linalg.svd(J)[2][-1])
+    return total / samples
+
+
+def _motion_bounds(chain: Chain) -> tuple[np.ndarray, np.ndarray]:
+    """Bounds of each motion's value v = mult x + off [rad], shape (E,) each."""
+    a = chain.mult * chain.lower[chain.var] + chain.off
+    b = chain.mult * chain.upper[chain.var] + chain.off
+    return np.fmin(a, b), np.fmax(a, b)
+
+
+def _with_free(s: Screws, position_only: bool, free: int | None, lower: np.ndarray,
+               upper: np.ndarray) -> tuple[Family | None, str]:
     n = s.E
-    order = [free] if free is not None else sorted(range(n), key=lambda j: (abs(j - (n - 1) / 2), j))
+    order = [free] if free is not None else list(range(n))
     last = ""
+    qualifying: list[tuple[int, Family]] = []
     for j in order:
         found = []
         for t in _PROBES:
@@ -223,16 +260,26 @@ def _with_free(s: Screws, position_only: bool, free: int | None) -> tuple[Family
         first = found[0]
         if first is not None and all(f is not None and (f.code, f.case, f.reversed) ==
                                      (first.code, first.case, first.reversed) for f in found):
-            name, _, detail = first.summary.partition(": ")
-            detail = _renumber(detail, lambda k, j=j: k + (k > j))
-            summary = f"{name} with joint {j + 1} free: {detail}, at every value of joint {j + 1}"
-            return Family(first.code, first.case, first.reversed, j, summary), ""
-    if free is not None:
-        return None, f"freezing joint {free + 1} does not leave a chain with a closed form ({last})"
-    return None, f"no joint whose freezing leaves a chain with a closed form ({last})"
+            qualifying.append((j, first))
+    if not qualifying:
+        if free is not None:
+            return None, f"freezing joint {free + 1} does not leave a chain with a closed form ({last})"
+        return None, f"no joint whose freezing leaves a chain with a closed form ({last})"
+    if len(qualifying) > 1:
+        share = self_motion_shares(s, lower, upper, position_only)
+        qualifying.sort(key=lambda item: (-round(float(share[item[0]]), 3), abs(item[0] - (n - 1) / 2)))
+    j, first = qualifying[0]
+    name, _, detail = first.summary.partition(": ")
+    detail = _renumber(detail, lambda k: k + (k > j))
+    summary = f"{name} with joint {j + 1} free: {detail}, at every value of joint {j + 1}"
+    if len(qualifying) > 1:
+        others = ", ".join(str(k + 1) for k in sorted(k for k, _ in qualifying[1:]))
+        summary += f" (could be free instead: {others})"
+    return Family(first.code, first.case, first.reversed, j, summary), ""
 
 
-def classify(s: Screws, position_only: bool = False, free: int | None = None) -> tuple[Family | None, str]:
+def classify(s: Screws, position_only: bool = False, free: int | None = None, lower: np.ndarray | None = None,
+             upper: np.ndarray | None = None) -> tuple[Family | None, str]:
     """The family of a chain of rotations, or (None, the reason); ``free`` names the free joint
     (motion index) instead of choosing it."""
     n = s.E
@@ -241,18 +288,22 @@ def classify(s: Screws, position_only: bool = False, free: int | None = None) ->
         if not with_free:
             return None, (f"a free joint needs one joint more than a family solved here (planar 3R + 1, 6R + 1, or "
                           f"planar 2R + 1 for a position); this chain has {n}")
-        return _with_free(s, position_only, free)
+        return _with_free(s, position_only, free, *_bounds(s, lower, upper))
     fam, why = _direct(s, position_only)
     if fam is not None:
         return fam, ""
     if with_free:
-        return _with_free(s, position_only, None)
+        return _with_free(s, position_only, None, *_bounds(s, lower, upper))
     if why:
         return None, why
     if position_only:
         return None, "position-only targets have a closed form here for planar 2R (and 3R with a free joint)"
     return None, (f"the chain has {n} joints: the closed forms here are for planar 2R and 3R, 6R, and those with "
                   "one joint more, which is then free")
+
+
+def _bounds(s: Screws, lower: np.ndarray | None, upper: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+    return (np.full(s.E, -np.pi) if lower is None else lower), (np.full(s.E, np.pi) if upper is None else upper)
 
 
 _CACHE: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
@@ -285,7 +336,7 @@ def analyse(chain: Chain, position_only: bool = False, free: int | None = None) 
             got = Analysis(None, reason, None)
         else:
             s = screws_of(chain)
-            fam, why = classify(s, position_only, free)
+            fam, why = classify(s, position_only, free, *_motion_bounds(chain))
             got = Analysis(fam, None if fam is not None else why, s)
         per_chain[key] = got
     return got
