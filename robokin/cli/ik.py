@@ -62,6 +62,12 @@ def ik(
     random_state: Annotated[int, typer.Option("--random-state", help="Seeds the random restarts.")] = 0,
     objective: Annotated[str | None, typer.Option(
         "--objective", help="trac: speed, distance, manip1 or manip2.")] = None,
+    free_joint: Annotated[str | None, typer.Option(
+        "--free-joint", help="analytic: the joint left free on an arm with one joint more than a closed form "
+                             "(default: chosen from the geometry).")] = None,
+    free_step: Annotated[float | None, typer.Option(
+        "--free-step", help="analytic: spacing of the free joint's sweep with --all [rad; deg with --deg] "
+                            "(default 0.1 rad).")] = None,
     input: Annotated[Path | None, typer.Option(
         "--input", help="Batch: poses.csv, .npy or .jsonl, one target a row (16 matrix entries or x y z roll "
                         "pitch yaw).")] = None,
@@ -95,6 +101,10 @@ def ik(
         options["max_attempts"] = max_attempts
     if objective is not None:
         options["objective"] = objective
+    if free_joint is not None:
+        options["free_joint"] = free_joint
+    if free_step is not None:
+        options["free_step"] = math.radians(free_step) if deg else free_step
     import robokin
 
     if input is not None or output is not None:

@@ -25,7 +25,9 @@ def info(
     """Name, root, links and joints by type, dof, total mass, leaves, serial chains, mimic joints."""
     from ..analysis.tree import info_dict
 
-    data = info_dict(load_robot(file, package_path, arg, allow_eval))
+    robot = load_robot(file, package_path, arg, allow_eval)
+    data = info_dict(robot)
+    _add_closed_forms(robot, data)
     if format is InfoFormat.json:
         print_json(data)
         return
@@ -51,6 +53,27 @@ def info(
     for chain in data["chains"]:
         table.add_row(escape(chain["tip"]), str(chain["joints"]), str(chain["dof"]))
     out.print(table)
+    closed = [c for c in data["chains"] if c.get("analytic")]
+    if closed:
+        out.print(f"closed-form IK (analytic; geometric tolerance {closed[0]['analytic']['tolerance']:g}):")
+        for chain in closed:
+            a = chain["analytic"]
+            text = a["detail"] if a["family"] else f"none: {a['detail']}"
+            out.print(f"  {escape(chain['tip'])}  {escape(text)}")
+
+
+def _add_closed_forms(robot, data: dict) -> None:  # type: ignore[no-untyped-def]
+    """Each chain's ``analytic`` entry: the closed-form family its geometry admits (or why none)."""
+    from ..errors import RobokinError
+    from ..ik.backends.analytic import describe
+
+    for chain in data["chains"]:
+        if not chain["dof"]:
+            continue
+        try:
+            chain["analytic"] = describe(robot.compiled.chain(None, chain["tip"]))
+        except RobokinError:
+            continue
 
 
 def register(app: typer.Typer) -> None:

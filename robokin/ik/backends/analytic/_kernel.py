@@ -21,6 +21,7 @@ import numpy as np
 from numba import njit, prange
 
 from . import _parallel, _pieper, _planar
+from ._polish import polish
 from ._vec import add, dot, mm, mtv, mv, rot, row3, sub, transpose
 
 _OPTS = dict(cache=True, nogil=True, error_model="numpy")
@@ -92,6 +93,7 @@ def _one_target(i, family, case, rev, free, h, c, Tz, var, mult, off, lower, upp
     fb, vfull, vseed = np.empty(m), np.empty(E), np.empty(E)
     arm, sol, code = np.empty((4, 4)), np.empty((MAX_BASE, m)), np.empty(MAX_BASE, dtype=np.int64)
     x = np.empty(n)
+    H, C, A, bb = np.empty((E, 3)), np.empty((E, 3)), np.empty((E, E)), np.empty(E)
     for e in range(E):
         vseed[e] = mult[e] * seed_x[i, var[e]] + off[e]
     R = row3(Rt[i], 0), row3(Rt[i], 1), row3(Rt[i], 2)
@@ -163,9 +165,11 @@ def _one_target(i, family, case, rev, free, h, c, Tz, var, mult, off, lower, upp
                 j = m - 1 - k if rev else k
                 vfull[e] = sol[s_, j]
                 k += 1
+            ep, er = _pose_errors(h, c, Tz, vfull, Rt[i], p)
+            if ep > 1e-13 or er > 1e-13:  # a near-miss (a double root, an idealised geometry): Newton steps
+                ep, er = polish(h, c, Tz, vfull, free, R, p, H, C, A, bb)
             for e in range(E):
                 x[var[e]] = (vfull[e] - off[e]) / mult[e]
-            ep, er = _pose_errors(h, c, Tz, vfull, Rt[i], p)
             count = 1 if (ep <= tol_pos and er <= tol_rot) else 0
             for v in range(n):
                 cv, kv = _copies(x[v], lower[v], upper[v], period[v], seed_x[i, v])
