@@ -95,8 +95,8 @@ def _report(exc: NumberError, element: str, attribute: str, span: SourceSpan | N
     message = f"<{element}> attribute {attribute!r}: {exc.reason}"
     if problems is None:
         if span is None:
-            raise ParseError(message) from None
-        raise ParseError(message, span.path, span.line, span.column) from None
+            raise ParseError(message, kind=exc.kind) from None
+        raise ParseError(message, span.path, span.line, span.column, kind=exc.kind) from None
     problems.append(ParseProblem(exc.kind, message, span, attribute))
     return None
 

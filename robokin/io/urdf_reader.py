@@ -144,10 +144,14 @@ def _note_doctype(doc: XmlDocument, ctx: Context, span_root: SourceSpan) -> None
     column = offset - (doc.text.rfind("\n", 0, offset) + 1) + 1
     span = SourceSpan(ctx.path, line, column, "")
     entities = f" declaring entities {', '.join(doc.entities)}" if doc.entities else ""
-    message = f"DOCTYPE{entities} ignored: URDF has no DTD and robokin never resolves entities"
+    if doc.internal_subset:
+        message = (f"DOCTYPE with an internal subset{entities}: URDF has no DTD and robokin never resolves "
+                   f"entities; remove the DOCTYPE")
+    else:
+        message = "DOCTYPE ignored: URDF has no DTD and robokin never resolves entities"
     problem = ParseProblem("doctype", message, span, scope="hostile" if doc.internal_subset else "document")
     if doc.internal_subset:
-        _report(ctx, problem, message + "; remove the DOCTYPE")
+        _report(ctx, problem, message)
     elif ctx.problems is not None:
         ctx.problems.append(problem)
 

@@ -226,6 +226,11 @@ def _syntax_error(exc: Any, errors: list[Any], path: str | None, raw: bytes) -> 
     line, column = exc.position if exc.position else (None, None)
     first = next((e for e in errors if e.domain_name != "NAMESPACE"), errors[0] if errors else None)
     type_name = first.type_name if first is not None else ""
+    message = exc.msg or str(exc)
+    if first is not None and first.domain_name != "NAMESPACE" and errors and errors[0] is not first:
+        # a namespace error came first: report the error that makes the XML unreadable
+        line, column = first.line or None, first.column or None
+        message = f"{first.message.strip()}, line {first.line}, column {first.column}"
     if "ENTITY" in type_name or "PEREF" in type_name:
         kind = "entity"
     elif type_name == "ERR_RESOURCE_LIMIT":
@@ -234,7 +239,7 @@ def _syntax_error(exc: Any, errors: list[Any], path: str | None, raw: bytes) -> 
         kind = "encoding"
     else:
         kind = "malformed"
-    return ParseError(f"malformed XML: {exc.msg or exc}", path, line or None, column or None, kind=kind)
+    return ParseError(f"malformed XML: {message}", path, line or None, column or None, kind=kind)
 
 
 def _tolerate_declaration(raw: bytes, notes: list[XmlNote]) -> tuple[bytes, str | None]:

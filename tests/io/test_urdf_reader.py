@@ -232,7 +232,7 @@ def test_xxe_probe_reads_nothing(tmp_path):
     assert [(p.kind, p.span.line) for p in problems] == [("doctype", 2)]
     # unresolved references are not carried into the output, which stays well-formed
     assert robot_from_urdf_string(urdf_from_robot(r)) == r
-    with pytest.raises(ParseError, match="DOCTYPE declaring entities x"):
+    with pytest.raises(ParseError, match="DOCTYPE with an internal subset declaring entities x"):
         read_urdf(f)
 
 
@@ -265,3 +265,76 @@ def test_a_declared_xacro_namespace_and_comments_are_not_markup(text):
     robot_from_urdf_string(text, "x.urdf", problems=problems)
     assert problems == []
     robot_from_urdf_string(text, "x.urdf")  # strict: no refusal either
+
+
+# --- lenient values: kept as written, with the scope of what they touch ----------------------------
+
+_SCOPED = """<robot name="r" version="1.2">
+  <link name="a"><visual><geometry><mesh filename="m.stl" scale="1 1 1 1"/></geometry></visual></link>
+  <link name="b"/>
+  <joint name="j" type="revolute"><parent link="a"/><child link="b"/><origin xyz="0 0" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1" acceleration="fast" jerk="200"/>
+    <safety_controller k_velocity="x"/><mimic joint="k" multiplier="2,0"/></joint>
+</robot>"""
+
+
+def test_value_problems_carry_the_scope_of_what_they_touch():
+    problems: list[ParseProblem] = []
+    robot = robot_from_urdf_string(_SCOPED, "s.urdf", problems=problems)
+    scopes = {(p.span.element.rpartition("/")[2], p.attribute): p.scope for p in problems}
+    assert scopes == {
+        ("mesh", "scale"): "description", ("origin", "xyz"): "kinematics",
+        ("limit", "acceleration"): "description", ("safety_controller", "k_velocity"): "description",
+        ("mimic", "multiplier"): "kinematics",
+    }
+    j = robot.joints[0]
+    assert j.limit.acceleration is None and j.limit.jerk == 200.0 and j.limit.deceleration is None
+
+
+def test_an_unreadable_value_is_kept_as_written_and_written_back():
+    problems: list[ParseProblem] = []
+    robot = robot_from_urdf_string(_SCOPED, "s.urdf", problems=problems)
+    mesh = robot.links[0].visuals[0].geometry.shape
+    assert mesh.scale is None and ("scale", "1 1 1 1") in mesh.extra_attrs
+    assert ("acceleration", "fast") in robot.joints[0].limit.extra_attrs
+    text = urdf_from_robot(robot)
+    assert 'scale="1 1 1 1"' in text and 'acceleration="fast"' in text and 'multiplier="2,0"' in text
+    again: list[ParseProblem] = []
+    assert robot_from_urdf_string(text, "s.urdf", problems=again) == robot
+    assert sorted(p.message for p in again) == sorted(p.message for p in problems)  # the writer orders joint children
+
+
+def test_urdf_1_2_limits_and_capsules_are_modelled():
+    text = ('<robot name="r" version="1.2"><link name="a"><collision><geometry><capsule radius="0.1" length="0.4"/>'
+            '</geometry></collision></link><link name="b"/><joint name="j" type="prismatic"><parent link="a"/>'
+            '<child link="b"/><limit lower="0" upper="1" acceleration="3" deceleration="4" jerk="50"/></joint></robot>')
+    robot = robot_from_urdf_string(text)
+    lim = robot.joints[0].limit
+    assert (lim.acceleration, lim.deceleration, lim.jerk, lim.extra_attrs) == (3.0, 4.0, 50.0, ())
+    capsule = robot.links[0].collisions[0].geometry.shape
+    assert (type(capsule).__name__, capsule.radius, capsule.length) == ("Capsule", 0.1, 0.4)
+    assert robot_from_urdf_string(urdf_from_robot(robot)) == robot
+
+
+def test_xml_tolerances_become_document_problems_and_never_raise():
+    text = '\n<?xml version="0.0"?>\n<robot name="r"><link name="a"><drake:x/></link></robot>'
+    problems: list[ParseProblem] = []
+    robot_from_urdf_string(text, "t.urdf", problems=problems)
+    assert sorted((p.kind, p.scope) for p in problems) == [
+        ("namespace", "document"), ("xml-declaration-position", "document"), ("xml-version", "document")]
+    ns = next(p for p in problems if p.kind == "namespace")
+    assert (ns.span.line, ns.span.element) == (3, "link[@name='a']/drake:x")
+    robot_from_urdf_string(text, "t.urdf")  # strict: they do not raise
+
+
+def test_strict_errors_carry_their_kind():
+    with pytest.raises(ParseError) as info:
+        robot_from_urdf_string("<model/>")
+    assert info.value.kind == "root"
+    with pytest.raises(ParseError) as info:
+        robot_from_urdf_string('<robot><link name="a"><inertial><mass value="1_0"/></inertial></link></robot>')
+    assert info.value.kind == "number"
+    with pytest.raises(ParseError) as info:
+        read_urdf("/nonexistent/r.urdf")
+    assert info.value.kind == "io"

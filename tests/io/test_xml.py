@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
+from pathlib import Path
+
 import pytest
 
 from robokin.errors import ParseError
@@ -163,3 +167,105 @@ def test_falls_back_to_lxml_lines_when_the_scan_disagrees(monkeypatch):
     doc = parse_xml("<robot>\n  <link\n   name='a'/>\n</robot>")
     assert not doc.exact_columns
     assert sorted(doc.positions.values()) == [(1, 1), (3, 1)]  # lxml's line is where the tag ends
+
+
+# --- what TinyXML2 reads and libxml2 refuses: tolerated and noted ---------------------------------
+
+def test_a_version_0_0_declaration_is_tolerated_and_noted_positions_unchanged():
+    text = '<?xml version="0.0" ?>\n<robot name="r">\n  <link name="a"/>\n</robot>\n'
+    doc = parse_xml(text.encode(), "v.urdf")
+    assert [(n.kind, n.line, n.column) for n in doc.notes] == [("xml-version", 1, 1)]
+    assert "'0.0'" in doc.notes[0].message
+    assert sorted(doc.positions.values()) == [(2, 1), (3, 3)] and doc.exact_columns
+    assert doc.text == text  # the text is the file's, declaration included
+
+
+def test_blank_text_or_a_comment_before_the_declaration_is_tolerated():
+    for prefix, lines in (("\n", 1), ("   ", 0), ("<!-- generated -->\n", 1)):
+        doc = parse_xml((prefix + '<?xml version="1.0"?>\n<robot name="r"/>').encode())
+        assert [n.kind for n in doc.notes] == ["xml-declaration-position"], prefix
+        assert doc.notes[0].line == 1 + lines
+        assert doc.position(doc.root) == (2 + lines, 1)
+
+
+def test_a_tolerated_declaration_keeps_its_encoding():
+    raw = '\n<?xml version="1.0" encoding="ISO-8859-1"?>\n<robot name="\u00e9"/>'.encode("latin-1")
+    doc = parse_xml(raw)
+    assert doc.root.get("name") == "\u00e9" and [n.kind for n in doc.notes] == ["xml-declaration-position"]
+
+
+def test_a_declaration_without_version_is_noted():
+    doc = parse_xml(b'<?xml encoding="utf-8"?><robot name="r"/>')
+    assert [n.kind for n in doc.notes] == ["xml-version"] and "no version" in doc.notes[0].message
+
+
+def test_a_good_declaration_and_a_later_pi_are_left_alone():
+    doc = parse_xml(b'<?xml version="1.0"?>\n<?xml-stylesheet href="a"?><robot name="r"/>')
+    assert doc.notes == []
+
+
+def test_undeclared_prefixes_are_kept_and_noted_once_per_prefix():
+    text = ('<robot name="r">\n  <link name="a"><collision>\n    <drake:proximity_properties>'
+            '<drake:mu_static value="1"/></drake:proximity_properties></collision></link>\n'
+            '  <joint name="j" type="fixed"><limit sim:k="2" drake:acceleration="3"/></joint>\n</robot>')
+    doc = parse_xml(text, "n.urdf")
+    tags = [el.tag for el in doc.root.iter() if isinstance(el.tag, str)]
+    assert "drake:proximity_properties" in tags and "drake:mu_static" in tags
+    limit = doc.root.find("joint/limit")
+    assert dict(limit.attrib) == {"sim:k": "2", "drake:acceleration": "3"}
+    notes = {n.subject: n for n in doc.notes}
+    assert set(notes) == {"drake", "sim"} and all(n.kind == "namespace" for n in doc.notes)
+    assert (notes["drake"].line, notes["drake"].column) == (3, 5)  # its first use
+    assert "3 uses" in notes["drake"].message and 'xmlns:drake="http://drake.mit.edu"' in notes["drake"].message
+    assert doc.exact_columns  # prefixed names still pair with the scanned start tags
+
+
+def test_namespace_errors_never_excuse_malformed_xml():
+    with pytest.raises(ParseError) as info:
+        parse_xml("<robot name='r'>\n<drake:a>\n</robot>", "m.urdf")
+    assert info.value.kind == "malformed" and info.value.line == 3
+
+
+@pytest.mark.parametrize("data, kind", [
+    (b"", "empty"), (b"<robot>\x00</robot>", "binary"), (b"hello", "not-xml"),
+    (b"<robot><a></robot>", "malformed"), (b"<robot>&undeclared;</robot>", "entity"),
+    (b'<!DOCTYPE r [<!ENTITY x SYSTEM "file:///etc/passwd">]><robot name="&x;"/>', "entity"),
+    (b"<robot>" + b"<a>" * 300 + b"</a>" * 300 + b"</robot>", "limit"),   # libxml2's own depth limit
+    (b"<robot>" + b"<a>" * 100 + b"</a>" * 100 + b"</robot>", "depth"),   # robokin's
+])
+def test_parse_errors_carry_their_kind(data, kind):
+    with pytest.raises(ParseError) as info:
+        parse_xml(data)
+    assert info.value.kind == kind, info.value
+
+
+def test_the_size_cap_has_its_kind():
+    with pytest.raises(ParseError) as info:
+        parse_xml(b"<robot/>" + b" " * 100, max_bytes=50)
+    assert info.value.kind == "size"
+
+
+# --- the DOCTYPE: found by a linear scan (issue 7, section 3) -----------------------------------
+
+HOSTILE = Path(__file__).resolve().parents[1] / "checks" / "hostile"
+_GUARD = "import sys, time; from robokin.io.xml import parse_xml; t = time.perf_counter(); " \
+         "d = parse_xml(open(sys.argv[1], 'rb').read()); " \
+         "print(repr(d.doctype)); print(d.internal_subset); print(time.perf_counter() - t)"
+
+
+@pytest.mark.parametrize("path", sorted(HOSTILE.glob("doctype_*.urdf")), ids=lambda p: p.name)
+def test_doctype_payloads_end_quickly_and_the_doctype_is_still_reported(path):
+    """The backtracking DOCTYPE regex took 2^n steps on n comments then an apostrophe; run in a
+    child process with a generous guard so that a regression fails instead of hanging the suite."""
+    text = path.read_text()
+    expected = text[text.index("<!DOCTYPE"):text.index("]>\n<robot") + 2]
+    out = subprocess.run([sys.executable, "-c", _GUARD, str(path)], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    doctype, subset, seconds = out.stdout.splitlines()
+    assert eval(doctype) == expected and subset == "True"  # noqa: S307 - repr of a str we printed
+
+
+def test_a_bare_doctype_has_no_internal_subset():
+    doc = parse_xml('<!DOCTYPE robot SYSTEM "robot[1].dtd"><robot name="r"/>')
+    assert doc.doctype == '<!DOCTYPE robot SYSTEM "robot[1].dtd">' and not doc.internal_subset
+    assert doc.entities == ()
