@@ -67,23 +67,26 @@ class VoxelGrid:
         return np.stack([self.origin[a] + (ijk[a] + 0.5) * self.voxel for a in range(3)], axis=-1)
 
     def keys(self, x: np.ndarray, y: np.ndarray, z: np.ndarray) -> np.ndarray:
-        """Linear (C-order) voxel index of each point, shape (N,) int64.
+        """Linear (C-order) voxel index of each point, shape (N,) int32 (grids stay below 2**31).
 
         Points are inside the grid by construction (it spans a bound of the reach); a point a
         rounding error outside is put into the edge voxel.
         """
-        key = None
+        key = np.zeros(x.shape, dtype=np.int32)
+        scaled = np.empty(x.shape)
         inv = 1.0 / self.voxel
         for a, coord in enumerate((x, y, z)):
             n = self.shape[a]
             if n == 1:
-                part = np.zeros(coord.shape, dtype=np.int64)
-            else:
-                # coord - origin >= 0 up to rounding, so truncation is floor; the clip catches the rest
-                part = ((coord - self.origin[a]) * inv).astype(np.int64)
-                np.clip(part, 0, n - 1, out=part)
-            key = part if key is None else key * n + part
-        return key  # type: ignore[return-value]
+                continue
+            np.subtract(coord, self.origin[a], out=scaled)
+            scaled *= inv
+            # coord - origin >= 0 up to rounding, so truncation is floor; the clip catches the rest
+            part = scaled.astype(np.int32)
+            np.clip(part, 0, n - 1, out=part)
+            key *= n
+            key += part
+        return key
 
 
 def nice_voxel(length: float) -> float:
@@ -172,7 +175,7 @@ class Accumulator:
         self.hi = np.full(3, -math.inf)
 
     def add_points(self, x: np.ndarray, y: np.ndarray, z: np.ndarray) -> np.ndarray:
-        """Count tip positions [m], each shape (N,); returns their voxel keys, shape (N,)."""
+        """Count tip positions [m], each shape (N,); returns their voxel keys, shape (N,) int32."""
         keys = self.grid.keys(x, y, z)
         np.add.at(self.counts, keys, 1)
         self.samples += len(keys)

@@ -6,7 +6,8 @@ a floating joint's roll, pitch, yaw) are sampled in [-pi, pi]; a length without 
 prismatic joint without ``<limit>``, a planar or floating joint's translation) has no natural
 range, so it must be given (``limits={"slider": (0.0, 0.5)}``).
 
-Chunk ``i`` draws its configurations from ``numpy.random.default_rng([random_state, i])``, so a
+Chunk ``i`` draws its configurations from ``numpy.random.default_rng([random_state, i])`` (see
+:func:`chunk_configurations`), so a
 chunk's samples do not depend on which process draws them, nor on how chunks are batched: a run
 on a cluster gives the grid of a local run with the same seed.
 """
@@ -146,12 +147,21 @@ def chunk_count(samples: int, chunk_size: int) -> int:
 
 
 def chunk_configurations(spec: WorkspaceSpec, index: int) -> np.ndarray:
-    """The configurations of chunk ``index``, shape (n, dof) [rad, m]; unsampled variables 0."""
+    """The configurations of chunk ``index``, shape (n, dof) [rad, m]; unsampled variables 0.
+
+    Drawn from ``numpy.random.default_rng([random_state, index])``: the k-th sampled variable
+    (in ``spec.variables`` order) takes the k-th block of n draws of ``random()``, scaled to its
+    range. The array is column-major, the layout batched FK reads without a copy.
+    """
     n = min(spec.chunk_size, spec.samples - index * spec.chunk_size)
     rng = np.random.default_rng([spec.random_state, index])
-    Q = np.zeros((n, spec.dof))
-    Q[:, list(spec.variables)] = rng.uniform(spec.lower, spec.upper, size=(n, len(spec.variables)))
-    return Q
+    Qt = np.zeros((spec.dof, n))
+    for v, a, b in zip(spec.variables, spec.lower, spec.upper):
+        row = Qt[v]
+        rng.random(out=row)
+        row *= b - a
+        row += a
+    return Qt.T
 
 
 _scratch = threading.local()

@@ -133,13 +133,21 @@ def test_user_errors_are_one_line(run, args, message):
 
 
 def test_unbounded_length_asks_for_a_limit(run):
-    r = run("workspace", ROBOTS / "mobile_base.urdf", "--tip", "base_footprint", "--samples", "100")
-    tip_ok = r.exit_code
-    r2 = run("tree", ROBOTS / "mobile_base.urdf", "--format", "json")
-    leaf = r2.json()["links"][-1]
-    r = run("workspace", ROBOTS / "mobile_base.urdf", "--tip", leaf, "--samples", "100")
-    assert r.exit_code == 2 and "is a length without limits" in r.stderr and "--limit" in r.stderr
-    assert tip_ok == 2
+    """mobile_base's camera rides on a planar base: its x and y have no range until one is given;
+    relative to the base link the chain is bounded and needs none."""
+    path = ROBOTS / "mobile_base.urdf"
+    r = run("workspace", path, "--tip", "camera_optical_frame", "--samples", "100")
+    assert r.exit_code == 2
+    assert "joint variable 'base_planar/x' is a length without limits" in r.stderr
+    assert "--limit base_planar/x=LOWER:UPPER" in r.stderr
+    r = run("workspace", path, "--tip", "camera_optical_frame", "--samples", "100", "--format", "json",
+            "--limit", "base_planar/x=-1:1", "--limit", "base_planar/y=0:2")
+    assert r.exit_code == 0, r.stderr
+    d = r.json()
+    assert -1.0 - 0.5 < d["bounds"]["min"][0] and d["bounds"]["max"][1] < 2.0 + 0.5
+    r = run("workspace", path, "--tip", "camera_optical_frame", "--base", "base_link", "--samples", "1000",
+            "--format", "json")
+    assert r.exit_code == 0, r.stderr
 
 
 def test_plot_command(run, tmp_path):

@@ -136,3 +136,17 @@ def test_planar3r_robot_is_an_area_in_the_xy_plane():
     assert ws.summary()["volume"] == 0.0 and ws.summary()["area"] == pytest.approx(ws.area)
     # its limits (q1 +-170 deg, q2 +-150 deg, q3 +-170 deg) cannot reach the base: inner radius > 0
     assert 0.0 < ws.reach_min < 0.4 and 0.99 < ws.reach_max <= 1.0 + 1e-12
+
+
+def test_relative_to_a_moving_link():
+    """The planar 3R's tool relative to link1: joint1 no longer moves it; the tool is l1 = 0.5 m
+    out along link1's x plus the 2R of l2 = 0.4 and 0.1 m, so at most 1.0 m from link1's origin
+    (stretched, q2 = q3 = 0) and at least 0.5 - 0.4 - 0.1 = 0 m."""
+    robot = robokin.load(ROBOTS / "planar3r.urdf")
+    ws = workspace(robot, "tool", base="link1", samples=200_000, manipulability_share=0.0)
+    assert ws.base == "link1"
+    assert 1.0 - 1e-3 <= ws.reach_max <= 1.0 + 1e-12
+    assert ws.bounds_max[0] == pytest.approx(1.0, abs=1e-3)
+    # joint2 within +-150 deg keeps the elbow (link2's origin at 0.5 + 0.4 e(q2)) off the far side:
+    # the tool's x never drops below 0.5 + 0.4 cos(150 deg) - 0.1 = 0.0536 m
+    assert ws.bounds_min[0] >= 0.5 + 0.4 * math.cos(math.radians(150)) - 0.1 - 1e-9

@@ -81,8 +81,8 @@ def test_chunk_streams_are_the_documented_generators(gripper):
     spec = WorkspaceSpec("tcp", None, cr.dof, vs, tuple(lo), tuple(hi), 150_000, CHUNK_SIZE, 7, grid, 0.0)
     Q = chunk_configurations(spec, 2)
     assert Q.shape == (150_000 - 2 * CHUNK_SIZE, cr.dof)
-    expected = np.random.default_rng([7, 2]).uniform(lo, hi, size=(len(Q), len(vs)))
-    assert np.array_equal(Q[:, list(vs)], expected)
+    u = np.random.default_rng([7, 2]).random((len(vs), len(Q)))  # one block of draws per variable
+    assert np.allclose(Q[:, list(vs)], lo + (hi - lo) * u.T, rtol=0, atol=1e-15)
     others = [i for i in range(cr.dof) if i not in vs]
     assert not Q[:, others].any()
     assert np.all((Q[:, list(vs)] >= lo) & (Q[:, list(vs)] <= hi))
