@@ -10,7 +10,6 @@ Principal moments ``(a, b, c)`` of any rigid body satisfy the triangle inequalit
 
 from __future__ import annotations
 
-import functools
 import os
 from dataclasses import dataclass
 
@@ -84,31 +83,19 @@ def _fmt(x: float) -> str:
     return f"{x:.3g}"
 
 
-@functools.lru_cache(maxsize=256)
-def _mesh_extents_cached(path: str, _mtime_ns: int) -> tuple[float, float, float] | None:
-    try:
-        import trimesh  # lazily: only when a mesh is looked at
-
-        mesh = trimesh.load(path, force="mesh", process=False)
-        lo, hi = np.asarray(mesh.bounds, dtype=float)
-    except Exception:  # noqa: BLE001 - any unreadable mesh just means "no opinion"
-        return None
-    ext = hi - lo
-    if ext.shape != (3,) or not np.all(np.isfinite(ext)):
-        return None
-    return float(ext[0]), float(ext[1]), float(ext[2])
-
-
 def mesh_extents(path: str | os.PathLike[str]) -> tuple[float, float, float] | None:
-    """Axis-aligned extents (x, y, z) of the mesh file in its own units, or None if unreadable.
+    """Axis-aligned extents (x, y, z) of the mesh file in its own units, or None when it gives
+    none (see :func:`robokin.io.meshes.mesh_info`: loaded in a limited worker, cached across
+    runs; a failure is AS04's finding, not this function's)."""
+    from ..io.meshes import MeshInfo, mesh_info
 
-    Loaded through trimesh, cached per file and modification time.
-    """
-    try:
-        mtime = os.stat(path).st_mtime_ns
-    except (OSError, TypeError, ValueError):
+    info = mesh_info(path)
+    if not isinstance(info, MeshInfo):
         return None
-    return _mesh_extents_cached(os.fspath(path), mtime)
+    ext = info.extents
+    if not all(np.isfinite(e) for e in ext):
+        return None
+    return ext
 
 
 def bounding_solid(shapes: list[tuple[object, np.ndarray, np.ndarray]],

@@ -61,6 +61,7 @@ def clear_cache() -> None:
     """Forget every cached package lookup and package.xml name."""
     _find_cached.cache_clear()
     _package_xml_name_cached.cache_clear()
+    _resolve_cached.cache_clear()
 
 
 def find_package(name: str, start: str | Path | None, package_paths: Sequence[str | Path] = (),
@@ -267,7 +268,17 @@ def resolve_uri(uri: str, base_dir: str | Path, package_paths: Sequence[str | Pa
             against it, and the upward package search starts there.
         package_paths: ``--package-path`` roots, searched before the upward search.
         ros_paths: the ``ROS_PACKAGE_PATH`` entries; None reads the environment variable.
+
+    Answers are cached per process like the package lookups (the rules resolve each mesh
+    several times); :func:`clear_cache` forgets them.
     """
+    ros = tuple(ros_package_path() if ros_paths is None else (os.fspath(p) for p in ros_paths))
+    return _resolve_cached(uri, os.fspath(base_dir), tuple(os.fspath(p) for p in package_paths), ros)
+
+
+@functools.lru_cache(maxsize=8192)
+def _resolve_cached(uri: str, base_dir: str, package_paths: tuple[str, ...],
+                    ros_paths: tuple[str, ...]) -> ResolvedUri:
     base = _absolute(base_dir)
     text = uri.strip()
     m = _SCHEME.match(text)

@@ -25,7 +25,9 @@ class InertiaImplausibleForGeometry(Rule):
     the tensor of a solid with the collision shape's bounds (a mesh through trimesh: the box of
     its scaled bounds; several shapes: the box around them) at the link's mass, and compares the
     diagonal in the inertial frame; axes whose expected moment is under 10% of the largest are
-    skipped (thin directions say little).
+    skipped (thin directions say little). Meshes are loaded in robokin's limited mesh worker and
+    what they give is cached across runs; a mesh that cannot be loaded is AS04's finding, and
+    IN05 says nothing about its link.
 
     Fails:
         <link name="l"><inertial><mass value="1"/>

@@ -1,0 +1,181 @@
+"""Loads mesh files with trimesh in a limited process, run as ``python -I -S _mesh_worker.py`` by
+:mod:`robokin.io.meshes` (through :mod:`robokin.io._worker`: CPU, memory, no writes, capped pipes).
+
+Protocol, one JSON object a line. The first line on stdin sets the worker up::
+
+    {"sys_path": [...], "max_bytes": N, "max_unzipped": N}
+
+then each line asks for one mesh, and the worker answers each on stdout, in order::
+
+    {"path": REALPATH}
+    ->  {"ok": true, "info": {"bounds": [[x, y, z], [x, y, z]], "faces": n, "watertight": bool,
+                              "volume": v | null, "center_mass": [...] | null,
+                              "inertia": [[...] x3] | null}}
+      | {"ok": false, "kind": "unsupported|unreadable|empty|too-large|memory", "message": "..."}
+
+Until stdin ends. Besides the parent's limits, an audit hook refuses (after the imports) process
+creation, sockets, file writes, and reading anything but regular files below the mesh's own
+folder and the folders Python imports from; a zip-based format (3MF) is refused when its central
+directory adds up to more than ``max_unzipped`` bytes before anything is decompressed.
+
+Standalone: it imports nothing from robokin.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import stat
+import sys
+
+#: Formats trimesh reads without a network or a compiler (extension -> trimesh file type).
+SUPPORTED = {"stl": "stl", "obj": "obj", "ply": "ply", "off": "off", "glb": "glb", "gltf": "gltf",
+             "dae": "dae", "3mf": "3mf"}
+_ZIPPED = ("3mf",)
+_BLOCKED_EVENTS = (
+    "os.system", "os.exec", "os.spawn", "os.posix_spawn", "os.fork", "os.forkpty", "os.kill",
+    "os.killpg", "subprocess.Popen", "socket.", "os.remove", "os.rename", "os.rmdir",
+    "os.mkdir", "os.symlink", "os.link", "os.chmod", "os.chown", "os.truncate", "os.utime",
+    "os.chdir", "shutil.", "urllib.", "http.", "ftplib.", "smtplib.", "webbrowser.", "pty.",
+    "os.putenv", "resource.setrlimit", "_posixsubprocess.",
+)
+
+
+class _Refused(Exception):
+    pass
+
+
+def _one_line(text: object, limit: int = 300) -> str:
+    line = " ".join(str(text).split())
+    return line if len(line) <= limit else line[:limit] + "..."
+
+
+def _install_audit_hook(state: dict) -> None:
+    """Reads only of regular files, below the current mesh's folder or an import folder."""
+    import_roots = [os.path.realpath(p) for p in sys.path if p]
+
+    def inside(real: str, roots: list[str]) -> bool:
+        return any(real == r or real.startswith(r.rstrip(os.sep) + os.sep) for r in roots)
+
+    def audit(event: str, args: tuple) -> None:
+        if event == "open":
+            path, mode, flags = (list(args) + [None, None])[:3]
+            if isinstance(path, int):
+                return
+            writing = (isinstance(mode, str) and any(c in mode for c in "wax+")) or (
+                isinstance(flags, int) and flags & (os.O_WRONLY | os.O_RDWR | os.O_CREAT
+                                                    | os.O_TRUNC | os.O_APPEND))
+            if writing:
+                raise RuntimeError("mesh worker: writing refused")
+            try:
+                real = os.path.realpath(os.fsdecode(path))
+            except TypeError:
+                raise RuntimeError("mesh worker: a path that is not text") from None
+            if not inside(real, [state["folder"], *import_roots]):
+                raise RuntimeError("mesh worker: reading outside the mesh's folder refused")
+            try:
+                st = os.stat(real)
+            except OSError:
+                return
+            if stat.S_ISDIR(st.st_mode):
+                return
+            if not stat.S_ISREG(st.st_mode):
+                raise RuntimeError("mesh worker: reading a file that is not a regular file refused")
+            if st.st_size > state["max_bytes"] and real != state["mesh"]:
+                raise RuntimeError("mesh worker: a referenced file over the size cap refused")
+        elif event.startswith(_BLOCKED_EVENTS):
+            raise RuntimeError(f"mesh worker: {event} refused")
+
+    sys.addaudithook(audit)
+
+
+def _unzipped_size(path: str) -> int:
+    import zipfile
+
+    with zipfile.ZipFile(path) as archive:
+        return sum(max(0, info.file_size) for info in archive.infolist())
+
+
+def _info(mesh) -> dict:  # type: ignore[no-untyped-def]
+    import numpy as np
+
+    bounds = np.asarray(mesh.bounds, dtype=float)
+    info: dict = {"bounds": bounds.tolist(), "faces": int(len(mesh.faces)),
+                  "watertight": False, "volume": None, "center_mass": None, "inertia": None}
+    if mesh.is_watertight:
+        info["watertight"] = True
+        volume = float(mesh.volume)
+        center = np.asarray(mesh.center_mass, dtype=float)
+        inertia = np.asarray(mesh.moment_inertia, dtype=float)  # density 1, about the centroid
+        if np.isfinite(volume) and np.all(np.isfinite(center)) and np.all(np.isfinite(inertia)):
+            info.update(volume=volume, center_mass=center.tolist(), inertia=inertia.tolist())
+    return info
+
+
+def load(path: str, max_bytes: int, max_unzipped: int) -> dict:
+    """The answer for one mesh (never raises but for MemoryError)."""
+    ext = os.path.basename(path).rsplit(".", 1)[-1].lower() if "." in os.path.basename(path) else ""
+    file_type = SUPPORTED.get(ext)
+    if file_type is None:
+        what = f".{ext} meshes" if ext else "mesh files without an extension"
+        return {"ok": False, "kind": "unsupported", "message": f"robokin does not read {what}"}
+    try:
+        size = os.stat(path).st_size
+        if size > max_bytes:
+            return {"ok": False, "kind": "too-large", "message": f"larger than {max_bytes >> 20} MiB"}
+        if ext in _ZIPPED:
+            unzipped = _unzipped_size(path)
+            if unzipped > max_unzipped:
+                return {"ok": False, "kind": "too-large",
+                        "message": f"it decompresses to {unzipped >> 20} MiB, more than "
+                                   f"{max_unzipped >> 20} MiB (a zip bomb?)"}
+        import trimesh
+
+        mesh = trimesh.load(path, file_type=file_type, force="mesh", process=True)
+        if getattr(mesh, "faces", None) is None or len(mesh.faces) == 0:
+            return {"ok": False, "kind": "empty", "message": "no triangles in it"}
+        info = _info(mesh)
+    except MemoryError:
+        raise
+    except ImportError as exc:
+        return {"ok": False, "kind": "unsupported", "message": f"no loader: {_one_line(exc)}"}
+    except BaseException as exc:  # noqa: BLE001 - a broken file is an answer, not a crash
+        return {"ok": False, "kind": "unreadable", "message": _one_line(f"{type(exc).__name__}: {exc}")}
+    import numpy as np
+
+    if not np.all(np.isfinite(np.asarray(info["bounds"], dtype=float))):
+        return {"ok": False, "kind": "unreadable", "message": "non-finite vertex coordinates"}
+    return {"ok": True, "info": info}
+
+
+def main() -> None:
+    out = sys.stdout
+    sys.stdout = sys.stderr  # loaders' prints go to the capped message pipe
+    setup = json.loads(sys.stdin.readline() or "{}")
+    for entry in setup.get("sys_path", []):
+        if entry not in sys.path:
+            sys.path.append(entry)
+    import numpy  # noqa: F401 - imported before the hook, like trimesh and its usual loaders
+    import trimesh  # noqa: F401
+    import trimesh.exchange.load  # noqa: F401
+
+    state = {"folder": os.getcwd(), "mesh": "", "max_bytes": int(setup.get("max_bytes", 1 << 26))}
+    _install_audit_hook(state)
+    max_unzipped = int(setup.get("max_unzipped", 1 << 28))
+    for line in sys.stdin:
+        try:
+            path = os.path.realpath(str(json.loads(line)["path"]))
+        except (ValueError, KeyError, TypeError):
+            answer = {"ok": False, "kind": "unreadable", "message": "bad request"}
+        else:
+            state.update(folder=os.path.dirname(path), mesh=path)
+            try:
+                answer = load(path, state["max_bytes"], max_unzipped)
+            except MemoryError:
+                answer = {"ok": False, "kind": "memory", "message": "memory limit exceeded"}
+        out.write(json.dumps(answer) + "\n")
+        out.flush()
+
+
+if __name__ == "__main__":
+    main()
