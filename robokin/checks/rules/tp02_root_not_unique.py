@@ -50,7 +50,7 @@ class RootNotUnique(Rule):
         if len(roots) > 1:
             # the root with the largest tree is taken as the real one; the others are reported
             sizes = {r: _tree_size(r, topo.child_joints) for r in roots}
-            main = max(roots, key=lambda r: (sizes[r], -roots.index(r)))
+            main = max(enumerate(roots), key=lambda ir: (sizes[ir[1]], -ir[0]))[1]  # first of the largest
             for r in roots:
                 if r != main:
                     yield Finding(f"link {q(r)} is a second root: no joint connects it to the tree of "
