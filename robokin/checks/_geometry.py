@@ -10,6 +10,7 @@ Principal moments ``(a, b, c)`` of any rigid body satisfy the triangle inequalit
 
 from __future__ import annotations
 
+import functools
 import os
 from dataclasses import dataclass
 
@@ -42,7 +43,15 @@ def principal_moments(I: np.ndarray) -> np.ndarray:
     """Eigenvalues of a symmetric (3, 3) tensor, ascending, shape (3,).
 
     Symmetrized as (I + I^T) / 2 with the halving first, so that entries near the largest float
-    do not overflow."""
+    do not overflow. Remembered for the last tensors seen (several IN rules ask about each link's
+    tensor; a big robot asks tens of thousands of times)."""
+    I = np.asarray(I, dtype=float)
+    return _moments_of(I.tobytes()).copy() if I.shape == (3, 3) else np.linalg.eigvalsh(0.5 * I + 0.5 * I.T)
+
+
+@functools.lru_cache(maxsize=65536)
+def _moments_of(data: bytes) -> np.ndarray:
+    I = np.frombuffer(data, dtype=float).reshape(3, 3)
     return np.linalg.eigvalsh(0.5 * I + 0.5 * I.T)
 
 

@@ -31,7 +31,8 @@ empty environment, an empty working folder, no inherited descriptors and ``no_ne
    execution of any code object that step 1 did not compile. Its state lives in closures that
    evaluated code has no way to name.
 
-This file must stay importable on its own: it loads its sibling guard by file path.
+This file must stay importable on its own: it loads its siblings (:mod:`._xacro_guard`,
+:mod:`._xacro_audit`) by file path.
 """
 
 from __future__ import annotations
@@ -40,7 +41,6 @@ import importlib
 import json
 import os
 import re
-import stat
 import sys
 
 _HERE = os.path.dirname(os.path.abspath(__file__))
@@ -50,25 +50,8 @@ _PREIMPORTS = ("xml.parsers.expat", "xml.dom.minidom", "xml.dom.expatbuilder", "
                "xml.dom.minicompat", "xml.dom.domreg", "yaml", "lxml.etree", "xacro",
                "xacro.substitution_args", "encodings.idna", "glob", "fnmatch", "copy", "types")
 
-_BLOCKED_EVENTS = (
-    "os.system", "os.exec", "os.spawn", "os.posix_spawn", "os.fork", "os.forkpty", "os.kill",
-    "os.killpg", "subprocess.Popen", "socket.", "ctypes.", "os.remove", "os.rename", "os.rmdir",
-    "os.mkdir", "os.symlink", "os.link", "os.chmod", "os.chown", "os.truncate", "os.utime",
-    "os.chdir", "os.chroot", "os.putenv", "os.unsetenv", "shutil.", "sys.setprofile",
-    "sys.settrace", "sys._getframe", "sys._current_frames", "sys._current_exceptions",
-    "code.__new__", "function.__new__", "object.__setattr__", "object.__delattr__",
-    "sys.addaudithook", "pty.", "webbrowser.", "urllib.", "http.", "ftplib.", "smtplib.",
-    "telnetlib.", "marshal.", "pickle.", "builtins.input", "builtins.breakpoint", "gc.",
-    "os.add_dll_directory", "os.startfile", "winreg.", "msvcrt.", "resource.setrlimit",
-    "fcntl.", "mmap.", "os.setxattr", "os.removexattr", "os.chflags", "os.lchflags", "syslog.",
-    "sqlite3.", "_posixsubprocess.",
-)
 #: Constants and functions ``$(eval ...)`` gets from xacro besides math.
 _EVAL_NAMES = ("arg", "dirname", "env", "optenv", "find", "true", "false", "True", "False")
-
-
-class SandboxViolation(Exception):
-    """A read outside the allowed folders, or of something that is not a regular file."""
 
 
 class PackageNotFound(LookupError):
@@ -85,6 +68,9 @@ def _load_sibling(name: str):  # type: ignore[no-untyped-def]
     sys.modules[spec.name] = module
     spec.loader.exec_module(module)
     return module
+
+
+audit = _load_sibling("_xacro_audit")  # the audit hook and the path checks
 
 
 class _Channel:
@@ -106,38 +92,6 @@ class _Channel:
         return answer
 
 
-def real_path(path: object, what: str) -> str:
-    """``path`` (str, bytes or os.PathLike) made absolute and resolved: ``os.fsdecode``, then
-    ``os.path.realpath``, which resolves each symlink before the ``..`` that follows it (a
-    lexical ``abspath`` or ``normpath`` first would not: ``link/../x`` is not ``x``).
-
-    Raises:
-        SandboxViolation: anything else (a bytearray, a number), or a NUL byte.
-    """
-    try:
-        text = os.fsdecode(path)  # type: ignore[arg-type]
-    except TypeError:
-        raise SandboxViolation(f"{what}: a file name must be text, not {type(path).__name__}") \
-            from None
-    if "\0" in text:
-        raise SandboxViolation(f"{what}: a file name with a NUL byte")
-    return os.path.realpath(text)
-
-
-def is_inside(real: str, roots: list[str]) -> bool:
-    """Whether the resolved path ``real`` is one of ``roots`` or below one (roots resolved)."""
-    return any(real == r or real.startswith(r.rstrip(os.sep) + os.sep) for r in roots)
-
-
-def _is_special(real: str) -> bool:
-    """An existing path that is neither a regular file nor a folder (FIFO, device, socket)."""
-    try:
-        mode = os.stat(real).st_mode
-    except OSError:
-        return False  # missing: opening it fails by itself
-    return not (stat.S_ISREG(mode) or stat.S_ISDIR(mode))
-
-
 class _Sandbox:
     """What the patched xacro functions share: the roots, the guard, the channel."""
 
@@ -152,13 +106,13 @@ class _Sandbox:
 
     def checked(self, path: object, shown: object, what: str) -> str:
         """The resolved ``path`` when it is readable; ``shown`` names it in the message."""
-        real = real_path(path, what)
-        if not is_inside(real, self.read_roots):
-            raise SandboxViolation(
-                f"{what} of {_shown(shown)!r} is outside the file's folder and the package roots"
+        real = audit.real_path(path, what)
+        if not audit.is_inside(real, self.read_roots):
+            raise audit.SandboxViolation(
+                f"{what} of {audit.shown(shown)!r} is outside the file's folder and the package roots"
                 " (add its folder with --package-path to allow it)")
-        if _is_special(real):
-            raise SandboxViolation(f"{what} of {_shown(shown)!r}: not a regular file")
+        if audit.is_special(real):
+            raise audit.SandboxViolation(f"{what} of {audit.shown(shown)!r}: not a regular file")
         return real
 
     def compile_checked(self, source: object, where: str, attributes: bool) -> object:
@@ -182,54 +136,6 @@ class _Sandbox:
         return folder
 
 
-def _shown(value: object) -> str:
-    try:
-        return os.fsdecode(value)  # type: ignore[arg-type]
-    except TypeError:
-        return repr(value)
-
-
-# -- the audit hook -------------------------------------------------------------------------------
-
-def _install_audit_hook(roots: list[str], approved: set[int]) -> None:
-    """Install the hook for the rest of the process's life (there is no way to turn it off)."""
-
-    def check_path(path: object, what: str) -> None:
-        if isinstance(path, int):
-            return  # an open descriptor: it was checked when it was opened
-        try:
-            real = real_path(bytes(path) if isinstance(path, (bytearray, memoryview)) else path,
-                             what)
-        except SandboxViolation as exc:
-            raise RuntimeError(f"sandbox: {exc}") from None
-        if not is_inside(real, roots):
-            raise RuntimeError(f"sandbox: {what} {_shown(path)!r} refused")
-        if _is_special(real):
-            raise RuntimeError(f"sandbox: {what} {_shown(path)!r} refused: not a regular file")
-
-    def audit(event: str, args: tuple) -> None:
-        if event == "exec":
-            if id(args[0]) not in approved:
-                raise RuntimeError("sandbox: execution of unchecked code refused")
-        elif event == "import":
-            if args[0] not in sys.modules:
-                raise RuntimeError(f"sandbox: import of {args[0]!r} refused")
-        elif event == "open":
-            path, mode, flags = (list(args) + [None, None])[:3]
-            writing = (isinstance(mode, str) and any(c in mode for c in "wax+")) or (
-                isinstance(flags, int) and flags & (os.O_WRONLY | os.O_RDWR | os.O_CREAT
-                                                    | os.O_TRUNC | os.O_APPEND))
-            if writing:
-                raise RuntimeError(f"sandbox: writing {_shown(path)!r} refused")
-            check_path(path, "reading")
-        elif event in ("os.listdir", "os.scandir"):
-            check_path("." if not args or args[0] is None else args[0], "listing")
-        elif event.startswith(_BLOCKED_EVENTS):
-            raise RuntimeError(f"sandbox: {event} refused")
-
-    sys.addaudithook(audit)
-
-
 # -- xacro, routed through the sandbox ------------------------------------------------------------
 
 def _install_xacro_patches(box: _Sandbox) -> None:
@@ -245,7 +151,7 @@ def _install_xacro_patches(box: _Sandbox) -> None:
         try:
             text = os.fsdecode(filename)
         except TypeError:
-            raise SandboxViolation(f"load_yaml: a file name must be text, not "
+            raise audit.SandboxViolation(f"load_yaml: a file name must be text, not "
                                    f"{type(filename).__name__}") from None
         return original_load_yaml(box.checked(xacro.abs_filename_spec(text), text, "load_yaml"))
 
@@ -254,7 +160,7 @@ def _install_xacro_patches(box: _Sandbox) -> None:
         try:
             spec = xacro.abs_filename_spec(os.fsdecode(written))
         except TypeError:
-            raise SandboxViolation("xacro:include: the file name must be text") from None
+            raise audit.SandboxViolation("xacro:include: the file name must be text") from None
         if re.search("[*[?]", spec):
             box.checked(_glob_base(spec), written, "xacro:include")
             filenames = sorted(glob.glob(spec))
@@ -263,8 +169,8 @@ def _install_xacro_patches(box: _Sandbox) -> None:
             for name in filenames:
                 try:
                     box.checked(name, name, "xacro:include")
-                except SandboxViolation:
-                    raise SandboxViolation(f"xacro:include of {_shown(written)!r} matches a file"
+                except audit.SandboxViolation:
+                    raise audit.SandboxViolation(f"xacro:include of {audit.shown(written)!r} matches a file"
                                            " outside the file's folder and the package roots, or"
                                            " one that is not a regular file") from None
         else:
@@ -392,7 +298,7 @@ def _failure(exc: BaseException, box: _Sandbox | None) -> dict:
         if box is not None and isinstance(cause, box.guard.ForbiddenExpression):
             answer.update(kind="forbidden", message=_one_line(str(cause)))
             break
-        if isinstance(cause, SandboxViolation):
+        if isinstance(cause, audit.SandboxViolation):
             answer.update(kind="sandbox", message=_one_line(str(cause)))
             break
         if isinstance(cause, MemoryError):
@@ -440,7 +346,7 @@ def _run(request: dict, channel: _Channel) -> dict:
     box = _Sandbox(request, guard, channel)
     _install_xacro_patches(box)
     sys.setrecursionlimit(3000)
-    _install_audit_hook(box.read_roots, box.approved)  # from here on, for good
+    audit.install_audit_hook(box.read_roots, box.approved)  # from here on, for good
     try:
         doc = xacro.process_file(box.path, mappings=dict(request.get("args", {})), verbosity=0)
         text = doc.toprettyxml(indent="  ")

@@ -289,9 +289,9 @@ _AUDIT_PROBE = r"""
 import json, os, pathlib, sys
 sys.path[:0] = json.loads(sys.argv[1])
 import importlib.util
-spec = importlib.util.spec_from_file_location("w", {worker!r})
+spec = importlib.util.spec_from_file_location("w", {audit!r})
 w = importlib.util.module_from_spec(spec); spec.loader.exec_module(w)
-w._install_audit_hook([os.path.realpath({root!r})], set())
+w.install_audit_hook([os.path.realpath({root!r})], set())
 results = {{}}
 def attempt(name, fn):
     try:
@@ -340,7 +340,7 @@ def test_audit_hook_blocks_what_the_whitelist_might_miss(tmp_path):
     (root / "dirlink").symlink_to(outside / "deep" / "dir")
     os.mkfifo(root / "pipe.yaml")
     code = _AUDIT_PROBE.format(
-        worker=str(xacro_sandbox._WORKER), root=str(root), marker=str(root / "written"),
+        audit=str(xacro_sandbox._WORKER.with_name("_xacro_audit.py")), root=str(root), marker=str(root / "written"),
         outside=str(outside / "secret.txt"), link=str(root / "innocent.yaml"),
         pkgxml=str(root / "evil" / "package.xml"), dotdot=str(root / "dirlink" / ".." / "secret.txt"),
         fifo=str(root / "pipe.yaml"), outside_dir=str(outside), inside=str(root / "inside.txt"))
