@@ -1,0 +1,423 @@
+"""Identifying how two serial chains' FK relate: joint signs, zero offsets, base and tool transforms.
+
+Chain A has variables q (n,), chain B variables p (n,), matched one to one. The model is
+
+    T_B(p) = X T_A(q) Y,   p_i = s_i q_i + o_i,   s_i in {+1, -1}
+
+with X = T_baseB_baseA and Y = T_tipA_tipB constant. The offset of the first joint can always be
+traded for a rotation (or translation) of X about (along) that joint's axis, and the last joint's
+for Y: those two offsets are fixed at 0, so a moved zero of the first or last joint shows as a base
+or tool transform (reported with the joint it is equivalent to).
+
+Signs: the Killing form w_i . w_j and the Klein form w_i . v_j + w_j . v_i of two joint twists are
+unchanged by any rigid motion, and for consecutive joints they do not depend on q either (rotating
+about axis i keeps the angle and the distance between axes i and i+1). So where they are not both
+zero (the axes are neither perpendicular and intersecting) they give s_i s_{i+1}; the other sign
+choices are enumerated, fewest flips first. For each sign choice the offsets, X and Y are fitted
+by Levenberg-Marquardt (scipy) on FK over random configurations, X and Y started from the
+hand-eye solution (Kabsch on the rotation vectors of relative motions, then linear least squares
+for the translation), the offsets from 0 and from seeded random starts. The first fit whose FK
+error is below the tolerance wins; the result is then verified on fresh configurations.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from itertools import product
+
+import numpy as np
+
+__all__ = ["ChainFK", "Fit", "fit_chains", "matrix_from_rotvec", "rotation_angles"]
+
+_SNAP_STEP = math.pi / 12       # offsets within _SNAP_TOL of a multiple of 15 deg are snapped onto it
+_SNAP_TOL = 1e-8
+_INFORMATIVE = 1e-7
+_STARTS = 6                     # offset starts per sign choice (0 first, then seeded random)
+_MAX_SIGN_CHOICES = 64
+_BUDGET = 24                    # least-squares runs at most (each sign choice gets one from zero offsets)
+_MAX_NFEV = 40                  # residual evaluations per run, per parameter
+
+
+@dataclass(frozen=True)
+class ChainFK:
+    """One chain as functions of its n variables.
+
+    Attributes:
+        fk: q (N, n) -> T_base_tip (N, 4, 4).
+        jacobian: q (n,) -> geometric Jacobian (6, n), rows [v; w] of the tip origin, base frame;
+            q (N, n) -> (N, 6, n).
+        angular: (n,) True for angles [rad], False for lengths [m].
+        lower, upper: (n,) the limits, +-inf where unbounded.
+    """
+
+    fk: Callable[[np.ndarray], np.ndarray]
+    jacobian: Callable[[np.ndarray], np.ndarray]
+    angular: np.ndarray
+    lower: np.ndarray
+    upper: np.ndarray
+
+
+@dataclass(frozen=True)
+class Fit:
+    """The relation found (see the module docstring).
+
+    Attributes:
+        signs: (n,) +1 or -1; offsets: (n,) [rad] or [m] (first and last are 0 by convention).
+        X: T_baseB_baseA (4, 4); Y: T_tipA_tipB (4, 4).
+        position_error, rotation_error: the largest FK mismatch over the verification
+            configurations after the relation [m], [rad].
+        raw_position_error, raw_rotation_error: the same with no relation applied (p = q, X = Y = I).
+        explained: the errors are within the tolerance.
+        geometry: consecutive joints whose axes meet differently, (i, angle A, angle B, distance A,
+            distance B) for joints i and i+1 [rad], [m]: no relation can exist then.
+    """
+
+    signs: np.ndarray
+    offsets: np.ndarray
+    X: np.ndarray
+    Y: np.ndarray
+    position_error: float
+    rotation_error: float
+    raw_position_error: float
+    raw_rotation_error: float
+    explained: bool
+    geometry: tuple[tuple[int, float, float, float, float], ...] = ()
+
+
+def matrix_from_rotvec(r: np.ndarray) -> np.ndarray:
+    """Rotation matrix (3, 3) of a rotation vector (3,) [rad] (Rodrigues)."""
+    theta = float(np.linalg.norm(r))
+    K = np.array([[0.0, -r[2], r[1]], [r[2], 0.0, -r[0]], [-r[1], r[0], 0.0]])
+    if theta < 1e-12:
+        return np.eye(3) + K
+    return np.eye(3) + math.sin(theta) / theta * K + (1.0 - math.cos(theta)) / theta ** 2 * (K @ K)
+
+
+def rotation_angles(R: np.ndarray) -> np.ndarray:
+    """Rotation angle [rad] of rotation matrices (..., 3, 3), in [0, pi]."""
+    from ..ik.verify import rotation_vectors
+
+    return np.linalg.norm(rotation_vectors(R), axis=-1)
+
+
+def _compose(X: np.ndarray, T: np.ndarray, Y: np.ndarray) -> np.ndarray:
+    return X @ T @ Y
+
+
+def _errors(T_pred: np.ndarray, T_B: np.ndarray) -> tuple[float, float]:
+    pos = np.linalg.norm(T_pred[:, :3, 3] - T_B[:, :3, 3], axis=1)
+    rot = rotation_angles(np.swapaxes(T_pred[:, :3, :3], 1, 2) @ T_B[:, :3, :3])
+    return float(pos.max(initial=0.0)), float(rot.max(initial=0.0))
+
+
+def _kabsch(b: np.ndarray, a: np.ndarray) -> np.ndarray:
+    """R minimising sum ||R b_k - a_k||^2, b and a (K, 3)."""
+    H = b.T @ a
+    U, _, Vt = np.linalg.svd(H)
+    D = np.diag([1.0, 1.0, float(np.sign(np.linalg.det(Vt.T @ U.T)) or 1.0)])
+    return Vt.T @ D @ U.T
+
+
+def _hand_eye(T_A: np.ndarray, T_B: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(X, Y) with T_B ~ X T_A Y from pairs of poses (2K, 4, 4): even rows k, odd rows k' near k."""
+    from ..ik.verify import rotation_vectors
+    from ..kinematics.transforms import invert_transform
+
+    A = invert_transform(T_A[0::2]) @ T_A[1::2]
+    B = invert_transform(T_B[0::2]) @ T_B[1::2]
+    alpha, beta = rotation_vectors(A[:, :3, :3]), rotation_vectors(B[:, :3, :3])
+    R_Y = _kabsch(beta, alpha) if np.linalg.norm(alpha) > 1e-9 else np.eye(3)
+    # A_k Y = Y B_k  ->  (R_Ak - I) t_Y = R_Y t_Bk - t_Ak
+    M = (A[:, :3, :3] - np.eye(3)).reshape(-1, 3)
+    rhs = (np.einsum("ij,kj->ki", R_Y, B[:, :3, 3]) - A[:, :3, 3]).reshape(-1)
+    t_Y = np.linalg.lstsq(M, rhs, rcond=None)[0]
+    Y = np.eye(4)
+    Y[:3, :3], Y[:3, 3] = R_Y, t_Y
+    X_k = T_B @ invert_transform(T_A @ Y)
+    U, _, Vt = np.linalg.svd(X_k[:, :3, :3].mean(axis=0))
+    X = np.eye(4)
+    X[:3, :3] = U @ np.diag([1.0, 1.0, float(np.sign(np.linalg.det(U @ Vt)) or 1.0)]) @ Vt
+    X[:3, 3] = (X_k[:, :3, 3]).mean(axis=0)
+    return X, Y
+
+
+def _sample(chain: ChainFK, count: int, rng: np.random.Generator) -> np.ndarray:
+    """Configurations (count, n): angles in [-pi, pi], lengths within the limits or [-0.5, 0.5] m."""
+    lo = np.where(chain.angular, -math.pi, np.where(np.isfinite(chain.lower), chain.lower, -0.5))
+    hi = np.where(chain.angular, math.pi, np.where(np.isfinite(chain.upper), chain.upper, 0.5))
+    return rng.uniform(lo, hi, (count, len(chain.angular)))
+
+
+def _pair_invariant(J: np.ndarray, i: int, j: int, length: float) -> np.ndarray:
+    v_i, w_i, v_j, w_j = J[:3, i], J[3:, i], J[:3, j], J[3:, j]
+    both_prismatic = float(np.linalg.norm(w_i)) < 1e-12 and float(np.linalg.norm(w_j)) < 1e-12
+    return np.array([w_i @ w_j, (w_i @ v_j + w_j @ v_i) / length, (v_i @ v_j) if both_prismatic else 0.0])
+
+
+def sign_choices(A: ChainFK, B: ChainFK, length: float) -> list[np.ndarray]:
+    """Sign vectors consistent with the consecutive-joint invariants, fewest flips first."""
+    n = len(A.angular)
+    JA, JB = A.jacobian(np.zeros(n)), B.jacobian(np.zeros(n))
+    relative: list[int | None] = []
+    for i in range(n - 1):
+        gA, gB = _pair_invariant(JA, i, i + 1, length), _pair_invariant(JB, i, i + 1, length)
+        if np.linalg.norm(gA) > _INFORMATIVE and np.linalg.norm(gB) > _INFORMATIVE and abs(gA @ gB) > _INFORMATIVE:
+            relative.append(1 if gA @ gB > 0 else -1)
+        else:
+            relative.append(None)
+    free = [i for i, r in enumerate(relative) if r is None]
+    out = []
+    for first, *bits in product((1, -1), *[(1, -1)] * len(free)):
+        s = [first]
+        choice = dict(zip(free, bits))
+        for i, r in enumerate(relative):
+            s.append(s[-1] * (r if r is not None else choice[i]))
+        out.append(np.array(s, dtype=float))
+    out.sort(key=lambda s: int(np.sum(s < 0)))
+    return out[:_MAX_SIGN_CHOICES]
+
+
+def _line(J: np.ndarray, i: int) -> tuple[np.ndarray, np.ndarray, bool]:
+    v, w = J[:3, i], J[3:, i]
+    nw = float(np.linalg.norm(w))
+    if nw > 1e-12:
+        return w / nw, np.cross(w, v) / nw ** 2, True
+    return v / max(float(np.linalg.norm(v)), 1e-300), np.zeros(3), False
+
+
+def axis_geometry(chain: ChainFK) -> np.ndarray:
+    """Angle [rad, in [0, pi/2]] and distance [m] between the axes of joints i and i+1, shape (n-1, 2).
+
+    Both are unchanged by rigid motions, axis signs and every joint's value (see the module
+    docstring), so two chains related as modelled have the same table. A prismatic joint's axis is
+    a direction only: its distance is 0.
+    """
+    n = len(chain.angular)
+    J = chain.jacobian(np.zeros(n))
+    out = np.zeros((max(n - 1, 0), 2))
+    for i in range(n - 1):
+        (w1, p1, r1), (w2, p2, r2) = _line(J, i), _line(J, i + 1)
+        out[i, 0] = math.acos(min(1.0, abs(float(w1 @ w2))))
+        if r1 and r2:
+            normal = np.cross(w1, w2)
+            nn = float(np.linalg.norm(normal))
+            gap = p2 - p1
+            out[i, 1] = abs(float(gap @ normal)) / nn if nn > 1e-9 else float(np.linalg.norm(np.cross(gap, w1)))
+    return out
+
+
+def _se3(xi: np.ndarray) -> np.ndarray:
+    T = np.eye(4)
+    T[:3, :3] = matrix_from_rotvec(xi[:3])
+    T[:3, 3] = xi[3:]
+    return T
+
+
+class _Problem:
+    """The least-squares problem of one sign choice over fixed sample configurations."""
+
+    def __init__(self, A: ChainFK, B: ChainFK, q: np.ndarray, T_A: np.ndarray, signs: np.ndarray,
+                 length: float) -> None:
+        self.B, self.q, self.T_A, self.signs, self.length = B, q, T_A, signs, length
+        self.n = q.shape[1]
+        self.mid = np.arange(1, self.n - 1)   # the offsets that are fitted
+
+    def offsets(self, o_mid: np.ndarray) -> np.ndarray:
+        o = np.zeros(self.n)
+        o[self.mid] = o_mid
+        return o
+
+    def poses_B(self, o_mid: np.ndarray) -> np.ndarray:
+        return self.B.fk(self.q * self.signs + self.offsets(o_mid))
+
+    def residual(self, x: np.ndarray, X0: np.ndarray, Y0: np.ndarray) -> np.ndarray:
+        k = len(self.mid)
+        X, Y = X0 @ _se3(x[k:k + 6]), _se3(x[k + 6:k + 12]) @ Y0
+        pred = _compose(X, self.T_A, Y)
+        T_B = self.poses_B(x[:k])
+        return np.concatenate([((pred[:, :3, 3] - T_B[:, :3, 3]) / self.length).ravel(),
+                               (pred[:, :3, :3] - T_B[:, :3, :3]).ravel()])
+
+    def solve(self, o_mid: np.ndarray, fit_offsets: bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+        """(offsets of the middle joints, X, Y, max |residual|) from a start."""
+        from scipy.optimize import least_squares
+
+        T_B = self.poses_B(o_mid)
+        X0, Y0 = _hand_eye(self.T_A, T_B)
+        k = len(self.mid)
+        if fit_offsets and k:
+            x0 = np.concatenate([o_mid, np.zeros(12)])
+            fun = lambda x: self.residual(x, X0, Y0)  # noqa: E731
+        else:
+            x0 = np.zeros(12)
+            fun = lambda x: self.residual(np.concatenate([o_mid, x]), X0, Y0)  # noqa: E731
+        res = least_squares(fun, x0, method="lm", xtol=1e-15, ftol=1e-15, gtol=1e-15,
+                            max_nfev=_MAX_NFEV * (len(x0) + 1))
+        x = res.x if fit_offsets and k else np.concatenate([o_mid, res.x])
+        X, Y = X0 @ _se3(x[k:k + 6]), _se3(x[k + 6:k + 12]) @ Y0
+        return x[:k], X, Y, float(np.abs(res.fun).max(initial=0.0))
+
+
+def _wrap(o: np.ndarray, angular: np.ndarray) -> np.ndarray:
+    return np.where(angular, (o + math.pi) % (2 * math.pi) - math.pi, o)
+
+
+def _snap(o: np.ndarray, angular: np.ndarray) -> np.ndarray:
+    out = o.copy()
+    for i, v in enumerate(o):
+        step = _SNAP_STEP if angular[i] else 1e-3
+        near = round(v / step) * step
+        if abs(v - near) < _SNAP_TOL:
+            out[i] = near + 0.0
+    return out
+
+
+def _near_identity(T: np.ndarray) -> bool:
+    return float(np.abs(T - np.eye(4)).max()) < 1e-9
+
+
+def _pair_invariants(J: np.ndarray, pairs: np.ndarray, parallel: np.ndarray, length: float) -> np.ndarray:
+    """Invariants of joint-twist pairs, J (M, 6, n) -> (M, P, 3): Killing form (or v . v for two
+    prismatic joints), Klein form / length, and for pairs parallel in the reference the squared
+    distance between the axes / length^2 (0 elsewhere)."""
+    v, w = J[:, :3, :], J[:, 3:, :]
+    i, j = pairs[:, 0], pairs[:, 1]
+    vi, vj, wi, wj = v[:, :, i], v[:, :, j], w[:, :, i], w[:, :, j]
+    nwi, nwj = np.linalg.norm(wi, axis=1), np.linalg.norm(wj, axis=1)
+    prismatic = (nwi < 1e-12) & (nwj < 1e-12)
+    killing = np.where(prismatic, np.sum(vi * vj, axis=1), np.sum(wi * wj, axis=1))
+    klein = (np.sum(wi * vj, axis=1) + np.sum(wj * vi, axis=1)) / length
+    # points on the axes (relative to the tip origin): (w x v) / |w|^2
+    ci = np.cross(wi, vi, axis=1) / np.maximum(nwi, 1e-300)[:, None, :] ** 2
+    cj = np.cross(wj, vj, axis=1) / np.maximum(nwj, 1e-300)[:, None, :] ** 2
+    ui = wi / np.maximum(nwi, 1e-300)[:, None, :]
+    d2 = np.sum(np.cross(cj - ci, ui, axis=1) ** 2, axis=1) / length ** 2
+    return np.stack([killing, klein, np.where(parallel[None, :], d2, 0.0)], axis=-1)
+
+
+def _zero_correspondences(A: ChainFK, J_B0: np.ndarray, signs: np.ndarray, length: float,
+                          rng: np.random.Generator, starts: int = 24, iterations: int = 40) -> list[np.ndarray]:
+    """Configurations q* of A whose joint axes are arranged as B's at p = 0 (given the signs), i.e.
+    the candidates for p = 0 <-> q = q*, best first. Damped Gauss-Newton on the pair invariants from
+    many starts at once (one batched Jacobian call per iteration); q*_1 and q*_n do not move any
+    axis relative to the others, so they stay 0."""
+    n = len(A.angular)
+    pairs = np.array([(i, j) for i in range(n) for j in range(i + 1, n)], dtype=np.int64).reshape(-1, 2)
+    if n < 3:
+        return [np.zeros(n)]
+    w = J_B0[3:]
+    unit = w / np.maximum(np.linalg.norm(w, axis=0), 1e-300)
+    rotary = np.linalg.norm(w, axis=0) > 1e-12
+    parallel = np.array([rotary[i] and rotary[j] and abs(abs(float(unit[:, i] @ unit[:, j])) - 1.0) < 1e-9
+                         for i, j in pairs], dtype=bool)
+    sign_pairs = (signs[pairs[:, 0]] * signs[pairs[:, 1]])[:, None] * np.array([1.0, 1.0, 0.0])[None, :]
+    sign_pairs[:, 2] = 1.0
+    target = (_pair_invariants(J_B0[None], pairs, parallel, length)[0] * sign_pairs).ravel()
+    mid = np.arange(1, n - 1)
+    k = len(mid)
+    X = np.zeros((starts, n))
+    lo = np.where(A.angular, -math.pi, np.where(np.isfinite(A.lower), A.lower, -0.5))[mid]
+    hi = np.where(A.angular, math.pi, np.where(np.isfinite(A.upper), A.upper, 0.5))[mid]
+    X[1:, mid] = rng.uniform(lo, hi, (starts - 1, k))
+    h = 1e-7
+    lam = np.full(starts, 1e-3)
+    cost = None
+    for _ in range(iterations):
+        probe = np.repeat(X[:, None, :], k + 1, axis=1)
+        probe[:, 1:, mid] += h * np.eye(k)[None]
+        inv = _pair_invariants(A.jacobian(probe.reshape(-1, n)), pairs, parallel, length).reshape(starts, k + 1, -1)
+        r = inv[:, 0] - target
+        Jr = np.swapaxes((inv[:, 1:] - inv[:, :1]) / h, 1, 2)          # (starts, P, k)
+        cost = np.sum(r * r, axis=1)
+        H = np.swapaxes(Jr, 1, 2) @ Jr
+        g = np.einsum("spk,sp->sk", Jr, r)
+        step = -np.linalg.solve(H + lam[:, None, None] * np.eye(k)[None], g[..., None])[..., 0]
+        trial = X.copy()
+        trial[:, mid] += step
+        t_inv = _pair_invariants(A.jacobian(trial), pairs, parallel, length).reshape(starts, -1)
+        t_cost = np.sum((t_inv - target) ** 2, axis=1)
+        better = t_cost < cost
+        X[better] = trial[better]
+        lam = np.where(better, lam * 0.3, lam * 10.0)
+        if np.any(np.minimum(t_cost, cost) < 1e-22):
+            break   # one start has converged: the candidates are taken one at a time anyway
+    final = np.sum((_pair_invariants(A.jacobian(X), pairs, parallel, length).reshape(starts, -1) - target) ** 2, 1)
+    order = np.argsort(final, kind="stable")
+    kept: list[np.ndarray] = []
+    for s in order:
+        if final[s] > 1e-16:
+            break
+        if all(np.abs(np.remainder(X[s] - other + math.pi, 2 * math.pi) - math.pi).max() > 1e-6 for other in kept):
+            kept.append(X[s])
+    return kept
+
+
+def fit_chains(A: ChainFK, B: ChainFK, *, tol: float = 1e-9, samples: int = 64, random_state: int = 0,
+               length: float = 1.0) -> Fit:
+    """The relation between chains A and B with the same number of variables (see the module docstring).
+
+    Args:
+        tol: FK agreement [m] and [rad] for ``explained``.
+        samples: configurations the result is verified on.
+        random_state: seeds the sample configurations and the offset starts.
+        length: a characteristic length of the chains [m], scaling position residuals.
+    """
+    rng = np.random.default_rng(random_state)
+    n = len(A.angular)
+    q_check = _sample(A, samples, rng)
+    T_A_check = A.fk(q_check)
+    raw = _errors(T_A_check, B.fk(q_check))
+    if raw[0] <= tol and raw[1] <= tol:
+        return Fit(np.ones(n), np.zeros(n), np.eye(4), np.eye(4), *raw, *raw, True)
+    if n == 0:
+        X = B.fk(np.zeros((1, 0)))[0] @ np.linalg.inv(T_A_check[0])
+        pos, rot = _errors(_compose(X, T_A_check[:1], np.eye(4)), B.fk(np.zeros((1, 0))))
+        return Fit(np.zeros(0), np.zeros(0), X, np.eye(4), pos, rot, *raw, pos <= tol and rot <= tol)
+    geo_a, geo_b = axis_geometry(A), axis_geometry(B)
+    gap = np.abs(geo_a - geo_b)
+    differ = np.flatnonzero((gap[:, 0] > 1e-7) | (gap[:, 1] > 1e-7 * length))
+    geometry = tuple((int(i), *map(float, (geo_a[i, 0], geo_b[i, 0], geo_a[i, 1], geo_b[i, 1]))) for i in differ)
+    if geometry:   # no relation exists
+        return Fit(np.ones(n), np.zeros(n), np.eye(4), np.eye(4), *raw, *raw, False, geometry)
+    count = max(8, 2 * n + 4)
+    base = _sample(A, count, rng)
+    near = base + rng.uniform(-0.3, 0.3, base.shape) * np.where(A.angular, 1.0, 0.1)
+    q_fit = np.empty((2 * count, n))
+    q_fit[0::2], q_fit[1::2] = base, near
+    T_A_fit = A.fk(q_fit)
+    best: tuple[tuple[int, int], float, np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None = None
+    starts_rng = np.random.default_rng(random_state + 1)
+    k = max(n - 2, 0)
+    J_B0 = B.jacobian(np.zeros(n))
+    for signs in sign_choices(A, B, length):
+        flips = int(np.sum(signs < 0))
+        if best is not None and flips >= best[0][0]:
+            break   # an explanation with as few differences is known
+        problem = _Problem(A, B, q_fit, T_A_fit, signs, length)
+        for q_star in _zero_correspondences(A, J_B0, signs, length, starts_rng):
+            o_mid = -(signs * q_star)[problem.mid]
+            guess = _snap(_wrap(problem.offsets(o_mid), B.angular), B.angular)
+            if best is not None and (flips + int(np.sum(np.abs(guess) > 1e-6)), flips) >= best[0]:
+                continue   # cannot be simpler than what is known
+            o_mid, X, Y, err = problem.solve(o_mid)
+            if err > 1e-10:
+                continue
+            offsets = _snap(_wrap(problem.offsets(o_mid), B.angular), B.angular)
+            # the simplest explanation: fewest differences (flips, moved zeros, base and tool), then flips
+            moved = int(np.sum(offsets != 0.0)) + (not _near_identity(X)) + (not _near_identity(Y))
+            key = (flips + moved, flips)
+            if best is None or key < best[0]:
+                best = (key, err, signs, offsets, X, Y)
+            break
+    if best is None:   # no relation found: the best FK fit from zero offsets, for its numbers
+        signs = np.ones(n)
+        problem = _Problem(A, B, q_fit, T_A_fit, signs, length)
+        o_mid, X, Y, err = problem.solve(np.zeros(k))
+        best = ((3 * n, n), err, signs, problem.offsets(o_mid), X, Y)
+    _, _, signs, offsets, X, Y = best
+    problem = _Problem(A, B, q_fit, T_A_fit, signs, length)
+    _, X, Y, _ = problem.solve(offsets[problem.mid], fit_offsets=False)
+    pos, rot = _errors(_compose(X, T_A_check, Y), B.fk(q_check * signs + offsets))
+    return Fit(signs, offsets, X, Y, pos, rot, *raw, pos <= tol and rot <= tol)
