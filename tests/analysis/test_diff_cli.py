@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from tests.cli.conftest import ROBOTS, run  # noqa: F401 - the CLI runner fixture
+from tests.cli.conftest import ROBOTS
 
 
 def test_exit_codes_follow_the_verdict_and_the_flag(run) -> None:  # type: ignore[no-untyped-def]
