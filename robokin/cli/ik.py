@@ -76,6 +76,8 @@ def ik(
                     ] = None,
     workers: Annotated[int | None, typer.Option("--workers", help="Batch: run on a local Dask cluster of N workers.")
                        ] = None,
+    goals: Annotated[Path | None, typer.Option(
+        "--goals", help="A goal file (YAML): several goals at once, any links of the tree (bio backend).")] = None,
     format: Annotated[IkFormat, typer.Option("--format", "-f")] = IkFormat.text,
     package_path: PackagePathOpt = None,
     arg: XacroArgOpt = None,
@@ -85,6 +87,11 @@ def ik(
     from ._ik_args import distribute_extras, seed_vector, target_matrix
 
     robot = load_robot(file, package_path, arg, allow_eval)
+    if goals is not None:
+        from ._ik_goals import run_from_cli
+
+        run_from_cli(robot, goals, solver, seed, deg, timeout, random_state, format is IkFormat.json)
+        return
     if tip is None:
         raise UsageError("--tip LINK is required: the link to place")
     cr = robot.compiled

@@ -228,6 +228,11 @@ def _register_builtins() -> None:
              install='pip install "robokin[pinocchio]"',
              description="Pinocchio's kinematics in a damped least-squares CLIK loop with restarts "
                          "(a third-party library behind the same interface)")
+    register("robokin.ik.backends.bio:BioBackend", name="bio", kind="stochastic",
+             capabilities=frozenset({"pose", "position", "weights", "goals"}), requires=("numba",),
+             install="pip install numba",
+             description="BioIK-class memetic search (evolution and particle swarm, elites refined by LM); several "
+                         "weighted goals over the whole tree")
 
 
 _register_builtins()

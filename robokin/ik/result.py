@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-__all__ = ["IKResult", "IKBatchResult"]
+__all__ = ["IKResult", "IKBatchResult", "IKGoalsResult"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -105,3 +105,33 @@ class IKBatchResult:
                         float(self.rotation_error[i]), errors, self.solver, int(self.iterations[i]),
                         int(self.restarts[i]), self.time_s / max(len(self), 1), self.reason[i], self.base, self.tip,
                         self.joint_names, self.chain_joints, labels, self.position_only)
+
+
+@dataclass(frozen=True, eq=False)
+class IKGoalsResult:
+    """The answer to several goals at once (``robokin.ik(robot, goals=[...])``).
+
+    Attributes:
+        success: every goal with a tolerance meets it, within the joint limits.
+        q: the full robot vector (dof,) [rad, m]; variables no goal acts on keep the seed's values.
+        goal_errors: (G, 2) position [m] and rotation [rad] error of each goal, recomputed by robokin's
+            FK; NaN where the goal has no such error (a position goal's rotation, a joint-space goal).
+        met: per goal True / False, or None for a goal without a tolerance.
+        goal_costs: (G,) each goal's weighted squared residual at ``q``.
+        solver, iterations (LM steps), generations, time_s [s], reason (None on success).
+        goals: the goals; joint_names: the robot's variables (``q``'s order); variables: the ones solved for.
+    """
+
+    success: bool
+    q: np.ndarray
+    goal_errors: np.ndarray
+    solver: str
+    iterations: int
+    time_s: float
+    reason: str | None
+    goals: tuple = ()
+    met: tuple = ()
+    goal_costs: np.ndarray | None = None
+    joint_names: tuple[str, ...] = ()
+    variables: tuple[str, ...] = ()
+    generations: int = 0
