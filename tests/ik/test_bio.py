@@ -173,6 +173,13 @@ def test_single_pose_problems_go_through_the_ordinary_result() -> None:
         assert np.abs(pin - T).max() < 2e-6
     pos = robokin.ik(robot, targets[0][:3, 3], tip="tool0", solver="bio")
     assert pos.success and pos.position_only
+    # relative to a link above the tip: the variables above the base keep the seed's values
+    seed = _random_q(robot, 9)
+    T_rel = robot.fk(_random_q(robot, 10), link="tool0", base="upper_arm_link")
+    rel = robokin.ik(robot, T_rel, tip="tool0", base="upper_arm_link", solver="bio", seed=seed)
+    assert rel.success, rel.reason
+    assert np.array_equal(rel.q[:2], seed[:2])
+    assert np.abs(robot.fk(rel.q, link="tool0", base="upper_arm_link") - T_rel).max() < 2e-6
 
 
 def test_bad_goals_are_clear_errors() -> None:

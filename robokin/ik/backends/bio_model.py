@@ -100,7 +100,8 @@ class GoalModel:
         self._chains = {}
         for index in self.links:
             ch = cr.chain(None, cr.links[index].name)
-            self._chains[index] = (ch, np.array([where[int(v)] for v in ch.variables], dtype=np.int64))
+            # a chain variable the problem does not solve for (above a goal's base) keeps q_fixed's value
+            self._chains[index] = (ch, np.array([where.get(int(v), -1) for v in ch.variables], dtype=np.int64))
         bounded = np.isfinite(lower) & np.isfinite(upper) & (upper > lower)
         self.centre = np.where(bounded, 0.5 * (lower + upper), 0.0)
         self.half = np.where(bounded, 0.5 * (upper - lower), np.inf)
@@ -148,10 +149,12 @@ class GoalModel:
         for index, (ch, columns) in self._chains.items():
             R, p = np.empty((P, 3, 3)), np.empty((P, 3))
             Jc = np.empty((P, 6, ch.n))
-            Xc = np.ascontiguousarray(X[:, columns]) if ch.n else np.zeros((P, 0))
-            population_chain(Xc, *ch.kernel_args(), R, p, Jc)
+            Xc = np.repeat(self.q_fixed[ch.variables][None, :], P, axis=0)
+            solved = columns >= 0
+            Xc[:, solved] = X[:, columns[solved]]
+            population_chain(np.ascontiguousarray(Xc), *ch.kernel_args(), R, p, Jc)
             J = np.zeros((P, 6, self.n))
-            J[:, :, columns] = Jc
+            J[:, :, columns[solved]] = Jc[:, :, solved]
             out[index] = (R, p, J)
         return out
 
