@@ -195,7 +195,7 @@ def test_problem_validation_names_what_is_wrong() -> None:
         robokin.ik(robot, np.diag([2.0, 1, 1, 1]), tip=TIP)
     with pytest.raises(IKTargetError, match="shape"):
         robokin.ik(robot, np.eye(2), tip=TIP)
-    with pytest.raises(UnknownNameError, match="valid solvers: auto, analytic, lm"):
+    with pytest.raises(UnknownNameError, match="valid solvers: auto, analytic, bio, lm"):
         robokin.ik(robot, T, tip=TIP, solver="ikfast9000")
     with pytest.raises(ModelError, match="seed has shape"):
         robokin.ik(robot, T, tip=TIP, seed=[0, 1])
