@@ -2,10 +2,14 @@
 
 Each row of a batch of N = 4,097 (one past a chunk) and N = 8,192 (exactly two) must equal the
 single-configuration result for the same row, for every link: a chunk loop that drops the last
-configuration, repeats the first chunk or writes a chunk to the wrong columns fails here.
+configuration, repeats the first chunk or writes a chunk to the wrong columns fails here. Batches
+run on the generated code or, once its kernels are loaded, on the compiled tree kernel; each
+test runs on both (``batch_path``), since which one a batch takes depends on what ran before.
 """
 
 from __future__ import annotations
+
+import importlib
 
 import numpy as np
 import pytest
@@ -18,6 +22,7 @@ from ..robots_test_helpers import ROBOTS_DIR
 from ._random_robots import serial_chain
 
 SIZES = [4097, 8192]
+fk_module = importlib.import_module("robokin.kinematics.fk")  # the module (the package exports the function)
 
 
 def _mixed_robot() -> Robot:
@@ -44,8 +49,19 @@ def robot(request):
     return ROBOTS[request.param]()
 
 
+@pytest.fixture(params=["generated", "kernel"])
+def batch_path(request, monkeypatch):
+    """Batches on the generated code, or on the compiled kernel (single configurations stay on the
+    generated code, so the two are compared with each other)."""
+    if request.param == "generated":
+        monkeypatch.setattr(fk_module, "use_kernel", lambda cr, n: False)
+    else:
+        monkeypatch.setattr(fk_module, "use_kernel", lambda cr, n: n is not None)
+    return request.param
+
+
 @pytest.mark.parametrize("n", SIZES)
-def test_every_row_of_a_large_batch_equals_single_fk(robot, n):
+def test_every_row_of_a_large_batch_equals_single_fk(robot, n, batch_path):
     Q = np.random.default_rng(n).uniform(-2.5, 2.5, (n, robot.dof))
     batch = robot.fk(Q)
     assert all(T.shape == (n, 4, 4) for T in batch.values())
@@ -55,7 +71,7 @@ def test_every_row_of_a_large_batch_equals_single_fk(robot, n):
 
 
 @pytest.mark.parametrize("n", SIZES)
-def test_one_link_relative_to_a_base_in_a_large_batch(robot, n):
+def test_one_link_relative_to_a_base_in_a_large_batch(robot, n, batch_path):
     links = robot.link_names
     tip, base = links[-1], links[2]
     Q = np.random.default_rng(n + 1).uniform(-2.5, 2.5, (n, robot.dof))
@@ -71,5 +87,10 @@ def test_jacobian_rows_beyond_one_chunk(robot):
     Q = np.random.default_rng(7).uniform(-2.5, 2.5, (n, robot.dof))
     JB = jacobian(robot, Q, tip, base=base, frame="tip")
     assert JB.shape == (n, 6, robot.dof)
-    singles = np.stack([jacobian(robot, q, tip, base=base, frame="tip") for q in Q])
-    _assert_rows_equal(JB, singles, 1e-12, f"J of {tip} relative to {base}")
+    # every row: against the same rows computed in batches of at most one chunk
+    pieces = np.concatenate([jacobian(robot, Q[i:i + 1000], tip, base=base, frame="tip") for i in range(0, n, 1000)])
+    _assert_rows_equal(JB, pieces, 1e-12, f"J of {tip} relative to {base}")
+    # and rows around the seam and across both chunks against single configurations
+    rows = sorted({*range(0, n, 61), *range(4086, n)})
+    singles = np.stack([jacobian(robot, Q[i], tip, base=base, frame="tip") for i in rows])
+    _assert_rows_equal(JB[rows], singles, 1e-12, f"J of {tip} relative to {base}")
