@@ -183,3 +183,45 @@ def test_siblings_on_one_line_do_not_cover_each_other(tmp_path):
     assert [element for _, _, element in found] == ["link[@name='arm_2']/inertial/mass",
                                                     "link[@name='hand']/inertial/mass"]
 
+
+
+def test_stacked_comments_before_one_element_all_cover_it(tmp_path):
+    """Two directives (with an ordinary comment between) right before one link: both apply (the
+    arm has a negative mass and a box of no size)."""
+    arm = _mass("arm").replace("</inertial>", f"</inertial><visual>{_BOX0}</visual>")
+    body = (f"<!-- robokin: disable=MS01 -->\n<!-- the old arm -->\n<!-- robokin: disable=GE01 -->\n{arm}\n"
+            + _mass("hand").replace("</inertial>", f"</inertial><visual>{_BOX0}</visual>"))
+    found = _findings(tmp_path, body, ["MS01", "GE01", "RK"])
+    assert [(code, element) for code, _, element in found] == [
+        ("GE01", "link[@name='hand']/visual/geometry/box"), ("MS01", "link[@name='hand']/inertial/mass")]
+
+
+def _dh(tmp_path, rows: list[str], tail: str = "") -> list[tuple[str, int]]:
+    f = tmp_path / "t.dh.yaml"
+    f.write_text("convention: standard\nunits: {length: m, angle: rad}\njoints:\n"
+                 + "".join(f"  - {r}\n" for r in rows) + tail)
+    return sorted((d.code, d.line) for d in check(f, select=["DH06", "RK"]))
+
+
+_BAD_ROW = "{type: revolute, a: 0, alpha: 0, d: 0, theta: 0, velocity: 0}"
+
+
+def test_dh_trailing_comment_covers_its_own_row_not_the_next(tmp_path):
+    found = _dh(tmp_path, [_BAD_ROW + "  # robokin: disable=DH06", _BAD_ROW, _BAD_ROW])
+    assert found == [("DH06", 5), ("DH06", 6)]
+
+
+def test_dh_comment_on_its_own_line_covers_the_next_row_only(tmp_path):
+    f = tmp_path / "t.dh.yaml"
+    f.write_text("convention: standard\nunits: {length: m, angle: rad}\njoints:\n"
+                 f"  - {_BAD_ROW}\n  # robokin: disable=DH06\n\n  - {_BAD_ROW}\n  - {_BAD_ROW}\n")
+    assert sorted((d.code, d.line) for d in check(f, select=["DH06", "RK"])) == [("DH06", 4), ("DH06", 8)]
+
+
+def test_a_disable_with_nothing_after_it_covers_nothing(tmp_path):
+    """Nothing follows the last comment: it is stale, and findings of the whole file (line 0) stay."""
+    found = _dh(tmp_path, [_BAD_ROW], tail="# robokin: disable=DH06\n")
+    assert found == [("DH06", 4), ("RK01", 5)]
+    [sup] = parse_suppressions("joints: []\n# robokin: disable=DH05\n", "dh")
+    whole_file = Diagnostic("t.dh.yaml", 0, 0, "DH05", "dh-table-invalid", "error", "m", "")
+    assert apply_suppressions([whole_file], [sup]) == [whole_file] and not sup.used

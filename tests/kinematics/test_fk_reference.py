@@ -97,3 +97,21 @@ def test_named_configuration_and_errors():
         robot.fk(q, link="nope")
     with pytest.raises(ModelError, match="not finite"):
         robot.fk(np.full(robot.dof, np.nan))
+
+
+@pytest.mark.parametrize("kind", ["revolute", "prismatic"])
+def test_any_axis_longer_than_1e_12_is_a_direction(kind):
+    """KN01 calls an axis zero below a length of 1e-12; kinematics agrees: a 2e-12 axis moves the
+    joint exactly as its unit axis, a 5e-13 one is refused naming the joint."""
+    lim = JointLimit(lower=-3.0, upper=3.0, effort=1.0, velocity=1.0)
+
+    def robot(axis):
+        return Robot(name="a", links=(Link(name="o"), Link(name="e")), joints=(
+            Joint(name="j", type=kind, parent="o", child="e", axis=axis, limit=lim),))
+
+    for tiny in [(0.0, 2e-12, 0.0), (1.2e-12, 0.0, -1.6e-12), (1e-11, 1e-11, 1e-11)]:
+        unit = tuple(np.asarray(tiny) / np.linalg.norm(tiny))
+        np.testing.assert_allclose(robot(tiny).fk([0.8], link="e"), robot(unit).fk([0.8], link="e"),
+                                   atol=1e-15, rtol=0)
+    with pytest.raises(ModelError, match="'j'.*zero length"):
+        robot((5e-13, 0.0, 0.0)).fk([0.8])
