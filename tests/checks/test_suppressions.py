@@ -225,3 +225,13 @@ def test_a_disable_with_nothing_after_it_covers_nothing(tmp_path):
     [sup] = parse_suppressions("joints: []\n# robokin: disable=DH05\n", "dh")
     whole_file = Diagnostic("t.dh.yaml", 0, 0, "DH05", "dh-table-invalid", "error", "m", "")
     assert apply_suppressions([whole_file], [sup]) == [whole_file] and not sup.used
+
+
+def test_only_disable_file_applies_to_a_file_that_was_not_read(tmp_path):
+    """A root that is not <robot>: there is no tree, so a disable before the root (which would cover
+    a readable document) does not hide why this one was not read; disable-file does."""
+    f = tmp_path / "wrong.urdf"
+    f.write_text('<?xml version="1.0"?>\n<!-- robokin: disable=SC01 -->\n<robt name="x"><link name="a"/></robt>\n')
+    assert [(d.code, d.line) for d in check(f)] == [("SC01", 3)]
+    f.write_text('<?xml version="1.0"?>\n<!-- robokin: disable-file=SC01 -->\n<robt name="x"><link name="a"/></robt>\n')
+    assert check(f) == []
