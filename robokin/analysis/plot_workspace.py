@@ -114,7 +114,11 @@ def plot_workspace(ws: Workspace, path: str | os.PathLike[str], *, color: str = 
         fig.colorbar(image, ax=list(axes), shrink=0.85, label=label)
     unit, value = ("area", ws.area) if ws.area is not None else ("volume", ws.volume)
     power = "m²" if unit == "area" else "m³"
+    dexterous = ""
+    if ws.dexterous is not None:
+        d_value = ws.dexterous.value if unit == "area" else ws.dexterous_volume
+        dexterous = f", dexterous {d_value:.3g} ± {ws.dexterous.uncertainty:.2g} {power}"
     fig.suptitle(f"{ws.robot}: workspace of {ws.tip} in {ws.base}\n{ws.samples:,} samples, voxel {ws.voxel:g} m, "
-                 f"{unit} {value:.4g} ± {ws.reachable.uncertainty:.2g} {power}", fontsize="medium")
+                 f"{unit} {value:.4g} ± {ws.reachable.uncertainty:.2g} {power}{dexterous}", fontsize="medium")
     save_figure(fig, path, protect=protect)
     return fig

@@ -197,3 +197,32 @@ def test_dexterous_on_the_command_line(run, tmp_path):
     assert r.exit_code == 2 and "unknown solver 'nope'" in r.stderr
     r = run("workspace", ROBOTS / "planar3r.urdf", "--tip", "tool", "--dexterous", "--orientations", "0")
     assert r.exit_code == 2 and "--orientations must be at least 1" in r.stderr
+
+
+def test_progress_bar_only_on_a_terminal(monkeypatch):
+    """The callback is None off a terminal (nothing in pipes and logs); on one it drives a rich
+    progress bar per phase, and the library calls it with (phase, done, total)."""
+    import io
+    import sys
+
+    from robokin.analysis.workspace import workspace as run_workspace
+    from robokin.cli.workspace import _progress
+
+    from ._robots import two_r
+
+    with _progress() as callback:
+        assert callback is None
+    err = io.StringIO()
+    err.isatty = lambda: True  # type: ignore[method-assign]
+    monkeypatch.setattr(sys, "stderr", err)
+    calls = []
+    with _progress() as callback:
+        assert callable(callback)
+
+        def spy(phase, done, total):
+            calls.append((phase, done, total))
+            callback(phase, done, total)
+
+        run_workspace(two_r(0.5, 0.3), "tool", samples=600_000, progress=spy, manipulability_share=0.0)
+    assert [c[1] for c in calls] == [262_144, 524_288, 600_000] and {c[0] for c in calls} == {"samples"}
+    assert all(c[2] == 600_000 for c in calls)
