@@ -268,11 +268,12 @@ PEERS = [("pytracik", tracik_row), ("roboticstoolbox", rtb_row), ("pinocchio", p
 
 def make_arm(path: str, base: str | None, tip: str, n: int, rng: np.random.Generator) -> Arm:
     p = (ROOT / path) if not os.path.isabs(path) else Path(path)
-    robot = robokin.load(p)
+    robot = robokin.load(p, problems=[])   # tolerant, as the CLI reads published files
     ch = robot.compiled.chain(base, tip)
     lower = np.where(np.isfinite(ch.lower), ch.lower, -np.pi)
     upper = np.where(np.isfinite(ch.upper), ch.upper, np.pi)
-    arm = Arm(f"{p.name}:{tip}", p, robot, ch.base, tip, ch.variables, lower, upper)
+    arm = Arm(f"{p.parent.parent.name + '/' if 'corpus' in str(p) else ''}{p.name}:{tip}", p, robot, ch.base, tip,
+              ch.variables, lower, upper)
     X = rng.uniform(lower, upper, (n, len(lower)))
     q = np.zeros((n, robot.dof))
     q[:, ch.variables] = X
