@@ -86,14 +86,15 @@ def kernel_poses(cr: CompiledRobot, q: np.ndarray, targets: tuple[int, ...] | No
     return out
 
 
-def _world_poses(cr: CompiledRobot, q: np.ndarray, targets: tuple[int, ...] | None) -> np.ndarray:
+def _world_poses(cr: CompiledRobot, q: np.ndarray, targets: tuple[int, ...] | None,
+                 compiled: bool | None = None) -> np.ndarray:
     """T_world_link for the targets: shape (L, 4, 4) for q (dof,), (L, N, 4, 4) for q (N, dof).
 
     Generated straight-line code, or the compiled kernel (see :func:`use_kernel`). The batched
     generated result is a view of an entry-major buffer (each matrix entry contiguous over N),
     which is how the generated code writes it fastest.
     """
-    if use_kernel(cr, None if q.ndim == 1 else q.shape[0]):
+    if compiled or (compiled is None and use_kernel(cr, None if q.ndim == 1 else q.shape[0])):
         return kernel_poses(cr, q, targets)
     if q.ndim == 1:
         rows = cr.function(targets, batch=False)(q.tolist())
@@ -118,7 +119,7 @@ def batch_rows(cr: CompiledRobot, q: np.ndarray, targets: tuple[int, ...] | None
 
 
 def fk(robot: Robot | CompiledRobot, q: Any = None, link: str | None = None,
-       base: str | None = None) -> np.ndarray | dict[str, np.ndarray]:
+       base: str | None = None, compiled: bool | None = None) -> np.ndarray | dict[str, np.ndarray]:
     """Poses of links, T_base_link.
 
     Args:
@@ -127,6 +128,9 @@ def fk(robot: Robot | CompiledRobot, q: Any = None, link: str | None = None,
             a mapping name -> value; or None for the zero configuration.
         link: one link name; None for every link of the tree.
         base: the frame the poses are expressed in; None for the root link.
+        compiled: True for the compiled (numba) kernel, False for the generated code, None to
+            choose (:func:`use_kernel`: the kernel for trees of 1,000 links and more, batches of
+            200,000 and more, and any batch once the kernels are loaded in the process).
 
     Returns:
         For ``link``: T_base_link, shape (4, 4), or (N, 4, 4) for batched q.
@@ -144,7 +148,7 @@ def fk(robot: Robot | CompiledRobot, q: Any = None, link: str | None = None,
     base_index = _index(cr, base) if base is not None else 0
     if base_index != 0 and targets is not None:
         targets = (*targets, base_index)
-    poses = _world_poses(cr, q, targets)
+    poses = _world_poses(cr, q, targets, compiled)
     if base_index != 0:
         T_base_world = invert_transform(poses[-1] if targets is not None else poses[base_index])
         poses = np.matmul(T_base_world, poses)

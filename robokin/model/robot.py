@@ -166,12 +166,12 @@ class Robot(_Element):
 
         return compile_robot(self)
 
-    def fk(self, q: Any = None, link: str | None = None, base: str | None = None
-           ) -> np.ndarray | dict[str, np.ndarray]:
+    def fk(self, q: Any = None, link: str | None = None, base: str | None = None,
+           compiled: bool | None = None) -> np.ndarray | dict[str, np.ndarray]:
         """Forward kinematics; see :func:`robokin.kinematics.fk`."""
         from ..kinematics.fk import fk
 
-        return fk(self, q, link=link, base=base)
+        return fk(self, q, link=link, base=base, compiled=compiled)
 
     def jacobian(self, q: Any, link: str, base: str | None = None, frame: str = "base") -> np.ndarray:
         """Geometric Jacobian; see :func:`robokin.kinematics.jacobian`."""

@@ -29,7 +29,7 @@ def test_kernel_equals_reference_fk(robot, data) -> None:  # type: ignore[no-unt
         one = kernel_poses(cr, Q[k], None)
         for i, name in enumerate(cr.link_names):
             np.testing.assert_allclose(batch[i, k], ref[name], atol=1e-9)
-            np.testing.assert_array_equal(one[i], batch[i, k])
+            np.testing.assert_allclose(one[i], batch[i, k], rtol=0, atol=1e-14)  # libm vs the block sincos
 
 
 def test_kernel_chunks_cover_every_configuration() -> None:
