@@ -40,8 +40,12 @@ VERIFY_TOL = 1e-9
 N_CYCLE = 1000      # configurations cycled through by the single-call timings
 N_VERIFY = 50       # configurations on which every peer is checked against robokin
 
+#: real arms with fixed links (flange, end-effector frames), vendored in the test corpus
+REAL_ARMS = [str(Path(__file__).resolve().parents[1] / "tests" / "corpus" / "drake-models" / p) for p in
+             ("iiwa_description/urdf/iiwa14_no_collision.urdf", "franka_description/urdf/panda_arm.urdf")]
+
 TARGET_SINGLE_US = 15.0
-TARGET_BATCH_RATIO = 1.5
+TARGET_BATCH_RATIO = 3.0   # issue 9: the compiled kernel, every link, a real arm with fixed links
 TARGET_HELP_S = 0.3
 
 
@@ -240,7 +244,7 @@ def _configurations(robot: Any, n: int, seed: int) -> np.ndarray:
 
 
 def _bench_robot(path: Path, tip: str | None, n_batch: int, budget: float, seed: int) -> dict:
-    robot = robokin.load(str(path))
+    robot = robokin.load(str(path), problems=[])   # tolerant, as the CLI reads published files
     tip = tip or robot.link_names[-1]
     Q = _configurations(robot, N_CYCLE, seed)
     print(f"\n{robot.name}: {path.name}, {robot.dof} dof, tip {tip!r}")
@@ -303,7 +307,7 @@ def _bench_batched(path: Path, robot: Any, n: int, budget: float, seed: int) -> 
         return {}
     rows = [np.ascontiguousarray(q[order]) for q in Q]
     fids = {link: model.getFrameId(link, pin.FrameType.BODY) for link in robot.link_names}
-    ours = robot.fk(Q[:200])
+    ours = robot.fk(Q[:200], compiled=False)
     err = 0.0
     for i in range(200):
         pin.framesForwardKinematics(model, data, rows[i])
@@ -314,19 +318,25 @@ def _bench_batched(path: Path, robot: Any, n: int, budget: float, seed: int) -> 
             pin.framesForwardKinematics(model, data, q)
 
     name = "pinocchio  framesForwardKinematics, Python loop"
+    compiled_row = f"  {'robokin  robot.fk(Q, compiled=True)  (numba kernel)':<56}"
+    kernel_err = max(_max_error(T, ours[link][:200]) for link, T in robot.fk(Q[:200], compiled=True).items())
     if err > VERIFY_TOL:
-        (t_robokin,) = _interleaved_runs([lambda: robot.fk(Q)], repeats)
+        t_robokin, t_kernel = _interleaved_runs([lambda: robot.fk(Q, compiled=False),
+                                                 lambda: robot.fk(Q, compiled=True)], repeats)
         t_pin = None
     else:
-        t_robokin, t_pin = _interleaved_runs([lambda: robot.fk(Q), loop], repeats)
+        t_robokin, t_kernel, t_pin = _interleaved_runs([lambda: robot.fk(Q, compiled=False),
+                                                        lambda: robot.fk(Q, compiled=True), loop], repeats)
     print(f"{robokin_row}{t_robokin * 1e3:>9.2f} ms{1.0:>10.2f}x"
-          f"   {n / t_robokin / 1e6:.2f} M configurations/s")
+          f"   {n / t_robokin / 1e6:.2f} M configurations/s (generated numpy code)")
+    print(f"{compiled_row}{t_kernel * 1e3:>9.2f} ms{t_kernel / t_robokin:>10.2f}x"
+          f"   {n / t_kernel / 1e6:.2f} M configurations/s (max difference {kernel_err:.1e})")
     if t_pin is None:
         print(f"  {name:<56}{'-':>12}{'-':>11}   MISMATCH: max error {err:.2e}, not timed")
-        return {"batch_robokin_s": t_robokin}
+        return {"batch_robokin_s": t_robokin, "batch_kernel_s": t_kernel}
     print(f"  {name:<56}{t_pin * 1e3:>9.2f} ms{t_pin / t_robokin:>10.2f}x"
           f"   {n / t_pin / 1e6:.2f} M configurations/s (every link equal, max error {err:.1e})")
-    return {"batch_robokin_s": t_robokin, "batch_pinocchio_s": t_pin}
+    return {"batch_robokin_s": t_robokin, "batch_kernel_s": t_kernel, "batch_pinocchio_s": t_pin}
 
 
 def _help_seconds() -> tuple[float, float]:
@@ -347,8 +357,9 @@ def _help_seconds() -> tuple[float, float]:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("robots", nargs="*", default=["panda.urdf", "puma560.urdf"],
-                        help="URDF files (names in robots/ or paths); default: panda and puma560")
+    parser.add_argument("robots", nargs="*", default=["panda.urdf", "puma560.urdf", *REAL_ARMS],
+                        help="URDF files (names in robots/ or paths); default: panda and puma560 of robots/, "
+                             "and real arms with fixed links from tests/corpus (Drake's iiwa 14 and Panda)")
     parser.add_argument("--tip", help="tip link (default: the last link of the tree)")
     parser.add_argument("--batch", type=int, default=10_000, help="configurations in the batch")
     parser.add_argument("--budget", type=float, default=0.4,
@@ -374,9 +385,10 @@ def main(argv: list[str] | None = None) -> int:
             _target(f"single FK, {r['robot']} ({r['dof']} dof) <= {TARGET_SINGLE_US:g} us",
                     single * 1e6 <= TARGET_SINGLE_US, f"{single * 1e6:.2f} us")
         if "batch_pinocchio_s" in r:
-            ratio = r["batch_pinocchio_s"] / r["batch_robokin_s"]
-            _target(f"batched FK, {r['robot']}, >= {TARGET_BATCH_RATIO:g}x Pinocchio loop",
-                    ratio >= TARGET_BATCH_RATIO, f"{ratio:.2f}x")
+            ratio = r["batch_pinocchio_s"] / r["batch_kernel_s"]
+            _target(f"batched FK (kernel), {r['robot']}, >= {TARGET_BATCH_RATIO:g}x Pinocchio loop",
+                    ratio >= TARGET_BATCH_RATIO, f"{ratio:.2f}x (generated code "
+                    f"{r['batch_pinocchio_s'] / r['batch_robokin_s']:.2f}x)")
     _target(f"robokin --help < {TARGET_HELP_S:g} s", t_help < TARGET_HELP_S, f"{t_help:.3f} s")
     return 0
 
