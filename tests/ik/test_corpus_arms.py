@@ -37,8 +37,8 @@ def test_round_trip_on_a_real_arm(arm, solver) -> None:  # type: ignore[no-untyp
         else:
             seed[ch.variables] = rng.uniform(lo, hi)
         refusal = get_backend(solver).applies(build_problem(robot, T, tip=a.tip, base=a.base, seed=seed))
-        if refusal is not None:
-            assert solver in ("pinocchio",), refusal
+        if refusal is not None:  # a capability boundary, said plainly (a closed form, Pinocchio's reader)
+            assert solver in ("pinocchio", "analytic") and len(refusal) > 10, refusal
             return
         res = robokin.ik(robot, T, tip=a.tip, base=a.base, solver=solver, seed=seed)
         assert res.success, f"{a.name}: {res.reason}"
