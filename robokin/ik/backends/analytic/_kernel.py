@@ -2,10 +2,13 @@
 
 Pass 1 (:func:`solve_base`), per target (``prange`` over the batch; a serial twin for one target):
 for each value of the free joint (none, or the seed's value and/or a sweep), freeze it into the lines,
-reverse the chain where the family is stated tip to base, solve the family's closed form, map the
-angles back to chain variables ``x = (v - off) / mult`` and check the pose by the product of
-exponentials (the same lines, unidealised). It also counts, per solution, the copies 2 pi / |mult|
-apart that the limits admit (one for a continuous joint).
+reverse the chain where the family is stated tip to base, solve the family's closed form and map the
+angles back to chain variables ``x = (v - off) / mult``. A solution is exact as computed when the lines
+are exactly those of the family and each of its subproblems is far from a double root; any other is
+checked by the product of exponentials (the same lines, unidealised), polished by Newton steps where it
+is a near miss, dropped where it misses, and compared with the earlier ones (a double root gives the
+same configuration twice). It also counts, per solution, the copies 2 pi / |mult| apart that the
+limits admit (one for a continuous joint).
 
 Pass 2 (:func:`write_solutions`) writes, per target, every copy of every solution that reaches the
 pose within the tolerances and has an in-limit copy of each joint (``all_solutions``), or the copy
@@ -29,6 +32,8 @@ _OPTS = dict(cache=True, nogil=True, error_model="numpy")
 PLANAR2, PLANAR3, PIEPER, PARALLEL = 1, 2, 3, 4
 #: base solutions sharing every joint value to this [rad] (modulo 2 pi / |mult|) are one
 SAME = 1e-9
+#: a solution whose subproblems all have a margin above this (see _subproblems.sp4) is exact as computed
+CHECK_MARGIN = 1e-6
 #: slack on the limits, as in the shared verification [rad]
 LIMIT_SLACK = 1e-10
 MAX_BASE = 8
@@ -57,12 +62,12 @@ def _pose_errors(h, c, Tz, v, Rt, pt):
 
 
 @njit(**_OPTS)
-def _family(family, case, h, c, Tz, R, p, fb, arm, sol, code):
+def _family(family, case, h, c, Tz, R, p, fb, arm, sol, code, margin):
     if family == PIEPER:
-        return _pieper.solve(case, h, c, Tz, R, p, fb, arm, sol, code)
+        return _pieper.solve(case, h, c, Tz, R, p, fb, arm, sol, code, margin)
     if family == PARALLEL:
-        return _parallel.solve(case, h, c, Tz, R, p, fb, arm, sol, code)
-    return _planar.solve(family == PLANAR3, h, c, Tz, R, p, fb, arm, sol, code)
+        return _parallel.solve(case, h, c, Tz, R, p, fb, arm, sol, code, margin)
+    return _planar.solve(family == PLANAR3, h, c, Tz, R, p, fb, arm, sol, code, margin)
 
 
 @njit(**_OPTS)
@@ -82,7 +87,7 @@ def _copies(x, lo, hi, period, seed):
 
 
 @njit(**_OPTS)
-def _one_target(i, family, case, rev, free, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt, seed_x,
+def _one_target(i, family, case, rev, free, exact, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt, seed_x,
                 free_x, seed_first, tol_pos, tol_rot, all_solutions, base_x, base_code, base_count):
     """Pass 1 for target i: base solutions into base_x[i] (B, n), their codes into base_code[i] (-1: none) and
     the number of output rows each stands for into base_count[i] (0: not a solution; -1: a duplicate)."""
@@ -91,7 +96,8 @@ def _one_target(i, family, case, rev, free, h, c, Tz, var, mult, off, lower, upp
     m = E - 1 if free >= 0 else E
     hh, cc, TT = np.empty((m, 3)), np.empty((m, 3)), np.empty((4, 4))
     fb, vfull, vseed = np.empty(m), np.empty(E), np.empty(E)
-    arm, sol, code = np.empty((4, 4)), np.empty((MAX_BASE, m)), np.empty(MAX_BASE, dtype=np.int64)
+    arm, sol, code = np.empty((4, 5)), np.empty((MAX_BASE, m)), np.empty(MAX_BASE, dtype=np.int64)
+    margin = np.empty(MAX_BASE)
     x = np.empty(n)
     H, C, A, bb = np.empty((E, 3)), np.empty((E, 3)), np.empty((E, E)), np.empty(E)
     for e in range(E):
@@ -153,7 +159,7 @@ def _one_target(i, family, case, rev, free, h, c, Tz, var, mult, off, lower, upp
                 for col in range(3):
                     TT[r, col] = Rz[col][r]
                 TT[r, 3] = pi_[r]
-        cnt = _family(family, case, hh, cc, TT, Rc, pc, fb, arm, sol, code)
+        cnt = _family(family, case, hh, cc, TT, Rc, pc, fb, arm, sol, code, margin)
         for s_ in range(cnt):
             if nb >= B:
                 break
@@ -165,28 +171,34 @@ def _one_target(i, family, case, rev, free, h, c, Tz, var, mult, off, lower, upp
                 j = m - 1 - k if rev else k
                 vfull[e] = sol[s_, j]
                 k += 1
-            ep, er = _pose_errors(h, c, Tz, vfull, Rt[i], p)
-            if ep > 1e-13 or er > 1e-13:  # a near-miss (a double root, an idealised geometry): Newton steps
-                ep, er = polish(h, c, Tz, vfull, free, R, p, H, C, A, bb)
+            # exact lines and every subproblem far from a double root: the closed form is exact to rounding;
+            # else check the pose, polish a near-miss, and look for a repeated root
+            checked = not exact or margin[s_] < CHECK_MARGIN
+            count = 1
+            if checked:
+                ep, er = _pose_errors(h, c, Tz, vfull, Rt[i], p)
+                if ep > 1e-13 or er > 1e-13:
+                    ep, er = polish(h, c, Tz, vfull, free, R, p, H, C, A, bb)
+                count = 1 if (ep <= tol_pos and er <= tol_rot) else 0
             for e in range(E):
                 x[var[e]] = (vfull[e] - off[e]) / mult[e]
-            count = 1 if (ep <= tol_pos and er <= tol_rot) else 0
             for v in range(n):
                 cv, kv = _copies(x[v], lower[v], upper[v], period[v], seed_x[i, v])
                 if not all_solutions:
                     cv = min(cv, 1)
                 count *= cv
                 x[v] += kv * period[v]  # the copy nearest the seed (for the raw candidates and the dedup)
-            for q in range(nb):  # a repeated root: the same configuration twice
-                same = True
-                for v in range(n):
-                    d = (x[v] - base_x[i, q, v]) / period[v]
-                    if abs(d - round(d)) * period[v] > SAME:
-                        same = False
+            if checked:
+                for q in range(nb):  # a repeated root: the same configuration twice
+                    same = True
+                    for v in range(n):
+                        d = (x[v] - base_x[i, q, v]) / period[v]
+                        if abs(d - round(d)) * period[v] > SAME:
+                            same = False
+                            break
+                    if same:
+                        count = -1
                         break
-                if same:
-                    count = -1
-                    break
             base_x[i, nb, :] = x
             base_code[i, nb] = code[s_] + 8 * f
             base_count[i, nb] = count
@@ -197,19 +209,19 @@ def _one_target(i, family, case, rev, free, h, c, Tz, var, mult, off, lower, upp
 
 
 @njit(parallel=True, **_OPTS)
-def solve_base(family, case, rev, free, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt, seed_x, free_x,
+def solve_base(family, case, rev, free, exact, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt, seed_x, free_x,
                seed_first, tol_pos, tol_rot, all_solutions, base_x, base_code, base_count):
     """Pass 1 over the batch (parallel); see :func:`_one_target`."""
     for i in prange(Rt.shape[0]):
-        _one_target(i, family, case, rev, free, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt, seed_x,
+        _one_target(i, family, case, rev, free, exact, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt, seed_x,
                     free_x, seed_first, tol_pos, tol_rot, all_solutions, base_x, base_code, base_count)
 
 
 @njit(**_OPTS)
-def solve_base_one(family, case, rev, free, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt, seed_x,
+def solve_base_one(family, case, rev, free, exact, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt, seed_x,
                    free_x, seed_first, tol_pos, tol_rot, all_solutions, base_x, base_code, base_count):
     """Pass 1 for one target, on the calling thread."""
-    _one_target(0, family, case, rev, free, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt, seed_x,
+    _one_target(0, family, case, rev, free, exact, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt, seed_x,
                 free_x, seed_first, tol_pos, tol_rot, all_solutions, base_x, base_code, base_count)
 
 
@@ -246,7 +258,7 @@ def _write_target(i, lower, upper, period, base_x, base_code, base_count, out_x,
             continue
         if not any_good or cnt == 1:
             out_x[i, r, :] = base_x[i, q, :]
-            out_code[i, r] = base_code[i, q]
+            out_code[i, r] = base_code[i, q] & 7
             r += 1
             continue
         for v in range(n):  # the lowest in-limit copy and the number of copies of each joint
@@ -263,7 +275,7 @@ def _write_target(i, lower, upper, period, base_x, base_code, base_count, out_x,
         for _ in range(cnt):
             for v in range(n):
                 out_x[i, r, v] = first[v] + digit[v] * period[v]
-            out_code[i, r] = base_code[i, q]
+            out_code[i, r] = base_code[i, q] & 7
             r += 1
             for v in range(n):  # next combination (odometer)
                 digit[v] += 1
@@ -274,7 +286,7 @@ def _write_target(i, lower, upper, period, base_x, base_code, base_count, out_x,
 
 @njit(parallel=True, **_OPTS)
 def write_solutions(lower, upper, period, base_x, base_code, base_count, out_x, out_code):
-    """Pass 2 over the batch: out_x (N, K, n) and out_code (N, K), pre-filled with NaN and -1."""
+    """Pass 2 over the batch: out_x (N, K, n) and out_code (N, K) (the branch bits), pre-filled with NaN and 8."""
     for i in prange(base_x.shape[0]):
         _write_target(i, lower, upper, period, base_x, base_code, base_count, out_x, out_code)
 

@@ -26,9 +26,10 @@ _OPTS = dict(cache=True, nogil=True, error_model="numpy")
 
 
 @njit(**_OPTS)
-def solve(case, h, c, Tz, R, p, fb, scratch, sol, code):
+def solve(case, h, c, Tz, R, p, fb, scratch, sol, code, margin):
     """Every solution (t1..t6) of the chain h, c (6, 3), T_zero Tz (4, 4) for the target R (rows), p,
-    into sol [8, 6] and code [8]; fb (6,) are the values free angles take. Returns the count."""
+    into sol [8, 6], code [8] and margin [8] (see sp4); fb (6,) are the values free angles take. Returns the
+    count."""
     Rz = mat3(Tz)
     pz = (Tz[0, 3], Tz[1, 3], Tz[2, 3])
     Rrel = mm(R, transpose(Rz))
@@ -39,14 +40,14 @@ def solve(case, h, c, Tz, R, p, fb, scratch, sol, code):
     s4 = 1.0 if dot(h4, hp) > 0 else -1.0
     P0 = meeting_point(h, c, 4, 5, -1)
     Pt = add(p, mv(Rrel, sub(P0, pz)))
-    ma, mb, _ = sp4(hp, h1, sub(Pt, c1), dot(hp, sub(P0, c1)), -fb[0])
+    ma, mb, g1 = sp4(hp, h1, sub(Pt, c1), dot(hp, sub(P0, c1)), -fb[0])
     u = any_perpendicular(hp)
     n = 0
     for s in range(2):
         t1 = -(ma if s == 0 else mb)
         M = mm(transpose(rot(h1, t1)), Rrel)
         Q = screw_point(h, c, 0, -t1, Pt)
-        ta, tb, _ = sp4(hp, h5, h6, dot(hp, mv(M, h6)), fb[4])
+        ta, tb, g5 = sp4(hp, h5, h6, dot(hp, mv(M, h6)), fb[4])
         for w in range(2):
             t5 = ta if w == 0 else tb
             R5 = rot(h5, t5)
@@ -54,7 +55,7 @@ def solve(case, h, c, Tz, R, p, fb, scratch, sol, code):
             R56 = mm(R5, rot(h6, t6))
             phi = sp1(hp, u, mv(mm(M, transpose(R56)), u), fb[1] + s3 * fb[2] + s4 * fb[3])
             Q4 = sub(Q, mv(rot(hp, phi), sub(P0, c4)))
-            ea, eb, _ = sp3(h3, sub(c4, c3), sub(c2, c3), norm(sub(Q4, c2)), fb[2])
+            ea, eb, g3 = sp3(h3, sub(c4, c3), sub(c2, c3), norm(sub(Q4, c2)), fb[2])
             for e in range(2):
                 t3 = ea if e == 0 else eb
                 v = screw_point(h, c, 2, t3, c4)
@@ -62,5 +63,6 @@ def solve(case, h, c, Tz, R, p, fb, scratch, sol, code):
                 t4 = s4 * (phi - t2 - s3 * t3)
                 sol[n, 0], sol[n, 1], sol[n, 2], sol[n, 3], sol[n, 4], sol[n, 5] = t1, t2, t3, t4, t5, t6
                 code[n] = s + 2 * e + 4 * w
+                margin[n] = min(g1, g5, g3)
                 n += 1
     return n

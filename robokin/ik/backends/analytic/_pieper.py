@@ -36,62 +36,64 @@ _OPTS = dict(cache=True, nogil=True, error_model="numpy")
 
 @njit(**_OPTS)
 def _arm(case, h, c, W0, Wt, fb, arm):
-    """The (up to 4) arm solutions (t1, t2, t3, code) into arm [4, 4]; returns how many."""
+    """The (up to 4) arm solutions (t1, t2, t3, code, margin) into arm [4, 5]; returns how many."""
     n = 0
     h0, h1, h2 = row3(h, 0), row3(h, 1), row3(h, 2)
     c0, c1, c2 = row3(c, 0), row3(c, 1), row3(c, 2)
     if case == 1:
         O = meeting_point(h, c, 0, 1, -1)
-        ta, tb, _ = sp3(h2, sub(W0, c2), sub(O, c2), norm(sub(Wt, O)), fb[2])
+        ta, tb, g1 = sp3(h2, sub(W0, c2), sub(O, c2), norm(sub(Wt, O)), fb[2])
         for e in range(2):
             t3 = ta if e == 0 else tb
             v = sub(screw_point(h, c, 2, t3, W0), O)
-            m1a, t2a, m1b, t2b, _ = sp2(h0, sub(Wt, O), h1, v, -fb[0], fb[1])
-            arm[n, 0], arm[n, 1], arm[n, 2], arm[n, 3] = -m1a, t2a, t3, 2 * e
-            arm[n + 1, 0], arm[n + 1, 1], arm[n + 1, 2], arm[n + 1, 3] = -m1b, t2b, t3, 2 * e + 1
+            m1a, t2a, m1b, t2b, g2 = sp2(h0, sub(Wt, O), h1, v, -fb[0], fb[1])
+            g = min(g1, g2)
+            arm[n, 0], arm[n, 1], arm[n, 2], arm[n, 3], arm[n, 4] = -m1a, t2a, t3, 2 * e, g
+            arm[n + 1, 0], arm[n + 1, 1], arm[n + 1, 2], arm[n + 1, 3], arm[n + 1, 4] = -m1b, t2b, t3, 2 * e + 1, g
             n += 2
     elif case == 2:
         O = meeting_point(h, c, 1, 2, -1)
-        ma, mb, _ = sp3(h0, sub(Wt, c0), sub(O, c0), norm(sub(W0, O)), -fb[0])
+        ma, mb, g1 = sp3(h0, sub(Wt, c0), sub(O, c0), norm(sub(W0, O)), -fb[0])
         for s in range(2):
             t1 = -(ma if s == 0 else mb)
             u = screw_point(h, c, 0, -t1, Wt)
-            m2a, t3a, m2b, t3b, _ = sp2(h1, sub(u, O), h2, sub(W0, O), -fb[1], fb[2])
-            arm[n, 0], arm[n, 1], arm[n, 2], arm[n, 3] = t1, -m2a, t3a, s
-            arm[n + 1, 0], arm[n + 1, 1], arm[n + 1, 2], arm[n + 1, 3] = t1, -m2b, t3b, s + 2
+            m2a, t3a, m2b, t3b, g2 = sp2(h1, sub(u, O), h2, sub(W0, O), -fb[1], fb[2])
+            g = min(g1, g2)
+            arm[n, 0], arm[n, 1], arm[n, 2], arm[n, 3], arm[n, 4] = t1, -m2a, t3a, s, g
+            arm[n + 1, 0], arm[n + 1, 1], arm[n + 1, 2], arm[n + 1, 3], arm[n + 1, 4] = t1, -m2b, t3b, s + 2, g
             n += 2
     elif case == 3:
-        ma, mb, _ = sp4(h1, h0, sub(Wt, c0), dot(h1, sub(W0, c0)), -fb[0])
+        ma, mb, g1 = sp4(h1, h0, sub(Wt, c0), dot(h1, sub(W0, c0)), -fb[0])
         for s in range(2):
             t1 = -(ma if s == 0 else mb)
             u = screw_point(h, c, 0, -t1, Wt)
-            ta, tb, _ = sp3(h2, sub(W0, c2), sub(c1, c2), norm(sub(u, c1)), fb[2])
+            ta, tb, g2 = sp3(h2, sub(W0, c2), sub(c1, c2), norm(sub(u, c1)), fb[2])
             for e in range(2):
                 t3 = ta if e == 0 else tb
                 v = screw_point(h, c, 2, t3, W0)
                 t2 = sp1(h1, sub(v, c1), sub(u, c1), fb[1])
-                arm[n, 0], arm[n, 1], arm[n, 2], arm[n, 3] = t1, t2, t3, s + 2 * e
+                arm[n, 0], arm[n, 1], arm[n, 2], arm[n, 3], arm[n, 4] = t1, t2, t3, s + 2 * e, min(g1, g2)
                 n += 1
     else:
-        ta, tb, _ = sp4(h0, h2, sub(W0, c2), dot(h0, sub(Wt, c2)), fb[2])
+        ta, tb, g1 = sp4(h0, h2, sub(W0, c2), dot(h0, sub(Wt, c2)), fb[2])
         for s in range(2):
             t3 = ta if s == 0 else tb
             v = screw_point(h, c, 2, t3, W0)
-            t2a, t2b, _ = sp3(h1, sub(v, c1), sub(c0, c1), norm(sub(Wt, c0)), fb[1])
+            t2a, t2b, g2 = sp3(h1, sub(v, c1), sub(c0, c1), norm(sub(Wt, c0)), fb[1])
             for e in range(2):
                 t2 = t2a if e == 0 else t2b
                 w = screw_point(h, c, 1, t2, v)
                 t1 = sp1(h0, sub(w, c0), sub(Wt, c0), fb[0])
-                arm[n, 0], arm[n, 1], arm[n, 2], arm[n, 3] = t1, t2, t3, s + 2 * e
+                arm[n, 0], arm[n, 1], arm[n, 2], arm[n, 3], arm[n, 4] = t1, t2, t3, s + 2 * e, min(g1, g2)
                 n += 1
     return n
 
 
 @njit(**_OPTS)
-def solve(case, h, c, Tz, R, p, fb, arm, sol, code):
+def solve(case, h, c, Tz, R, p, fb, arm, sol, code, margin):
     """Every solution (t1..t6) of the spherical-wrist chain h, c (6, 3), T_zero Tz (4, 4) for the target
-    R (rows), p, into sol [8, 6] and code [8]; fb (6,) are the values free angles take; arm is a [4, 4]
-    scratch array. Returns the number of solutions."""
+    R (rows), p, into sol [8, 6], code [8] and margin [8] (the smallest of its subproblems'); fb (6,) are the
+    values free angles take; arm is a [4, 5] scratch array. Returns the number of solutions."""
     Rz = mat3(Tz)
     pz = (Tz[0, 3], Tz[1, 3], Tz[2, 3])
     Rrel = mm(R, transpose(Rz))
@@ -106,7 +108,7 @@ def solve(case, h, c, Tz, R, p, fb, arm, sol, code):
         R03 = mm(mm(rot(h0, t1), rot(h1, t2)), rot(h2, t3))
         Rw = mm(transpose(R03), Rrel)
         Rw_h6 = mv(Rw, h5)
-        ta, tb, _ = sp4(h3, h4, h5, dot(h3, Rw_h6), fb[4])
+        ta, tb, gw = sp4(h3, h4, h5, dot(h3, Rw_h6), fb[4])
         for w in range(2):
             t5 = ta if w == 0 else tb
             t4 = sp1(h3, rotate(h4, math.cos(t5), math.sin(t5), h5), Rw_h6, fb[3])
@@ -114,5 +116,6 @@ def solve(case, h, c, Tz, R, p, fb, arm, sol, code):
             t6 = sp1(h5, u6, mtv(R45, mv(Rw, u6)), fb[5])
             sol[n, 0], sol[n, 1], sol[n, 2], sol[n, 3], sol[n, 4], sol[n, 5] = t1, t2, t3, t4, t5, t6
             code[n] = int(arm[a, 3]) + 4 * w
+            margin[n] = min(arm[a, 4], gw)
             n += 1
     return n

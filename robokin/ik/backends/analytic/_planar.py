@@ -22,9 +22,10 @@ _OPTS = dict(cache=True, nogil=True, error_model="numpy")
 
 
 @njit(**_OPTS)
-def solve(three, h, c, Tz, R, p, fb, scratch, sol, code):
+def solve(three, h, c, Tz, R, p, fb, scratch, sol, code, margin):
     """Both solutions of the planar chain h, c (2 or 3, 3), T_zero Tz (4, 4), for the target R (rows), p,
-    into sol [2, m] and code [2]; fb are the values free angles take. Returns the count (2)."""
+    into sol [2, m], code [2] and margin [2] (see sp4); fb are the values free angles take. Returns the
+    count (2)."""
     Rz = mat3(Tz)
     pz = (Tz[0, 3], Tz[1, 3], Tz[2, 3])
     h1, h2 = row3(h, 0), row3(h, 1)
@@ -43,7 +44,7 @@ def solve(three, h, c, Tz, R, p, fb, scratch, sol, code):
     else:
         point0 = pz
         target = p
-    ta, tb, _ = sp3(h2, sub(point0, c2), sub(c1, c2), norm(sub(target, c1)), fb[1])
+    ta, tb, g = sp3(h2, sub(point0, c2), sub(c1, c2), norm(sub(target, c1)), fb[1])
     for e in range(2):
         t2 = ta if e == 0 else tb
         v = screw_point(h, c, 1, t2, point0)
@@ -52,4 +53,5 @@ def solve(three, h, c, Tz, R, p, fb, scratch, sol, code):
         if three:
             sol[e, 2] = s3 * (phi - t1 - s2 * t2)
         code[e] = 2 * e
+        margin[e] = g
     return 2

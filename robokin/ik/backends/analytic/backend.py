@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import weakref
 from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
@@ -92,30 +93,25 @@ class AnalyticBackend(Backend):
         from . import _kernel as K
 
         analysis = self.analysis(problem)
-        family, s = analysis.family, analysis.screws
-        if family is None or s is None:
-            raise ModelError(f"solver 'analytic' cannot solve this problem: {analysis.reason}")
+        prep = _prepared(analysis, problem)
+        family = prep.family
         ch = problem.chain
         N, n = problem.n_targets, ch.n
-        period = np.empty(n)
-        period[ch.var] = 2.0 * math.pi / np.abs(ch.mult)
-        seeds = np.ascontiguousarray(problem.seed_chain, dtype=float)
-        geometry = (family.code, family.case, family.reversed, family.free, s.h, s.c, s.T_zero, ch.var, ch.mult,
-                    ch.off, problem.lower, problem.upper, period, problem.R_target, problem.p_target)
+        seeds = problem.seed_chain
+        geometry = (*prep.geometry, problem.lower, problem.upper, prep.period, problem.R_target, problem.p_target)
         tol = (problem.tol_pos, problem.tol_rot, problem.all_solutions)
-        sweep = np.zeros(0)
+        sweep = _NO_SWEEP
         if family.free >= 0:
             v = ch.var[family.free]
             sweep = free_values(problem.lower[v], problem.upper[v], _free_step(problem))
-        seed_first = True
-        first = sweep if problem.all_solutions else np.zeros(0)
-        base_x, base_code, base_count = self._pass1(K, geometry, seeds, first, seed_first, tol, family, N, n)
+        first = sweep if problem.all_solutions else _NO_SWEEP
+        base_x, base_code, base_count = _pass1(K, geometry, seeds, first, tol, family, N, n)
         if family.free >= 0 and not problem.all_solutions:
             missing = np.flatnonzero(~np.any(base_count > 0, axis=1))
             if missing.size:  # the seed's value of the free joint has no solution: sweep it
-                sub = (*geometry[:13], np.ascontiguousarray(problem.R_target[missing]),
+                sub = (*geometry[:14], np.ascontiguousarray(problem.R_target[missing]),
                        np.ascontiguousarray(problem.p_target[missing]))
-                bx, bc, bn = self._pass1(K, sub, seeds[missing], sweep, True, tol, family, missing.size, n)
+                bx, bc, bn = _pass1(K, sub, seeds[missing], sweep, tol, family, missing.size, n)
                 width = max(base_x.shape[1], bx.shape[1])
                 base_x, base_code, base_count = (_widen(a, width, fill) for a, fill in
                                                  ((base_x, np.nan), (base_code, -1), (base_count, -1)))
@@ -124,25 +120,53 @@ class AnalyticBackend(Backend):
         rows = K.rows_of(base_count)
         width = max(int(rows.max()) if N else 0, 1)
         out_x = np.full((N, width, n), np.nan)
-        out_code = np.full((N, width), -1, dtype=np.int64)
+        out_code = np.full((N, width), 8, dtype=np.int64)
         write = K.write_solutions_one if N == 1 else K.write_solutions
-        write(problem.lower, problem.upper, period, base_x, base_code, base_count, out_x, out_code)
-        labels = np.append(branch_labels(family), "")
-        branches = labels[np.where(out_code >= 0, out_code % 8, 8)]
+        write(problem.lower, problem.upper, prep.period, base_x, base_code, base_count, out_x, out_code)
         zeros = np.zeros(N, dtype=np.int64)
-        return Candidates(out_x, zeros, zeros.copy(), branches)
+        return Candidates(out_x, zeros, zeros, prep.labels[out_code])
 
-    @staticmethod
-    def _pass1(K, geometry, seeds, sweep, seed_first, tol, family, N, n):  # type: ignore[no-untyped-def]
-        F = 1 if family.free < 0 else len(sweep) + (1 if seed_first else 0)
-        B = F * family.base_solutions
-        base_x = np.full((N, B, n), np.nan)
-        base_code = np.full((N, B), -1, dtype=np.int64)
-        base_count = np.full((N, B), -1, dtype=np.int64)
-        kernel = K.solve_base_one if N == 1 else K.solve_base
-        kernel(*geometry, seeds, np.ascontiguousarray(sweep, dtype=float), seed_first, *tol,
-               base_x, base_code, base_count)
-        return base_x, base_code, base_count
+
+_NO_SWEEP = np.zeros(0)
+
+
+class _Prepared:
+    """What solve needs of an analysis, computed once: the kernels' geometry arguments, the period of each
+    chain variable (2 pi / |mult|) and the branch labels (index 8: none)."""
+
+    def __init__(self, analysis: Analysis, problem: IKProblem) -> None:
+        family, s = analysis.family, analysis.screws
+        if family is None or s is None:
+            raise ModelError(f"solver 'analytic' cannot solve this problem: {analysis.reason}")
+        ch = problem.chain
+        self.family = family
+        self.geometry = (family.code, family.case, family.reversed, family.free, family.exact, s.h, s.c, s.T_zero,
+                         ch.var, ch.mult, ch.off)
+        self.period = np.empty(ch.n)
+        self.period[ch.var] = 2.0 * math.pi / np.abs(ch.mult)
+        self.labels = np.append(branch_labels(family), "")
+
+
+_PREPARED: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _prepared(analysis: Analysis, problem: IKProblem) -> _Prepared:
+    prep = _PREPARED.get(analysis)
+    if prep is None:
+        prep = _PREPARED[analysis] = _Prepared(analysis, problem)
+    return prep
+
+
+def _pass1(K, geometry, seeds, sweep, tol, family, N, n):  # type: ignore[no-untyped-def]
+    """Pass 1 of the kernels: base solutions (N, B, n), their codes and counts (N, B)."""
+    F = 1 if family.free < 0 else len(sweep) + 1
+    B = F * family.base_solutions
+    base_x = np.empty((N, B, n))
+    base_code = np.empty((N, B), dtype=np.int64)
+    base_count = np.empty((N, B), dtype=np.int64)
+    kernel = K.solve_base_one if N == 1 else K.solve_base
+    kernel(*geometry, seeds, sweep, True, *tol, base_x, base_code, base_count)
+    return base_x, base_code, base_count
 
 
 def _widen(a: np.ndarray, width: int, fill: float) -> np.ndarray:

@@ -35,6 +35,8 @@ __all__ = ["TOLERANCE", "Family", "Analysis", "analyse", "PLANAR2", "PLANAR3", "
 
 #: geometric tolerance: |h_a x h_b| [1] below it: parallel axes; distance [m] below it: axes meet
 TOLERANCE = 1e-6
+#: deviations from meeting or parallel lines below this [m, 1] are rounding: the closed form is exact
+EXACT = 1e-12
 #: family codes of the compiled kernels
 PLANAR2, PLANAR3, PIEPER, PARALLEL = 1, 2, 3, 4
 #: positional cases of the spherical-wrist family (1-based axis numbers of the canonical chain)
@@ -53,6 +55,8 @@ class Family:
         reversed: the family holds for the chain tip to base (a spherical shoulder, say).
         free: the motion index of the free joint, or -1.
         summary: one line for people, with 1-based joint numbers of the chain.
+        exact: the lines meet or are parallel to rounding (within EXACT), so the closed form is exact as
+            computed; otherwise (within TOLERANCE) every solution is checked and polished on the true lines.
     """
 
     code: int
@@ -60,6 +64,7 @@ class Family:
     reversed: bool
     free: int
     summary: str
+    exact: bool = True
 
     @property
     def name(self) -> str:
@@ -82,20 +87,29 @@ class Analysis:
 
 
 class _Geometry:
-    """Line relations of one set of screws, at TOLERANCE."""
+    """Line relations of one set of screws, at TOLERANCE; ``worst`` is the largest deviation from an exact
+    relation that was accepted (0 for exactly parallel or meeting lines, up to TOLERANCE)."""
 
     def __init__(self, s: Screws) -> None:
         self.s = s
+        self.worst = 0.0
+
+    def _accept(self, deviation: float) -> bool:
+        if deviation <= TOLERANCE:
+            self.worst = max(self.worst, deviation)
+            return True
+        return False
 
     def parallel(self, a: int, b: int) -> bool:
-        return float(np.linalg.norm(np.cross(self.s.h[a], self.s.h[b]))) <= TOLERANCE
+        return self._accept(float(np.linalg.norm(np.cross(self.s.h[a], self.s.h[b]))))
 
     def distance_to_line(self, x: np.ndarray, a: int) -> float:
         d = x - self.s.c[a]
         return float(np.linalg.norm(d - (d @ self.s.h[a]) * self.s.h[a]))
 
     def coincident(self, a: int, b: int) -> bool:
-        return self.parallel(a, b) and self.distance_to_line(self.s.c[b], a) <= TOLERANCE
+        return (float(np.linalg.norm(np.cross(self.s.h[a], self.s.h[b]))) <= TOLERANCE
+                and self.distance_to_line(self.s.c[b], a) <= TOLERANCE)
 
     def point(self, axes: tuple[int, ...]) -> np.ndarray:
         """The least-squares meeting point of the lines (not all parallel)."""
@@ -111,10 +125,10 @@ class _Geometry:
         if any(self.parallel(a, b) for a, b in zip(axes[:-1], axes[1:])):
             return False
         x = self.point(axes)
-        return all(self.distance_to_line(x, a) <= TOLERANCE for a in axes)
+        return self._accept(max(self.distance_to_line(x, a) for a in axes))
 
 
-def _planar(s: Screws) -> tuple[int, int, str] | str:
+def _planar(s: Screws) -> tuple[int, int, str, float] | str:
     g = _Geometry(s)
     n = s.E
     if not all(g.parallel(0, k) for k in range(1, n)):
@@ -124,10 +138,10 @@ def _planar(s: Screws) -> tuple[int, int, str] | str:
     if n == 2 and g.distance_to_line(s.T_zero[:3, 3], 1) <= TOLERANCE:
         return "the tip lies on the last axis, so its position does not depend on the last joint"
     code = PLANAR2 if n == 2 else PLANAR3
-    return code, 0, f"planar {n}R: axes {', '.join(str(k + 1) for k in range(n))} parallel"
+    return code, 0, f"planar {n}R: axes {', '.join(str(k + 1) for k in range(n))} parallel", g.worst
 
 
-def _pieper_end(s: Screws) -> tuple[int, int, str] | str:
+def _pieper_end(s: Screws) -> tuple[int, int, str, float] | str:
     g = _Geometry(s)
     if not g.meet(3, 4, 5):
         return "axes 4, 5, 6 do not meet in a point"
@@ -149,10 +163,10 @@ def _pieper_end(s: Screws) -> tuple[int, int, str] | str:
     if not case:
         return ("axes 4, 5, 6 meet in a point, but the positioning axes 1, 2, 3 have no pair that meets or is "
                 "parallel (the general Pieper case, a quartic, is not implemented)")
-    return PIEPER, case, f"spherical wrist: axes 4, 5, 6 meet in a point; {PIEPER_CASES[case]}"
+    return PIEPER, case, f"spherical wrist: axes 4, 5, 6 meet in a point; {PIEPER_CASES[case]}", g.worst
 
 
-def _parallel_end(s: Screws) -> tuple[int, int, str] | str:
+def _parallel_end(s: Screws) -> tuple[int, int, str, float] | str:
     g = _Geometry(s)
     if not (g.parallel(1, 2) and g.parallel(2, 3)):
         return "axes 2, 3, 4 are not parallel"
@@ -162,7 +176,7 @@ def _parallel_end(s: Screws) -> tuple[int, int, str] | str:
         return "axes 2, 3, 4 are parallel but axes 5 and 6 do not meet"
     if g.parallel(0, 1) or g.parallel(1, 4):
         return "axes 2, 3, 4 are parallel, but so is axis 1 or axis 5"
-    return PARALLEL, 0, "three parallel axes: axes 2, 3, 4 parallel, axes 5, 6 meet"
+    return PARALLEL, 0, "three parallel axes: axes 2, 3, 4 parallel, axes 5, 6 meet", g.worst
 
 
 def _renumber(text: str, mapping) -> str:  # type: ignore[no-untyped-def]
@@ -182,12 +196,12 @@ def _six(s: Screws) -> tuple[Family | None, list[str]]:
         for rev in (False, True):
             got = check(reversed_screws(s) if rev else s)
             if isinstance(got, tuple):
-                code, case, text = got
+                code, case, text, worst = got
                 if rev:
                     name, _, detail = text.partition(": ")
                     name = "spherical shoulder" if code == PIEPER else name
                     text = f"{name}: {_renumber(detail, lambda k: s.E + 1 - k)}"
-                return Family(code, case, rev, -1, text), []
+                return Family(code, case, rev, -1, text, worst <= EXACT), []
             if not rev:
                 reasons.append(got)
     return None, reasons
@@ -199,8 +213,8 @@ def _direct(s: Screws, position_only: bool) -> tuple[Family | None, str]:
         got = _planar(s)
         if isinstance(got, str):
             return None, f"a {n}R chain has a closed form here only when planar: {got}"
-        code, case, text = got
-        return Family(code, case, False, -1, text), ""
+        code, case, text, worst = got
+        return Family(code, case, False, -1, text, worst <= EXACT), ""
     if n == 6 and not position_only:
         fam, reasons = _six(s)
         if fam is not None:
@@ -251,6 +265,7 @@ def _with_free(s: Screws, position_only: bool, free: int | None, lower: np.ndarr
     order = [free] if free is not None else list(range(n))
     last = ""
     qualifying: list[tuple[int, Family]] = []
+    probes: dict[int, list[Family]] = {}
     for j in order:
         found = []
         for t in _PROBES:
@@ -261,6 +276,7 @@ def _with_free(s: Screws, position_only: bool, free: int | None, lower: np.ndarr
         if first is not None and all(f is not None and (f.code, f.case, f.reversed) ==
                                      (first.code, first.case, first.reversed) for f in found):
             qualifying.append((j, first))
+            probes[j] = found  # type: ignore[assignment]
     if not qualifying:
         if free is not None:
             return None, f"freezing joint {free + 1} does not leave a chain with a closed form ({last})"
@@ -275,7 +291,8 @@ def _with_free(s: Screws, position_only: bool, free: int | None, lower: np.ndarr
     if len(qualifying) > 1:
         others = ", ".join(str(k + 1) for k in sorted(k for k, _ in qualifying[1:]))
         summary += f" (could be free instead: {others})"
-    return Family(first.code, first.case, first.reversed, j, summary), ""
+    exact = all(f.exact for f in probes[j])
+    return Family(first.code, first.case, first.reversed, j, summary, exact), ""
 
 
 def classify(s: Screws, position_only: bool = False, free: int | None = None, lower: np.ndarray | None = None,
