@@ -91,13 +91,23 @@ def ik(robot: Robot, target: Any = None, *, tip: str | None = None, base: str | 
 
 
 def _dedup_sorted(x: np.ndarray, seed: np.ndarray) -> np.ndarray:
-    """Indices of distinct rows of x (K, n), nearest the seed first."""
+    """Indices of distinct rows of x (K, n), nearest the seed first: a row is kept when it is farther than
+    DEDUP_TOL (in some variable) from every row kept before it. The distances are computed in one array
+    operation (all pairs up to 1024 rows, else each row against the kept ones), not pair by pair."""
     order = np.argsort(np.sum((x - seed) ** 2, axis=1), kind="stable")
-    kept: list[int] = []
-    for k in order:
-        if all(np.max(np.abs(x[k] - x[j])) > DEDUP_TOL for j in kept):
-            kept.append(int(k))
-    return np.array(kept, dtype=np.int64)
+    xs = x[order]
+    K = len(xs)
+    keep = np.ones(K, dtype=bool)
+    if K <= 1024:
+        near = np.max(np.abs(xs[:, None, :] - xs[None, :, :]), axis=2) <= DEDUP_TOL
+        near[np.tril_indices(K)] = False          # only earlier rows count, and not a row itself
+        if near.any():
+            for k in np.flatnonzero(near.any(axis=0)):
+                keep[k] = not np.any(near[:k, k] & keep[:k])
+    else:
+        for k in range(1, K):
+            keep[k] = not np.any(np.max(np.abs(xs[:k][keep[:k]] - xs[k]), axis=1) <= DEDUP_TOL)
+    return order[keep].astype(np.int64)
 
 
 def _reason(problem: IKProblem, i: int, any_candidate: bool, any_in_limits: bool, pos: float, rot: float,
