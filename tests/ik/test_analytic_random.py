@@ -293,3 +293,22 @@ def test_random_planar_arms_pose_and_position(seed: int) -> None:
     assert len(res.solutions) <= 2
     res = check_answer(robot, fk, q, "tool", FAMILIES["planar2"], position_only=True)
     assert np.min(wrapped_distance(res.solutions, q).max(axis=1)) <= 1e-6
+
+
+@settings(max_examples=6, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1))
+def test_nearly_ideal_lines_are_solved_to_rounding_by_newton_steps(seed: int) -> None:
+    """Axes 4 and 5 miss each other by 2e-8 m (a URDF written with rounded numbers): within the detection
+    tolerance, so the closed form of the ideal wrist applies, and the Newton steps on the true lines take
+    each solution from ~1e-8 to 1e-10."""
+    from robokin.ik.backends.analytic import analyse
+
+    rng = np.random.default_rng(seed)
+    rows = dh_rows("wrist-1", rng)
+    rows[3] = (2e-8, rows[3][1], rows[3][2])
+    text = random_urdf(rows, rng)
+    robot = robot_from_urdf_string(text)
+    fam = analyse(robot.compiled.chain(None, "tool")).family
+    assert fam is not None and not fam.exact
+    fk = PinFK(text, "tool", [f"j{i + 1}" for i in range(6)])
+    check_answer(robot, fk, _q(rng, 6), "tool", FAMILIES["wrist-1"], seed=_q(rng, 6))
