@@ -50,6 +50,21 @@ def _best(fn, repeats: int) -> float:
     return min(times)
 
 
+def _components(robot, tip: str, spec: WorkspaceSpec, chunks: int, acc: Accumulator) -> tuple[float, float, float]:
+    """The loop of a workspace run, each step timed: (drawing, FK of the tip, voxel counting) [s]."""
+    t_draw = t_fk = t_vox = 0.0
+    for i in range(chunks):
+        t0 = time.perf_counter()
+        Q = chunk_configurations(spec, i)
+        t1 = time.perf_counter()
+        T = robot.fk(Q, link=tip)
+        t2 = time.perf_counter()
+        acc.add_points(T[:, 0, 3], T[:, 1, 3], T[:, 2, 3])
+        t3 = time.perf_counter()
+        t_draw, t_fk, t_vox = t_draw + t1 - t0, t_fk + t2 - t1, t_vox + t3 - t2
+    return t_draw, t_fk, t_vox
+
+
 def _throughput_row(name: str, tip: str, chunks: int, rounds: int) -> None:
     robot = robokin.load(ROBOTS / name)
     cr = robot.compiled
@@ -58,32 +73,33 @@ def _throughput_row(name: str, tip: str, chunks: int, rounds: int) -> None:
     lo, hi = sampling_ranges(cr, variables)
     n = chunks * CHUNK_SIZE
     spec = WorkspaceSpec(tip, None, cr.dof, variables, tuple(lo), tuple(hi), n, CHUNK_SIZE, 0, ws.grid, 0.0)
-    Qs = [chunk_configurations(spec, i) for i in range(chunks)]
-    Ts = [robot.fk(Q, link=tip) for Q in Qs]
     acc = Accumulator(ws.grid)
-    # the four timings in alternation, round after round, so that a change of load falls on all alike
-    best = {"fk": np.inf, "draw": np.inf, "voxels": np.inf, "workspace": np.inf}
-    runs = {"fk": lambda: [robot.fk(Q, link=tip) for Q in Qs],
-            "draw": lambda: [chunk_configurations(spec, i) for i in range(chunks)],
-            "voxels": lambda: [acc.add_points(T[:, 0, 3], T[:, 1, 3], T[:, 2, 3]) for T in Ts],
-            "workspace": lambda: workspace(robot, tip, samples=n, manipulability_share=0.0)}
+    # the steps and the whole run in alternation, round after round, so that a change of load falls
+    # on both alike; the best round of each
+    steps = (np.inf, np.inf, np.inf)
+    t_ws = np.inf
     for _ in range(rounds):
-        for key, fn in runs.items():
-            best[key] = min(best[key], _best(fn, 1))
-    t_fk, t_ws = best["fk"], best["workspace"]
-    print(f"   {name:<14} {n / t_fk / 1e6:>7.2f} M/s {n / t_ws / 1e6:>6.2f} M/s {1 - t_fk / t_ws:>7.0%} "
-          f"{best['draw'] / t_ws:>9.0%} {best['voxels'] / t_ws:>8.0%}")
+        parts = _components(robot, tip, spec, chunks, acc)
+        if sum(parts) < sum(steps):
+            steps = parts
+        t_ws = min(t_ws, _best(lambda: workspace(robot, tip, samples=n, manipulability_share=0.0), 1))
+    t_draw, t_fk, t_vox = steps
+    rest = max(t_ws - sum(steps), 0.0)
+    print(f"   {name:<14} {n / t_fk / 1e6:>7.2f} M/s {n / t_ws / 1e6:>6.2f} M/s {t_fk / t_ws:>5.0%} "
+          f"{t_draw / t_ws:>9.0%} {t_vox / t_ws:>7.0%} {rest / t_ws:>6.0%}")
 
 
 def throughput(samples: int) -> None:
     chunks = max(1, samples // CHUNK_SIZE)
     print(f"\n1. samples per second, {chunks * CHUNK_SIZE:,} samples in chunks of {CHUNK_SIZE:,} "
           "(best of 7 rounds, timed in alternation)")
-    print(f"   {'robot':<14} {'FK only':>10} {'workspace':>10} {'not FK':>8} {'sampling':>9} {'voxels':>8}")
+    print(f"   {'robot':<14} {'FK of tip':>10} {'workspace':>10} {'FK':>5} {'sampling':>9} {'voxels':>7} "
+          f"{'rest':>6}")
     for name, tip in ARMS:
         _throughput_row(name, tip, chunks, 7)
-    print(f"   'not FK' is the share of the workspace run spent outside FK; 'voxels' the bookkeeping alone "
-          f"(target < {TARGET_BOOKKEEPING:.0%})")
+    print("   shares of the workspace run: FK of the tip, drawing configurations, counting voxels, and the rest\n"
+          "   (pilot sample, merging partial grids, the measure); the bookkeeping (voxels + rest) target is "
+          f"< {TARGET_BOOKKEEPING:.0%}")
 
 
 _CHILD = """

@@ -69,8 +69,13 @@ def open_client(address: str | None = None, workers: int | None = None, *,
         import dask
 
         # no dashboard; the scheduler's small HTTP server on a free port, not on 8787; no active
-        # memory manager, which would drop the workers' replicas of the broadcast robot
-        with dask.config.set({"distributed.scheduler.active-memory-manager.start": False}):
+        # memory manager, which would drop the workers' replicas of the broadcast robot; workers
+        # without Dask's MALLOC_TRIM_THRESHOLD_, which returns every freed chunk array to the
+        # system and costs a quarter of the CPU time of a task in page faults
+        environ = {k: v for k, v in dask.config.get("distributed.nanny.pre-spawn-environ", {}).items()
+                   if k != "MALLOC_TRIM_THRESHOLD_"}
+        with dask.config.set({"distributed.scheduler.active-memory-manager.start": False,
+                              "distributed.nanny.pre-spawn-environ": environ}):
             cluster = distributed.LocalCluster(
                 n_workers=workers, threads_per_worker=1, processes=processes, dashboard_address=None,
                 silence_logs=logging.ERROR, scheduler_kwargs={"dashboard": False, "dashboard_address": "127.0.0.1:0"})

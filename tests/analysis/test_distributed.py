@@ -157,3 +157,10 @@ def test_cluster_flags_need_a_batch(run):
     r = run("ik", ROBOTS / "puma560.urdf", "--tip", "link6", "--xyz", "0.3 0.1 0.4", "--workers", "2")
     assert r.exit_code == 2
     assert "--dask and --workers run a batch: give the targets with --input" in r.stderr
+
+
+def test_workers_keep_freed_memory_and_one_thread(cluster_client):
+    """LocalCluster workers start without Dask's MALLOC_TRIM_THRESHOLD_ (page faults on every
+    chunk array) but keep its one-thread limits for the numeric libraries."""
+    seen = cluster_client.run(lambda: (os.environ.get("MALLOC_TRIM_THRESHOLD_"), os.environ.get("OMP_NUM_THREADS")))
+    assert set(seen.values()) == {(None, "1")}
