@@ -15,7 +15,9 @@ with ``__``. Two layers replace that here:
    construct.
 2. :func:`compile_expression` rewrites the checked tree so that ``f(x)`` runs as
    ``__robokin_call(f, x)``, ``a.b`` as ``__robokin_attr(a, 'b')`` and ``a[k]`` as
-   ``__robokin_item(a)[k]``. The helpers come from :func:`make_helpers`: a call goes through only
+   ``__robokin_item(a)[k]``, and each operand of a binary operator passes ``__robokin_operand``,
+   which refuses types and functions (``None | str`` would build a ``types.UnionType``, an object
+   no xacro file needs). The helpers come from :func:`make_helpers`: a call goes through only
    to a whitelisted function (by identity), a whitelisted type, or a whitelisted method bound to a
    plain value, and never with a function as an argument (so nothing calls back); an attribute is
    served only from a whitelisted namespace, a data namespace (YAML, ``xacro:include ns=``) or a
@@ -40,6 +42,7 @@ __all__ = [
     "ForbiddenExpression", "check_expression", "guard_tree", "compile_expression", "make_helpers",
     "evaluate", "Scope", "Helpers", "PYTHON_NAMESPACE", "CALLABLE_NAMES", "XACRO_NAMESPACE",
     "MATH_NAMES", "SAFE_METHODS", "VALUE_TYPES", "CALL_HELPER", "ATTR_HELPER", "ITEM_HELPER",
+    "OPERAND_HELPER",
 ]
 
 
@@ -50,6 +53,7 @@ class ForbiddenExpression(Exception):
 CALL_HELPER = "__robokin_call"
 ATTR_HELPER = "__robokin_attr"
 ITEM_HELPER = "__robokin_item"
+OPERAND_HELPER = "__robokin_operand"
 
 #: Constructs refused outright, with the name used in the message.
 _FORBIDDEN_NODES: dict[type[ast.AST], str] = {
@@ -256,6 +260,13 @@ class _Guarded(ast.NodeTransformer):
         return ast.copy_location(ast.Call(ast.Name(ATTR_HELPER, ast.Load()),
                                           [value, ast.Constant(node.attr)], []), node)
 
+    def visit_BinOp(self, node: ast.BinOp) -> ast.AST:
+        def operand(value: ast.expr) -> ast.expr:
+            return ast.copy_location(ast.Call(ast.Name(OPERAND_HELPER, ast.Load()), [self.visit(value)], []),
+                                     value)
+
+        return ast.copy_location(ast.BinOp(operand(node.left), node.op, operand(node.right)), node)
+
     def visit_Subscript(self, node: ast.Subscript) -> ast.AST:
         value = self.visit(node.value)
         subject = ast.copy_location(ast.Call(ast.Name(ITEM_HELPER, ast.Load()), [value], []), node)
@@ -264,8 +275,9 @@ class _Guarded(ast.NodeTransformer):
 
 def guard_tree(tree: ast.Expression) -> ast.Expression:
     """``tree`` with every call ``f(x)`` turned into ``__robokin_call(f, x)``, every attribute
-    ``a.b`` into ``__robokin_attr(a, 'b')`` and every subscript ``a[k]`` into
-    ``__robokin_item(a)[k]`` (a new tree; ``tree`` is left as it was)."""
+    ``a.b`` into ``__robokin_attr(a, 'b')``, every subscript ``a[k]`` into
+    ``__robokin_item(a)[k]`` and every operand ``a`` of ``a + b`` into ``__robokin_operand(a)``
+    (a new tree; ``tree`` is left as it was)."""
     import copy
 
     return ast.fix_missing_locations(_Guarded().visit(copy.deepcopy(tree)))
@@ -310,6 +322,7 @@ class Helpers:
     call: Callable[..., Any]
     attr: Callable[[Any, str], Any]
     item: Callable[[Any], Any]
+    operand: Callable[[Any], Any]
 
 
 def evaluate(code: Any, scope: Any, helpers: Helpers) -> Any:
@@ -321,7 +334,7 @@ def evaluate(code: Any, scope: Any, helpers: Helpers) -> Any:
         helpers: from :func:`make_helpers`.
     """
     return eval(code, {"__builtins__": {}, CALL_HELPER: helpers.call, ATTR_HELPER: helpers.attr,
-                       ITEM_HELPER: helpers.item}, scope)
+                       ITEM_HELPER: helpers.item, OPERAND_HELPER: helpers.operand}, scope)
 
 
 def make_helpers(callables: Iterable[Any], namespaces: Mapping[int, frozenset[str]] | None = None,
@@ -378,7 +391,12 @@ def make_helpers(callables: Iterable[Any], namespaces: Mapping[int, frozenset[st
             return obj
         raise refuse(f"subscripting {_describe(obj)}")
 
-    return Helpers(call, attr, item)
+    def operand(value: Any) -> Any:
+        if isinstance(value, (type, types.ModuleType)) or callable(value):
+            raise refuse(f"{_describe(value)} as an operand of an operator")
+        return value
+
+    return Helpers(call, attr, item, operand)
 
 
 def _lookup(table: Any, name: str) -> Any:

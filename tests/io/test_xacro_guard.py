@@ -202,6 +202,10 @@ def test_guarded_code_computes_what_xacro_computes(env, source, expected):
     ("list[int]", "subscripting the type 'list'"),
     ("dict[str, int]", "subscripting the type 'dict'"),
     ("python.type", "python.type"),
+    # found by the fuzz test: `|` on types builds a types.UnionType, an object outside the whitelist
+    ("None | str", "the type 'str' as an operand of an operator"),
+    ("int | float", "the type 'int' as an operand of an operator"),
+    ("len + 1", "the function 'len' as an operand of an operator"),
 ])
 def test_what_the_tree_cannot_show_is_refused_when_it_runs(env, source, reason):
     if reason is None:
