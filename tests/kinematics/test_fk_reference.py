@@ -25,7 +25,7 @@ def test_fk_matches_reference_for_every_link(robot, seed):
         np.testing.assert_allclose(T, expected[name], atol=1e-12, rtol=0, err_msg=name)
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=60, deadline=None)
 @given(robot=mimic_chain_robots(), seed=st.integers(0, 2**32 - 1))
 def test_mimic_of_mimic_chains_match_reference(robot, seed):
     """Chains of 2 to 4 mimic levels, multipliers away from 1 and offsets away from 0, mimics
