@@ -24,13 +24,14 @@ _BLOCK = 64   # configurations per block: a block's frames (L x 12 x 64 doubles)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _frames(q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off, F):
-    """F [L, 12] <- T_world_link (top 3 rows, row-major) of every link for one configuration q [dof]."""
-    L = parent.shape[0]
+def _frames(q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off, needed,
+            F):
+    """F [L, 12] <- T_world_link (top 3 rows, row-major) of the links ``needed`` (ascending, the root
+    left out; their parents come first) for one configuration q [dof]."""
     for e in range(12):
         F[0, e] = 0.0
     F[0, 0] = F[0, 5] = F[0, 10] = 1.0
-    for link in range(1, L):
+    for link in needed:
         P = parent[link]
         r00, r01, r02, p0 = F[P, 0], F[P, 1], F[P, 2], F[P, 3]
         r10, r11, r12, p1 = F[P, 4], F[P, 5], F[P, 6], F[P, 7]
@@ -104,9 +105,9 @@ def _frames(q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, ax
 
 @njit(cache=True, nogil=True, error_model="numpy", parallel=True)
 def tree_fk_batch(Q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off,
-                  targets, out):
+                  targets, needed, out):
     """out [K, N, 4, 4] <- T_world_link of the target links (``targets`` [K] link indices) for
-    every configuration of Q [N, dof].
+    every configuration of Q [N, dof]; ``needed`` lists the targets' ancestries (see _frames).
 
     Structure of arrays: blocks of _BLOCK configurations run in parallel; within a block every
     frame entry is a row of _BLOCK values, and each step of the tree walk is a loop over the block
@@ -127,7 +128,7 @@ def tree_fk_batch(Q, parent, origin, origin_kind, perm, sign, m_start, m_end, ki
             val = 1.0 if e == 0 or e == 5 or e == 10 else 0.0
             for b in range(nb):
                 F[0, e, b] = val
-        for link in range(1, L):
+        for link in needed:
             P = parent[link]
             G = F[link]
             H = F[P]
@@ -223,11 +224,12 @@ def tree_fk_batch(Q, parent, origin, origin_kind, perm, sign, m_start, m_end, ki
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def tree_fk_one(q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off,
-                targets, out):
+                targets, needed, out):
     """out [K, 4, 4] <- T_world_link of the target links for one configuration q [dof]."""
     L = parent.shape[0]
     F = np.empty((L, 12))
-    _frames(q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off, F)
+    _frames(q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off, needed,
+            F)
     for k in range(targets.shape[0]):
         t = targets[k]
         for r in range(3):

@@ -75,14 +75,19 @@ def kernel_poses(cr: CompiledRobot, q: np.ndarray, targets: tuple[int, ...] | No
     """T_world_link by the compiled kernel: (K, 4, 4) for q (dof,), (K, N, 4, 4) for q (N, dof)."""
     from . import _tree_kernels as TK
 
-    index = np.arange(len(cr.links), dtype=np.int64) if targets is None else np.array(targets, dtype=np.int64)
+    if targets is None:
+        index = needed = np.arange(len(cr.links), dtype=np.int64)
+        needed = needed[1:]
+    else:
+        index = np.array(targets, dtype=np.int64)
+        needed = np.array([i for i in cr.ancestry(targets) if i > 0], dtype=np.int64)
     args = cr.arrays().kernel_args()
     if q.ndim == 1:
         out = np.empty((len(index), 4, 4))
-        TK.tree_fk_one(np.ascontiguousarray(q, dtype=float), *args, index, out)
+        TK.tree_fk_one(np.ascontiguousarray(q, dtype=float), *args, index, needed, out)
         return out
     out = np.empty((len(index), q.shape[0], 4, 4))
-    TK.tree_fk_batch(np.ascontiguousarray(q, dtype=float), *args, index, out)
+    TK.tree_fk_batch(np.ascontiguousarray(q, dtype=float), *args, index, needed, out)
     return out
 
 
