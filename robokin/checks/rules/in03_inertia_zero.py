@@ -19,7 +19,8 @@ class InertiaZeroWithMass(Rule):
     moment is within 1e-12 kg m^2 of zero. The tolerance is an absolute floor, since a tensor's
     own scale cannot tell noise from signal; it lies far below any physical link (a 1 g part of
     0.03 mm radius) and far above the rounding CAD exporters leave (``ixy="2.4e-35"`` with every
-    other entry 0 is a point mass, not an ill-conditioned tensor, IN04).
+    other entry 0 is a point mass, not an ill-conditioned tensor, IN04). Applies to every URDF
+    version (urdfdom checks no inertia in any).
 
     Why: a point mass cannot be rotated by a torque without infinite angular acceleration.
     MuJoCo refuses moving bodies with zero inertia, Gazebo's solvers go unstable, ODE divides by

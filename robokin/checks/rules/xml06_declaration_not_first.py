@@ -16,7 +16,8 @@ class XmlDeclarationNotFirst(Rule):
     Why: XML allows nothing before ``<?xml ...?>``, not even a newline. libxml2 (lxml, yourdfpy,
     Gazebo's parsers) refuses the file ("XML declaration allowed only at the start of the
     document"); urdfdom's TinyXML2 skips the blank text and loads it. Usually a generator wrote
-    a newline first; delete it (or the declaration, which URDF does not need).
+    a newline first; delete it (or the declaration, which URDF does not need). Applies to every
+    URDF version: this is about the XML.
 
     Fails:
         (a blank first line)

@@ -19,7 +19,8 @@ class NamespacePrefixUndeclared(Rule):
     namespace-aware parser (libxml2, lxml, yourdfpy, Python's ElementTree) refuses it as not
     namespace-well-formed. robokin keeps the prefixed elements and attributes verbatim (``convert``
     writes them back) and reports one finding per prefix, at its first use. Declare the prefix
-    on ``<robot>``; for Drake it is ``xmlns:drake="http://drake.mit.edu"``.
+    on ``<robot>``; for Drake it is ``xmlns:drake="http://drake.mit.edu"``. Applies to every URDF
+    version.
 
     Fails:
         <robot name="r">
