@@ -143,8 +143,31 @@ class IKProblem:
         return total
 
 
+def _one_pose(T: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool, bool] | None:
+    """_as_targets for one (4, 4) rigid transform, checked in plain floats; None to take the general path
+    (which explains what is wrong)."""
+    t = T.tolist()
+    if not all(math.isfinite(v) for row in t for v in row) or t[3] != [0.0, 0.0, 0.0, 1.0]:
+        return None
+    r = [row[:3] for row in t[:3]]
+    for i in range(3):
+        for j in range(i, 3):
+            dot = r[i][0] * r[j][0] + r[i][1] * r[j][1] + r[i][2] * r[j][2]
+            if abs(dot - (1.0 if i == j else 0.0)) > _ROTATION_TOL:
+                return None
+    det = (r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1]) - r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0])
+           + r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0]))
+    if det < 0:
+        return None
+    return T[None, :3, :3].copy(), T[None, :3, 3].copy(), False, False
+
+
 def _as_targets(target: Any) -> tuple[np.ndarray, np.ndarray, bool, bool]:
     """(R (N,3,3), p (N,3), batched, position_only) from (4,4), (N,4,4), (3,) or (N,3)."""
+    if isinstance(target, np.ndarray) and target.shape == (4, 4) and target.dtype == np.float64:
+        fast = _one_pose(target)
+        if fast is not None:
+            return fast
     try:
         T = np.asarray(target, dtype=float)
     except (TypeError, ValueError) as exc:
@@ -162,7 +185,9 @@ def _as_targets(target: Any) -> tuple[np.ndarray, np.ndarray, bool, bool]:
     T = T.reshape(-1, 4, 4)
     R = T[:, :3, :3]
     ortho = np.abs(R @ np.swapaxes(R, 1, 2) - np.eye(3)).max(axis=(1, 2))
-    det = np.einsum("ni,ni->n", R[:, 0], np.cross(R[:, 1], R[:, 2]))
+    det = (R[:, 0, 0] * (R[:, 1, 1] * R[:, 2, 2] - R[:, 1, 2] * R[:, 2, 1])
+           - R[:, 0, 1] * (R[:, 1, 0] * R[:, 2, 2] - R[:, 1, 2] * R[:, 2, 0])
+           + R[:, 0, 2] * (R[:, 1, 0] * R[:, 2, 1] - R[:, 1, 1] * R[:, 2, 0]))
     bad = np.flatnonzero((ortho > _ROTATION_TOL) | (det < 0))
     if bad.size:
         which = f"target {bad[0]}" if batched else "the target"

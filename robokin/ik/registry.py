@@ -52,6 +52,8 @@ class SolverEntry:
     def available(self) -> bool:
         if self.error is not None:
             return False
+        if self._instance is not None:   # built once: its modules imported
+            return True
         return all(_importable(m) for m in self.requires)
 
     def missing(self) -> list[str]:

@@ -3,12 +3,12 @@
 Nothing a backend claims is believed. Each candidate configuration is put into the full robot
 vector, its continuous joints are wrapped to within pi of the seed, it is dropped if any chain
 variable (or a mimic joint that follows one) leaves its limits, and its errors are recomputed with
-the generated FK of :mod:`robokin.kinematics` (not the IK kernels' FK).
+the compiled tree FK of :mod:`robokin.kinematics` (``kernel_poses``: its own code, not the chain
+kernels the numeric backends iterate with) and compiled residuals.
 """
 
 from __future__ import annotations
 
-import math
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -20,7 +20,6 @@ __all__ = ["rotation_vectors", "residuals", "wrap_near", "full_vectors", "verify
 
 #: slack on the limits for values a backend put exactly on a bound (then clamped onto it)
 LIMIT_SLACK = 1e-10
-_SCALAR_UP_TO = 16
 
 
 def rotation_vectors(R: np.ndarray) -> np.ndarray:
@@ -56,20 +55,6 @@ def residuals(T: np.ndarray, R_target: np.ndarray, p_target: np.ndarray, weights
     return pos, rot
 
 
-def _scalar_residual(T: np.ndarray, R_target: np.ndarray, p_target: np.ndarray, rotation: bool
-                     ) -> tuple[float, float]:
-    """||p - p_t|| and the angle of R_t^T R (0 without ``rotation``), in plain floats."""
-    t, r, pt = T.tolist(), R_target.tolist(), p_target.tolist()
-    pos = math.sqrt((t[0][3] - pt[0]) ** 2 + (t[1][3] - pt[1]) ** 2 + (t[2][3] - pt[2]) ** 2)
-    if not rotation:
-        return pos, 0.0
-    # E = R_t^T R: its trace and its antisymmetric part give the angle
-    E = [[r[0][i] * t[0][j] + r[1][i] * t[1][j] + r[2][i] * t[2][j] for j in range(3)] for i in range(3)]
-    v = math.sqrt((E[2][1] - E[1][2]) ** 2 + (E[0][2] - E[2][0]) ** 2 + (E[1][0] - E[0][1]) ** 2) / 2
-    c = (E[0][0] + E[1][1] + E[2][2] - 1.0) / 2
-    return pos, math.atan2(v, c)
-
-
 def wrap_near(x: np.ndarray, reference: np.ndarray, continuous: np.ndarray) -> np.ndarray:
     """x with its continuous entries moved by multiples of 2 pi to within pi of ``reference``."""
     d = x - reference
@@ -98,19 +83,14 @@ def verify(problem: IKProblem, x: np.ndarray, target_index: np.ndarray
     in_limits = np.all((x >= lo - LIMIT_SLACK) & (x <= hi + LIMIT_SLACK), axis=1)
     x = np.clip(x, lo, hi)
     q = full_vectors(problem, x, target_index)
-    base = problem.base if problem.base != problem.compiled.links[0].name else None
-    w = problem.weights
-    if len(q) <= _SCALAR_UP_TO and (np.all(w > 0) or (np.all(w[:3] > 0) and not np.any(w[3:] > 0))):
-        # few candidates and whole-vector errors: the scalar generated FK and plain floats
-        pos, rot = np.empty(len(q)), np.empty(len(q))
-        for k, (qi, i) in enumerate(zip(q, target_index)):
-            T = problem.robot.fk(qi, link=problem.tip, base=base)
-            pos[k], rot[k] = _scalar_residual(T, problem.R_target[i], problem.p_target[i], bool(w[3] > 0))
-    else:
-        if len(q) <= _SCALAR_UP_TO:
-            T = np.array([problem.robot.fk(qi, link=problem.tip, base=base) for qi in q]).reshape(-1, 4, 4)
-        else:
-            T = problem.robot.fk(q, link=problem.tip, base=base)
-        pos, rot = residuals(T, problem.R_target[target_index], problem.p_target[target_index], w)
+    from ..kinematics.fk import kernel_poses
+    from ._verify_kernel import pose_residuals
+
+    cr = problem.compiled
+    tip, base = cr.link_index[problem.tip], cr.link_index[problem.base]
+    poses = kernel_poses(cr, q, (tip, base) if base != 0 else (tip,))
+    pos, rot = np.empty(len(q)), np.empty(len(q))
+    pose_residuals(poses[0], poses[-1], base != 0, np.ascontiguousarray(problem.R_target[target_index]),
+                   np.ascontiguousarray(problem.p_target[target_index]), problem.weights, pos, rot)
     ok = in_limits & (pos <= problem.tol_pos) & (rot <= problem.tol_rot)
     return x, in_limits, pos, rot, ok

@@ -18,7 +18,7 @@ from numba import njit, prange
 
 from ._sincos import SINCOS_LIMIT, sincos_block
 
-__all__ = ["tree_fk_batch", "tree_fk_one"]
+__all__ = ["tree_fk_batch", "tree_fk_serial", "tree_fk_one"]
 
 _BLOCK = 64   # configurations per block: a block's frames (L x 12 x 64 doubles) stay in cache
 
@@ -103,6 +103,117 @@ def _frames(q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, ax
         F[link, 8], F[link, 9], F[link, 10], F[link, 11] = r20, r21, r22, p2
 
 
+@njit(cache=True, nogil=True, error_model="numpy")
+def _block(blk, Q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off,
+           targets, needed, out):
+    """Block ``blk`` of tree_fk_batch: configurations blk * _BLOCK onwards (see tree_fk_batch)."""
+    N = Q.shape[0]
+    L = parent.shape[0]
+    K = targets.shape[0]
+    n0 = blk * _BLOCK
+    nb = min(_BLOCK, N - n0)
+    F = np.empty((L, 12, _BLOCK))
+    v = np.empty(_BLOCK)
+    c = np.empty(_BLOCK)
+    s = np.empty(_BLOCK)
+    for e in range(12):
+        val = 1.0 if e == 0 or e == 5 or e == 10 else 0.0
+        for b in range(nb):
+            F[0, e, b] = val
+    for link in needed:
+        P = parent[link]
+        G = F[link]
+        H = F[P]
+        for e in range(12):
+            for b in range(nb):
+                G[e, b] = H[e, b]
+        k = origin_kind[link]
+        if k != 0:
+            o0, o1, o2 = origin[link, 0, 3], origin[link, 1, 3], origin[link, 2, 3]
+            for r in range(3):
+                for b in range(nb):
+                    G[4 * r + 3, b] += G[4 * r, b] * o0 + G[4 * r + 1, b] * o1 + G[4 * r + 2, b] * o2
+            if k == 2:
+                p0, p1, p2 = perm[link, 0], perm[link, 1], perm[link, 2]
+                s0, s1, s2 = sign[link, 0], sign[link, 1], sign[link, 2]
+                for r in range(3):
+                    for b in range(nb):
+                        a0 = G[4 * r + p0, b]
+                        a1 = G[4 * r + p1, b]
+                        a2 = G[4 * r + p2, b]
+                        G[4 * r, b] = s0 * a0
+                        G[4 * r + 1, b] = s1 * a1
+                        G[4 * r + 2, b] = s2 * a2
+            elif k == 3:
+                c00, c01, c02 = origin[link, 0, 0], origin[link, 0, 1], origin[link, 0, 2]
+                c10, c11, c12 = origin[link, 1, 0], origin[link, 1, 1], origin[link, 1, 2]
+                c20, c21, c22 = origin[link, 2, 0], origin[link, 2, 1], origin[link, 2, 2]
+                for r in range(3):
+                    for b in range(nb):
+                        a0 = G[4 * r, b]
+                        a1 = G[4 * r + 1, b]
+                        a2 = G[4 * r + 2, b]
+                        G[4 * r, b] = a0 * c00 + a1 * c10 + a2 * c20
+                        G[4 * r + 1, b] = a0 * c01 + a1 * c11 + a2 * c21
+                        G[4 * r + 2, b] = a0 * c02 + a1 * c12 + a2 * c22
+        for m in range(m_start[link], m_end[link]):
+            mu, of, vi = mult[m], off[m], var[m]
+            big = 0.0
+            for b in range(nb):
+                v[b] = mu * Q[n0 + b, vi] + of
+                big = max(big, abs(v[b]))
+            code = axis_code[m]
+            if kind[m] == 0:
+                if big < SINCOS_LIMIT:
+                    sincos_block(v, c, s, nb)
+                else:
+                    for b in range(nb):
+                        c[b], s[b] = math.cos(v[b]), math.sin(v[b])
+                if code >= 3 and code < 6:
+                    for b in range(nb):
+                        s[b] = -s[b]
+                    code -= 3
+                if code < 3:
+                    i = (code + 1) % 3
+                    j = (code + 2) % 3
+                    for r in range(3):
+                        for b in range(nb):
+                            a = G[4 * r + i, b]
+                            bb = G[4 * r + j, b]
+                            G[4 * r + i, b] = c[b] * a + s[b] * bb
+                            G[4 * r + j, b] = c[b] * bb - s[b] * a
+                else:  # Rodrigues: R <- R (c I + s [k]x + (1 - c) k k^T)
+                    x, y, z = axis[m, 0], axis[m, 1], axis[m, 2]
+                    for r in range(3):
+                        for b in range(nb):
+                            cb, sb = c[b], s[b]
+                            o = 1.0 - cb
+                            a0 = G[4 * r, b]
+                            a1 = G[4 * r + 1, b]
+                            a2 = G[4 * r + 2, b]
+                            G[4 * r, b] = (a0 * (cb + o * x * x) + a1 * (o * x * y + sb * z)
+                                           + a2 * (o * x * z - sb * y))
+                            G[4 * r + 1, b] = (a0 * (o * x * y - sb * z) + a1 * (cb + o * y * y)
+                                               + a2 * (o * y * z + sb * x))
+                            G[4 * r + 2, b] = (a0 * (o * x * z + sb * y) + a1 * (o * y * z - sb * x)
+                                               + a2 * (cb + o * z * z))
+            else:
+                x, y, z = axis[m, 0], axis[m, 1], axis[m, 2]
+                for r in range(3):
+                    for b in range(nb):
+                        G[4 * r + 3, b] += v[b] * (G[4 * r, b] * x + G[4 * r + 1, b] * y + G[4 * r + 2, b] * z)
+    for kk in range(K):
+        t = targets[kk]
+        for b in range(nb):
+            n = n0 + b
+            for e in range(12):
+                out[kk, n, e // 4, e % 4] = F[t, e, b]
+            out[kk, n, 3, 0] = 0.0
+            out[kk, n, 3, 1] = 0.0
+            out[kk, n, 3, 2] = 0.0
+            out[kk, n, 3, 3] = 1.0
+
+
 @njit(cache=True, nogil=True, error_model="numpy", parallel=True)
 def tree_fk_batch(Q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off,
                   targets, needed, out):
@@ -113,113 +224,18 @@ def tree_fk_batch(Q, parent, origin, origin_kind, perm, sign, m_start, m_end, ki
     frame entry is a row of _BLOCK values, and each step of the tree walk is a loop over the block
     with no branch inside, which the compiler vectorises (sin and cos included, see _sincos).
     """
-    N = Q.shape[0]
-    L = parent.shape[0]
-    K = targets.shape[0]
-    nblocks = (N + _BLOCK - 1) // _BLOCK
-    for blk in prange(nblocks):
-        n0 = blk * _BLOCK
-        nb = min(_BLOCK, N - n0)
-        F = np.empty((L, 12, _BLOCK))
-        v = np.empty(_BLOCK)
-        c = np.empty(_BLOCK)
-        s = np.empty(_BLOCK)
-        for e in range(12):
-            val = 1.0 if e == 0 or e == 5 or e == 10 else 0.0
-            for b in range(nb):
-                F[0, e, b] = val
-        for link in needed:
-            P = parent[link]
-            G = F[link]
-            H = F[P]
-            for e in range(12):
-                for b in range(nb):
-                    G[e, b] = H[e, b]
-            k = origin_kind[link]
-            if k != 0:
-                o0, o1, o2 = origin[link, 0, 3], origin[link, 1, 3], origin[link, 2, 3]
-                for r in range(3):
-                    for b in range(nb):
-                        G[4 * r + 3, b] += G[4 * r, b] * o0 + G[4 * r + 1, b] * o1 + G[4 * r + 2, b] * o2
-                if k == 2:
-                    p0, p1, p2 = perm[link, 0], perm[link, 1], perm[link, 2]
-                    s0, s1, s2 = sign[link, 0], sign[link, 1], sign[link, 2]
-                    for r in range(3):
-                        for b in range(nb):
-                            a0 = G[4 * r + p0, b]
-                            a1 = G[4 * r + p1, b]
-                            a2 = G[4 * r + p2, b]
-                            G[4 * r, b] = s0 * a0
-                            G[4 * r + 1, b] = s1 * a1
-                            G[4 * r + 2, b] = s2 * a2
-                elif k == 3:
-                    c00, c01, c02 = origin[link, 0, 0], origin[link, 0, 1], origin[link, 0, 2]
-                    c10, c11, c12 = origin[link, 1, 0], origin[link, 1, 1], origin[link, 1, 2]
-                    c20, c21, c22 = origin[link, 2, 0], origin[link, 2, 1], origin[link, 2, 2]
-                    for r in range(3):
-                        for b in range(nb):
-                            a0 = G[4 * r, b]
-                            a1 = G[4 * r + 1, b]
-                            a2 = G[4 * r + 2, b]
-                            G[4 * r, b] = a0 * c00 + a1 * c10 + a2 * c20
-                            G[4 * r + 1, b] = a0 * c01 + a1 * c11 + a2 * c21
-                            G[4 * r + 2, b] = a0 * c02 + a1 * c12 + a2 * c22
-            for m in range(m_start[link], m_end[link]):
-                mu, of, vi = mult[m], off[m], var[m]
-                big = 0.0
-                for b in range(nb):
-                    v[b] = mu * Q[n0 + b, vi] + of
-                    big = max(big, abs(v[b]))
-                code = axis_code[m]
-                if kind[m] == 0:
-                    if big < SINCOS_LIMIT:
-                        sincos_block(v, c, s, nb)
-                    else:
-                        for b in range(nb):
-                            c[b], s[b] = math.cos(v[b]), math.sin(v[b])
-                    if code >= 3 and code < 6:
-                        for b in range(nb):
-                            s[b] = -s[b]
-                        code -= 3
-                    if code < 3:
-                        i = (code + 1) % 3
-                        j = (code + 2) % 3
-                        for r in range(3):
-                            for b in range(nb):
-                                a = G[4 * r + i, b]
-                                bb = G[4 * r + j, b]
-                                G[4 * r + i, b] = c[b] * a + s[b] * bb
-                                G[4 * r + j, b] = c[b] * bb - s[b] * a
-                    else:  # Rodrigues: R <- R (c I + s [k]x + (1 - c) k k^T)
-                        x, y, z = axis[m, 0], axis[m, 1], axis[m, 2]
-                        for r in range(3):
-                            for b in range(nb):
-                                cb, sb = c[b], s[b]
-                                o = 1.0 - cb
-                                a0 = G[4 * r, b]
-                                a1 = G[4 * r + 1, b]
-                                a2 = G[4 * r + 2, b]
-                                G[4 * r, b] = (a0 * (cb + o * x * x) + a1 * (o * x * y + sb * z)
-                                               + a2 * (o * x * z - sb * y))
-                                G[4 * r + 1, b] = (a0 * (o * x * y - sb * z) + a1 * (cb + o * y * y)
-                                                   + a2 * (o * y * z + sb * x))
-                                G[4 * r + 2, b] = (a0 * (o * x * z + sb * y) + a1 * (o * y * z - sb * x)
-                                                   + a2 * (cb + o * z * z))
-                else:
-                    x, y, z = axis[m, 0], axis[m, 1], axis[m, 2]
-                    for r in range(3):
-                        for b in range(nb):
-                            G[4 * r + 3, b] += v[b] * (G[4 * r, b] * x + G[4 * r + 1, b] * y + G[4 * r + 2, b] * z)
-        for kk in range(K):
-            t = targets[kk]
-            for b in range(nb):
-                n = n0 + b
-                for e in range(12):
-                    out[kk, n, e // 4, e % 4] = F[t, e, b]
-                out[kk, n, 3, 0] = 0.0
-                out[kk, n, 3, 1] = 0.0
-                out[kk, n, 3, 2] = 0.0
-                out[kk, n, 3, 3] = 1.0
+    for blk in prange((Q.shape[0] + _BLOCK - 1) // _BLOCK):
+        _block(blk, Q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off,
+               targets, needed, out)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def tree_fk_serial(Q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off,
+                   targets, needed, out):
+    """tree_fk_batch on the calling thread (for a few configurations, where waking threads costs more)."""
+    for blk in range((Q.shape[0] + _BLOCK - 1) // _BLOCK):
+        _block(blk, Q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off,
+               targets, needed, out)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")

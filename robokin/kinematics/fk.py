@@ -59,6 +59,8 @@ def _index(cr: CompiledRobot, link: str) -> int:
 KERNEL_BATCH = 200_000
 #: links from which every FK goes to the compiled kernel (generated code grows with the tree)
 KERNEL_LINKS = 1_000
+#: batches up to this size run on the calling thread (waking the thread pool costs more)
+_SERIAL_UP_TO = 256
 
 
 def use_kernel(cr: CompiledRobot, n: int | None) -> bool:
@@ -75,19 +77,25 @@ def kernel_poses(cr: CompiledRobot, q: np.ndarray, targets: tuple[int, ...] | No
     """T_world_link by the compiled kernel: (K, 4, 4) for q (dof,), (K, N, 4, 4) for q (N, dof)."""
     from . import _tree_kernels as TK
 
-    if targets is None:
-        index = needed = np.arange(len(cr.links), dtype=np.int64)
-        needed = needed[1:]
-    else:
-        index = np.array(targets, dtype=np.int64)
-        needed = np.array([i for i in cr.ancestry(targets) if i > 0], dtype=np.int64)
+    key = ("kernel targets", targets)
+    cached = cr._functions.get(key)
+    if cached is None:
+        if targets is None:
+            index = np.arange(len(cr.links), dtype=np.int64)
+            needed = index[1:]
+        else:
+            index = np.array(targets, dtype=np.int64)
+            needed = np.array([i for i in cr.ancestry(targets) if i > 0], dtype=np.int64)
+        cached = cr._functions[key] = (index, needed)
+    index, needed = cached
     args = cr.arrays().kernel_args()
     if q.ndim == 1:
         out = np.empty((len(index), 4, 4))
         TK.tree_fk_one(np.ascontiguousarray(q, dtype=float), *args, index, needed, out)
         return out
     out = np.empty((len(index), q.shape[0], 4, 4))
-    TK.tree_fk_batch(np.ascontiguousarray(q, dtype=float), *args, index, needed, out)
+    run = TK.tree_fk_batch if q.shape[0] > _SERIAL_UP_TO else TK.tree_fk_serial
+    run(np.ascontiguousarray(q, dtype=float), *args, index, needed, out)
     return out
 
 

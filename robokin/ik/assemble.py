@@ -1,0 +1,213 @@
+"""From a backend's candidates to the result: verify, keep what is valid, order, deduplicate.
+
+Shared by every backend. Vectorised over targets and candidates: a Python step is taken only per
+target that failed (to write its reason), and per target when a backend proposes more than
+``_PAIRWISE_UP_TO`` candidates (the 2 pi copies of wide joint ranges), where the pairwise
+comparison would not fit in memory for a whole batch.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from .result import IKBatchResult, IKResult
+from .verify import verify
+
+if TYPE_CHECKING:
+    from .backend import Candidates
+    from .problem import IKProblem
+
+__all__ = ["assemble", "DEDUP_TOL", "distinct_nearest_first"]
+
+#: candidates closer than this in every chain variable [rad, m] are one solution
+DEDUP_TOL = 1e-6
+_PAIRWISE_UP_TO = 64
+_PAIRWISE_CELLS = 4_000_000   # N * K * K * n per chunk of targets
+
+
+def distinct_nearest_first(x: np.ndarray, seed: np.ndarray) -> np.ndarray:
+    """Indices of distinct rows of x (K, n), nearest the seed first: a row is kept when it is farther
+    than DEDUP_TOL (in some variable) from every row kept before it."""
+    order = np.argsort(np.sum((x - seed) ** 2, axis=1), kind="stable")
+    xs = x[order]
+    K = len(xs)
+    if K <= _PAIRWISE_UP_TO:  # all pairs at once, then the greedy pass on plain Python booleans
+        near = (np.max(np.abs(xs[:, None, :] - xs[None, :, :]), axis=2) <= DEDUP_TOL).tolist()
+        kept: list[int] = []
+        for k in range(K):
+            if not any(near[k][j] for j in kept):
+                kept.append(k)
+        return order[kept].astype(np.int64)
+    keep = np.ones(K, dtype=bool)
+    for k in range(1, K):
+        earlier = xs[:k][keep[:k]]
+        keep[k] = not np.any(np.max(np.abs(earlier - xs[k]), axis=1) <= DEDUP_TOL)
+    return order[keep].astype(np.int64)
+
+
+def _kept_mask(xs: np.ndarray, valid: np.ndarray) -> np.ndarray:
+    """Greedy dedup of sorted candidates xs (N, K, n) among ``valid`` (N, K), for all targets at once."""
+    N, K, n = xs.shape
+    keep = np.zeros((N, K), dtype=bool)
+    chunk = max(1, _PAIRWISE_CELLS // max(1, K * K * n))
+    for a in range(0, N, chunk):
+        x = xs[a:a + chunk]
+        near = np.max(np.abs(x[:, :, None, :] - x[:, None, :, :]), axis=3) <= DEDUP_TOL   # (c, K, K)
+        v = valid[a:a + chunk]
+        kept = keep[a:a + chunk]
+        for k in range(K):
+            dup = np.any(kept[:, :k] & near[:, k, :k], axis=1) if k else np.zeros(len(x), dtype=bool)
+            kept[:, k] = v[:, k] & ~dup
+    return keep
+
+
+def _reason(problem: IKProblem, i: int, any_candidate: bool, any_in_limits: bool, pos: float, rot: float,
+            restarts: int, note: str | None) -> str:
+    tol = f"{problem.tol_pos:g} m" + ("" if problem.position_only else f" and {problem.tol_rot:g} rad")
+    if note:
+        text = note
+    elif not any_candidate:
+        text = "the backend proposed no configuration"
+    elif not any_in_limits:
+        text = "every configuration the backend proposed violates the joint limits"
+    else:
+        closest = f"{pos:.3g} m" + ("" if problem.position_only else f", {rot:.3g} rad")
+        text = (f"no configuration within the joint limits reaches the target to {tol} "
+                f"({restarts + 1} attempts; closest: {closest})")
+    distance = float(np.linalg.norm(problem.p_target[i]))
+    reach = problem.reach()
+    if distance > reach:
+        text += (f"; the target is {distance:.4g} m from the origin of {problem.base!r}, beyond the chain's "
+                 f"reach of at most {reach:.4g} m ({distance - reach:.3g} m too far)")
+    return text
+
+
+def _assemble_single(problem: IKProblem, candidates: Candidates, solver: str, start: float) -> IKResult:
+    """assemble() for one target whose candidates are all present: the same rules on 1-D arrays."""
+    x, in_limits, pos, rot, ok = verify(problem, candidates.x[0], np.zeros(candidates.x.shape[1], dtype=np.int64))
+    seed = problem.seed_chain[0]
+    idx = np.flatnonzero(ok)
+    if len(idx) > 1:
+        idx = idx[np.argsort(np.sum((x[idx] - seed) ** 2, axis=1), kind="stable")]
+        idx = idx[distinct_nearest_first(x[idx], seed)] if problem.all_solutions else idx[:1]
+    success = len(idx) > 0
+    if success:
+        pick = int(idx[0])
+    else:
+        score = np.where(in_limits, pos / problem.tol_pos + rot / problem.tol_rot, np.inf)
+        pick = int(np.argmin(score))
+    q = problem.seed[0].copy()
+    if success or np.isfinite(pos[pick]) and in_limits[pick]:
+        q[problem.chain.variables] = x[pick]
+        chosen = (float(pos[pick]), float(rot[pick]))
+    else:  # nothing within the limits: the clamped seed and its errors
+        q[problem.chain.variables] = np.clip(seed, problem.lower, problem.upper)
+        _, _, p0, r0, _ = verify(problem, q[problem.chain.variables][None, :], np.zeros(1, dtype=np.int64))
+        chosen = (float(p0[0]), float(r0[0]))
+    reason = None if success else _reason(problem, 0, True, bool(in_limits.any()), chosen[0], chosen[1],
+                                          int(candidates.restarts[0]),
+                                          candidates.notes[0] if candidates.notes else None)
+    sols = np.repeat(problem.seed[:1], len(idx), axis=0)
+    sols[:, problem.chain.variables] = x[idx]
+    labels = tuple(str(b) for b in candidates.branches[0, idx]) if candidates.branches is not None else ()
+    return IKResult(success=success, q=q, solutions=sols, position_error=chosen[0], rotation_error=chosen[1],
+                    solution_errors=np.stack([pos[idx], rot[idx]], axis=1), solver=solver,
+                    iterations=int(candidates.iterations[0]), restarts=int(candidates.restarts[0]),
+                    time_s=time.perf_counter() - start, reason=reason, base=problem.base, tip=problem.tip,
+                    joint_names=problem.compiled.joint_names, chain_joints=problem.chain.names, branches=labels,
+                    position_only=problem.position_only)
+
+
+def assemble(problem: IKProblem, candidates: Candidates, solver: str, start: float) -> IKResult | IKBatchResult:
+    """Verify the candidates (robokin's FK, limits, tolerances) and build the result."""
+    N, K, n = candidates.x.shape
+    if N == 1 and not problem.batched and not np.isnan(candidates.x).any():
+        return _assemble_single(problem, candidates, solver, start)
+    flat = candidates.x.reshape(N * K, n)
+    present = ~np.any(np.isnan(flat), axis=1) if n else np.ones(N * K, dtype=bool)
+    x = np.zeros((N * K, n))
+    in_limits = np.zeros(N * K, dtype=bool)
+    pos = np.full(N * K, np.inf)
+    rot = np.full(N * K, np.inf)
+    ok = np.zeros(N * K, dtype=bool)
+    if np.all(present):
+        x, in_limits, pos, rot, ok = verify(problem, flat, np.repeat(np.arange(N), K))
+    elif np.any(present):
+        x[present], in_limits[present], pos[present], rot[present], ok[present] = verify(
+            problem, flat[present], np.repeat(np.arange(N), K)[present])
+    x, in_limits, pos, rot, ok, present = (a.reshape(N, K, *a.shape[1:])
+                                           for a in (x, in_limits, pos, rot, ok, present))
+    seeds = problem.seed_chain
+    # order every target's candidates: verified solutions first, nearest the seed first
+    dist = np.where(ok, np.sum((x - seeds[:, None, :]) ** 2, axis=2), np.inf)
+    order = np.argsort(dist, axis=1, kind="stable")
+    xs = np.take_along_axis(x, order[:, :, None], axis=1)
+    oks = np.take_along_axis(ok, order, axis=1)
+    if not problem.all_solutions:
+        kept = np.zeros_like(oks)
+        kept[:, 0] = oks[:, 0]
+    elif K <= _PAIRWISE_UP_TO:
+        kept = _kept_mask(xs, oks)
+    else:
+        kept = np.zeros_like(oks)
+        for i in np.flatnonzero(oks.any(axis=1)):
+            good = np.flatnonzero(oks[i])
+            kept[i, good[distinct_nearest_first(xs[i, good], seeds[i])]] = True
+    success = oks[:, 0]
+    # the chosen configuration: the nearest solution, or on failure the closest candidate in limits
+    score = np.where(in_limits, pos / problem.tol_pos + rot / problem.tol_rot, np.inf)
+    closest = np.argmin(score, axis=1)
+    pick = np.where(success, order[:, 0], closest)
+    has = success | np.isfinite(score[np.arange(N), closest])
+    chosen_x = np.where(has[:, None], x[np.arange(N), pick], np.clip(seeds, problem.lower, problem.upper))
+    chosen_pos = np.where(has, pos[np.arange(N), pick], np.nan)
+    chosen_rot = np.where(has, rot[np.arange(N), pick], np.nan)
+    if not np.all(has):  # no candidate at all: report the (clamped) seed's errors
+        missing = np.flatnonzero(~has)
+        _, _, chosen_pos[missing], chosen_rot[missing], _ = verify(problem, chosen_x[missing], missing)
+    reasons: list[str | None] = [None] * N
+    for i in np.flatnonzero(~success):
+        reasons[i] = _reason(problem, int(i), bool(present[i].any()), bool(in_limits[i].any()),
+                             float(chosen_pos[i]), float(chosen_rot[i]), int(candidates.restarts[i]),
+                             candidates.notes[i] if candidates.notes else None)
+    q = problem.seed.copy()
+    q[:, problem.chain.variables] = chosen_x
+    # the kept solutions, packed to the front of each row
+    pack = np.argsort(~kept, axis=1, kind="stable")
+    width = max(1, int(kept.sum(axis=1).max())) if problem.all_solutions else 1
+    pack = pack[:, :width]
+    valid = np.take_along_axis(kept, pack, axis=1)
+    sol_x = np.take_along_axis(xs, pack[:, :, None], axis=1)
+    src = np.take_along_axis(order, pack, axis=1)           # candidate index of each kept solution
+    sol_pos = np.where(valid, np.take_along_axis(pos, src, axis=1), np.nan)
+    sol_rot = np.where(valid, np.take_along_axis(rot, src, axis=1), np.nan)
+    labels = None
+    if candidates.branches is not None:
+        labels = np.where(valid, np.take_along_axis(candidates.branches, src, axis=1), "")
+    common = dict(solver=solver, base=problem.base, tip=problem.tip, joint_names=problem.compiled.joint_names,
+                  chain_joints=problem.chain.names, position_only=problem.position_only)
+    elapsed = time.perf_counter() - start
+    if not problem.batched:
+        k = int(valid[0].sum())
+        sols = np.repeat(problem.seed[:1], k, axis=0)
+        sols[:, problem.chain.variables] = sol_x[0, :k]
+        return IKResult(success=bool(success[0]), q=q[0], solutions=sols,
+                        position_error=float(chosen_pos[0]), rotation_error=float(chosen_rot[0]),
+                        solution_errors=np.stack([sol_pos[0, :k], sol_rot[0, :k]], axis=1),
+                        iterations=int(candidates.iterations[0]), restarts=int(candidates.restarts[0]),
+                        time_s=elapsed, reason=reasons[0],
+                        branches=tuple(str(b) for b in labels[0, :k]) if labels is not None else (), **common)
+    solutions = sol_errors = None
+    if problem.all_solutions:
+        solutions = np.repeat(problem.seed[:, None, :], width, axis=1)
+        solutions[:, :, problem.chain.variables] = sol_x
+        solutions[~valid] = np.nan
+        sol_errors = np.stack([sol_pos, sol_rot], axis=2)
+    return IKBatchResult(success=success, q=q, position_error=chosen_pos, rotation_error=chosen_rot,
+                         iterations=candidates.iterations.copy(), restarts=candidates.restarts.copy(),
+                         time_s=elapsed, reason=tuple(reasons), solutions=solutions,
+                         valid=valid if problem.all_solutions else None, solution_errors=sol_errors,
+                         branches=labels if problem.all_solutions else None, **common)
