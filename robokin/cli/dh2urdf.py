@@ -32,7 +32,7 @@ def dh2urdf(
     visual: Annotated[bool, typer.Option("--visual", help="Add simple geometry: a cylinder along each "
                                          "joint axis and one between consecutive frames.")] = False,
     default_mass: Annotated[float | None, typer.Option(
-        "--default-mass", help="Placeholder mass [kg] for links whose row gives none, so that simulators "
+        "--default-mass", help="Placeholder mass (kg) for links whose row gives none, so that simulators "
         "load the URDF (default 1 kg); 0 for no inertial (kinematics only).", show_default=False)] = None,
     convention: ConventionOption = None,
     units: UnitsOption = None,

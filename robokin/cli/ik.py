@@ -54,9 +54,9 @@ def ik(
         "--seed", help="Start: the chain's joint values in tree order (one quoted string, or repeated).")] = None,
     all_solutions: Annotated[bool, typer.Option("--all", help="Every distinct solution the backend finds.")] = False,
     deg: Annotated[bool, typer.Option("--deg", help="Angles in degrees (--pose rpy, --seed, text output).")] = False,
-    tol_pos: Annotated[float, typer.Option("--tol-pos", help="Position tolerance [m].")] = 1e-6,
-    tol_rot: Annotated[float, typer.Option("--tol-rot", help="Rotation tolerance [rad].")] = 1e-6,
-    timeout: Annotated[float | None, typer.Option("--timeout", help="Time budget per target [s].")] = None,
+    tol_pos: Annotated[float, typer.Option("--tol-pos", help="Position tolerance (m).")] = 1e-6,
+    tol_rot: Annotated[float, typer.Option("--tol-rot", help="Rotation tolerance (rad).")] = 1e-6,
+    timeout: Annotated[float | None, typer.Option("--timeout", help="Time budget per target (s).")] = None,
     max_attempts: Annotated[int | None, typer.Option(
         "--max-attempts", help="Attempts per target: the seed, then random restarts.")] = None,
     random_state: Annotated[int, typer.Option("--random-state", help="Seeds the random restarts.")] = 0,
@@ -66,7 +66,7 @@ def ik(
         "--free-joint", help="analytic: the joint left free on an arm with one joint more than a closed form "
                              "(default: chosen from the geometry).")] = None,
     free_step: Annotated[float | None, typer.Option(
-        "--free-step", help="analytic: spacing of the free joint's sweep with --all [rad; deg with --deg] "
+        "--free-step", help="analytic: spacing of the free joint's sweep with --all (rad; deg with --deg) "
                             "(default 0.1 rad).")] = None,
     input: Annotated[Path | None, typer.Option(
         "--input", help="Batch: poses.csv, .npy or .jsonl, one target a row (16 matrix entries or x y z roll "

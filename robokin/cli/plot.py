@@ -32,7 +32,7 @@ def plot(
     frames: Annotated[list[str] | None, typer.Option(
         "--frames", help="Link whose frame to draw (repeatable; 'all' for every link). "
                          "Default: root and leaves; every link for a DH table.")] = None,
-    view: Annotated[str, typer.Option("--view", help="Camera AZIMUTH,ELEVATION [deg].")] = "-60,25",
+    view: Annotated[str, typer.Option("--view", help="Camera AZIMUTH,ELEVATION (deg).")] = "-60,25",
     labels: Annotated[bool, typer.Option("--labels/--no-labels", help="Name the drawn frames.")] = True,
     package_path: PackagePathOpt = None,
     arg: XacroArgOpt = None,

@@ -78,7 +78,7 @@ def workspace(
     base: Annotated[str | None, typer.Option("--base", help="Express positions in this link's frame.")] = None,
     samples: Annotated[str, typer.Option("--samples", "-n", help="Configurations to sample (1e7 works).")] = "1000000",
     voxel: Annotated[float | None, typer.Option(
-        "--voxel", help="Voxel edge [m]; default: the reach over 20 (over 50 for a planar arm).")] = None,
+        "--voxel", help="Voxel edge (m); default: the reach over 20 (over 50 for a planar arm).")] = None,
     plot: Annotated[Path | None, typer.Option("--plot", help="Write a picture: OUT.png or OUT.svg.")] = None,
     format: Annotated[WorkspaceFormat, typer.Option("--format", "-f")] = WorkspaceFormat.text,
     output: Annotated[Path | None, typer.Option(
