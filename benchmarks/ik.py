@@ -61,8 +61,10 @@ class Arm:
     base: str
     tip: str
     variables: np.ndarray            # robot variable index of each chain variable
-    lower: np.ndarray
+    lower: np.ndarray                # where configurations are drawn: the limits, or +-pi where there are none
     upper: np.ndarray
+    limit_lower: np.ndarray = field(default_factory=lambda: np.zeros(0))   # the limits (-inf/inf: continuous)
+    limit_upper: np.ndarray = field(default_factory=lambda: np.zeros(0))
     targets: np.ndarray = field(default_factory=lambda: np.zeros((0, 4, 4)))
     seeds: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))   # (N, n) chain variables
 
@@ -85,7 +87,7 @@ def verified(arm: Arm, x: np.ndarray | None, k: int) -> bool:
     """Whether chain configuration x solves target k: within limits, FK within POS_TOL / ROT_TOL."""
     if x is None or not np.all(np.isfinite(x)):
         return False
-    if np.any(x < arm.lower - LIMIT_SLACK) or np.any(x > arm.upper + LIMIT_SLACK):
+    if np.any(x < arm.limit_lower - LIMIT_SLACK) or np.any(x > arm.limit_upper + LIMIT_SLACK):
         return False
     q = np.zeros(arm.robot.dof)
     q[arm.variables] = x
@@ -273,7 +275,7 @@ def make_arm(path: str, base: str | None, tip: str, n: int, rng: np.random.Gener
     lower = np.where(np.isfinite(ch.lower), ch.lower, -np.pi)
     upper = np.where(np.isfinite(ch.upper), ch.upper, np.pi)
     arm = Arm(f"{p.parent.parent.name + '/' if 'corpus' in str(p) else ''}{p.name}:{tip}", p, robot, ch.base, tip,
-              ch.variables, lower, upper)
+              ch.variables, lower, upper, np.asarray(ch.lower, float), np.asarray(ch.upper, float))
     X = rng.uniform(lower, upper, (n, len(lower)))
     q = np.zeros((n, robot.dof))
     q[:, ch.variables] = X
@@ -312,7 +314,9 @@ def main() -> None:
     for path, base, tip in specs:
         arm = make_arm(path, base, tip, args.targets, rng)
         rows = robokin_rows(arm)
-        rows.append(robokin_batch_row(make_arm(path, base, tip, args.batch, np.random.default_rng(args.seed + 1))))
+        batch_arm = make_arm(path, base, tip, args.batch, np.random.default_rng(args.seed + 1))
+        rows.append(robokin_batch_row(batch_arm))
+        rows.append(robokin_batch_row(batch_arm, "auto"))
         if not args.no_peers:
             for module, row in PEERS:
                 try:
@@ -333,12 +337,13 @@ def main() -> None:
     _goals(summary)
 
 
-def robokin_batch_row(arm: Arm) -> Row:
+def robokin_batch_row(arm: Arm, solver: str = "lm") -> Row:
     """Every target of the arm in one robokin.ik call."""
     robot, base = arm.robot, None if arm.base == arm.robot.root else arm.base
     seeds_full = np.zeros((len(arm.targets), robot.dof))
     seeds_full[:, arm.variables] = arm.seeds
     opts = {"tol_pos": POS_TOL / 2, "tol_rot": ROT_TOL / 2}
+    opts = {**opts, "solver": solver}
     robokin.ik(robot, arm.targets[:2], tip=arm.tip, base=base, seed=seeds_full[:2], **opts)
     best, res = np.inf, None
     for _ in range(3):
@@ -347,8 +352,11 @@ def robokin_batch_row(arm: Arm) -> Row:
         best = min(best, time.perf_counter() - t)
     good = [verified(arm, res.q[k, arm.variables], k) for k in range(len(arm.targets))]
     false = int(sum(bool(c) and not g for c, g in zip(res.success, good)))
-    return Row("robokin lm, one batch call", float(np.mean(good)), false, throughput=len(arm.targets) / best,
-               note=f"{len(arm.targets)} targets in {best * 1e3:.1f} ms")
+    note = f"{len(arm.targets)} targets in {best * 1e3:.1f} ms"
+    if solver == "auto":
+        note += f" ({res.solver})"
+    return Row(f"robokin {solver}, one batch call", float(np.mean(good)), false, throughput=len(arm.targets) / best,
+               note=note)
 
 
 def _goals(summary: dict[str, list[Row]]) -> None:

@@ -29,7 +29,8 @@ def solvers(format: Annotated[SolversFormat, typer.Option("--format", "-f")] = S
     from rich.markup import escape
     from rich.table import Table
 
-    table = Table(title="IK solvers (robokin ik --solver NAME; auto picks analytic where it applies, else lm)",
+    table = Table(title="IK solvers (robokin ik --solver NAME; "
+                        "auto: analytic where a closed form covers the chain, else lm)",
                   title_justify="left")
     for col in ("name", "kind", "available", "capabilities", "description"):
         table.add_column(col)

@@ -20,7 +20,13 @@ __all__ = ["ik", "select_backend", "assemble", "DEDUP_TOL"]
 
 
 def select_backend(solver: str, problem: IKProblem) -> tuple[str, Backend]:
-    """The backend for ``solver`` (``"auto"``: ``analytic`` where it applies, else ``lm``).
+    """The backend for ``solver``.
+
+    ``"auto"`` is ``analytic`` where a closed form covers the chain's joints, and for an arm with
+    one joint more than a closed form (a free joint) when every solution is asked for or a
+    ``free_joint`` is named; else ``lm``. For one answer on a redundant arm ``lm`` is the faster
+    (about 3x for one target, 20x in a batch) and as reliable; the free joint's sweep pays when the
+    whole family is wanted.
 
     Raises:
         UnknownNameError, SolverUnavailableError: see :func:`robokin.ik.registry.get_backend`.
@@ -31,7 +37,9 @@ def select_backend(solver: str, problem: IKProblem) -> tuple[str, Backend]:
         if entry is not None and entry.available:
             try:
                 backend = entry.backend()
-                if backend.applies(problem) is None:
+                if backend.applies(problem) is None and (
+                        backend.analysis(problem).family.free < 0 or problem.all_solutions
+                        or problem.options.get("free_joint") is not None):
                     return "analytic", backend
             except SolverUnavailableError:
                 pass

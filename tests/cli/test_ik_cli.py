@@ -43,8 +43,8 @@ def test_json_follows_the_contract_and_the_answer_reaches_the_target(run, panda)
     out = result.json()
     assert {"robot", "base", "tip", "solver", "success", "solutions", "iterations", "time_s"} <= set(out)
     assert out["robot"] == "panda" and out["base"] == "panda_link0" and out["tip"] == "panda_link8"
-    # auto picks the closed form where one applies: the Panda's has joint 7 free
-    assert out["success"] is True and out["solver"] == "analytic" and len(out["solutions"]) == 1
+    # auto: the Panda's closed form leaves joint 7 free, and for one answer lm is the faster
+    assert out["success"] is True and out["solver"] == "lm" and len(out["solutions"]) == 1
     sol = out["solutions"][0]
     assert list(sol["joints"]) == [f"panda_joint{i}" for i in range(1, 8)]
     np.testing.assert_allclose(_reached(panda, sol["joints"], "panda_link8"), T, atol=1e-6)

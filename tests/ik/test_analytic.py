@@ -280,8 +280,11 @@ def test_the_free_joint_takes_the_seeds_value_then_the_sweep() -> None:
     cr = robot.compiled
     q = np.array([0.4, 0.7, -0.5, 1.2, 0.3, -0.6, 0.9])
     T = robot.fk(q, link="flange")
-    res = robokin.ik(robot, T, tip="flange", seed=q)          # auto: the closed form, joint 3 at the seed's value
+    res = robokin.ik(robot, T, tip="flange", seed=q, solver="analytic")      # joint 3 at the seed's value
     assert res.solver == "analytic" and np.abs(res.q - q).max() < 1e-9
+    assert robokin.ik(robot, T, tip="flange", seed=q).solver == "lm", "auto: one answer on a redundant arm"
+    assert robokin.ik(robot, T, tip="flange", seed=q, all_solutions=True).solver == "analytic"
+    assert robokin.ik(robot, T, tip="flange", seed=q, free_joint="joint1").solver == "analytic"
     family = robokin.ik(robot, T, tip="flange", solver="analytic", all_solutions=True, seed=q, free_step=0.5)
     values = np.unique(np.round(family.solutions[:, 2], 9))
     grid = cr.lower[2] + 0.5 * np.arange(int((cr.upper[2] - cr.lower[2]) / 0.5) + 1)
