@@ -12,7 +12,7 @@ For each arm (robots/ and the real arms of tests/corpus/arms.py, or ``PATH:BASE:
 3. single-target time per call (median, p95) and sequential throughput; robokin's batch call solves
    all targets in one call.
 
-Peers: TRAC-IK (pytracik, Speed, 5 ms, eps 1e-5), the Robotics Toolbox's C++ ``ik_LM`` (Wampler
+Peers: TRAC-IK (pytracik, Speed, 5 ms, eps 1e-5), the Robotics Toolbox's C++ ``ik_LM`` (Chan
 damping, 30 iterations, 100 searches, joint limits on), Pinocchio's documented CLIK loop
 (damped least squares, ``log6``, DT 0.1, damping 1e-12, 1,000 iterations) with restarts from random
 seeds for up to 20 ms, and ikpy (one call from the seed; it has no restarts). A peer that cannot

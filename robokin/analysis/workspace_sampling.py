@@ -187,7 +187,9 @@ def run_chunks(robot: Robot, spec: WorkspaceSpec, chunks: Sequence[int]) -> Part
     acc = _scratch_accumulator(spec.grid)
     for index in chunks:
         Q = chunk_configurations(spec, index)
-        T = robot.fk(Q, link=spec.tip, base=spec.base)
+        # always the compiled kernel: the fastest, and the same arithmetic in every process (the
+        # default picks by what the process has loaded, and a cluster's grid must equal the local one)
+        T = robot.fk(Q, link=spec.tip, base=spec.base, compiled=True)
         keys = acc.add_points(T[:, 0, 3], T[:, 1, 3], T[:, 2, 3])
         m = int(round(len(Q) * spec.manipulability_share))
         if m:
@@ -227,7 +229,7 @@ def pilot(robot: Robot, tip: str, base: str | None, variables: Sequence[int], lo
     rng = np.random.default_rng([random_state, _PILOT_STREAM])
     Q = np.zeros((_PILOT_SAMPLES, cr.dof))
     Q[:, list(variables)] = rng.uniform(lower, upper, size=(_PILOT_SAMPLES, len(variables)))
-    T = robot.fk(Q, link=tip, base=base)
+    T = robot.fk(Q, link=tip, base=base, compiled=True)
     p = T[:, :3, 3]
     scale = max(1.0, reach)
     extent = p.max(axis=0) - p.min(axis=0)

@@ -49,3 +49,33 @@ def pose_residuals(T_tip, T_base, relative, Rt, pt, w, pos, rot):
                 e_rot += rv[i] * rv[i]
         pos[m] = math.sqrt(e_pos)
         rot[m] = math.sqrt(e_rot)
+
+
+@njit(cache=True, nogil=True)
+def keep_distinct(xs, ok, tol, keep):
+    """keep [N, K] <- the greedy dedup of each target's sorted candidates xs [N, K, n]: candidate k is
+    kept when ``ok[i, k]`` and it is farther than ``tol`` in some variable from every candidate kept
+    before it. O(K * kept * n) per target, no pairwise table."""
+    N, K, n = xs.shape
+    kept = np.empty(K, dtype=np.int64)
+    for i in range(N):
+        count = 0
+        for k in range(K):
+            keep[i, k] = False
+            if not ok[i, k]:
+                continue
+            duplicate = False
+            for c in range(count):
+                j = kept[c]
+                far = False
+                for v in range(n):
+                    if abs(xs[i, k, v] - xs[i, j, v]) > tol:
+                        far = True
+                        break
+                if not far:
+                    duplicate = True
+                    break
+            if not duplicate:
+                keep[i, k] = True
+                kept[count] = k
+                count += 1

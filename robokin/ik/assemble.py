@@ -1,9 +1,8 @@
 """From a backend's candidates to the result: verify, keep what is valid, order, deduplicate.
 
-Shared by every backend. Vectorised over targets and candidates: a Python step is taken only per
-target that failed (to write its reason), and per target when a backend proposes more than
-``_PAIRWISE_UP_TO`` candidates (the 2 pi copies of wide joint ranges), where the pairwise
-comparison would not fit in memory for a whole batch.
+Shared by every backend. Vectorised over targets and candidates, with the greedy deduplication
+compiled (:func:`._verify_kernel.keep_distinct`): a Python step is taken only per target that
+failed, to write its reason.
 """
 
 from __future__ import annotations
@@ -24,43 +23,21 @@ __all__ = ["assemble", "DEDUP_TOL", "distinct_nearest_first"]
 
 #: candidates closer than this in every chain variable [rad, m] are one solution
 DEDUP_TOL = 1e-6
-_PAIRWISE_UP_TO = 64
-_PAIRWISE_CELLS = 4_000_000   # N * K * K * n per chunk of targets
 
 
 def distinct_nearest_first(x: np.ndarray, seed: np.ndarray) -> np.ndarray:
     """Indices of distinct rows of x (K, n), nearest the seed first: a row is kept when it is farther
     than DEDUP_TOL (in some variable) from every row kept before it."""
     order = np.argsort(np.sum((x - seed) ** 2, axis=1), kind="stable")
-    xs = x[order]
-    K = len(xs)
-    if K <= _PAIRWISE_UP_TO:  # all pairs at once, then the greedy pass on plain Python booleans
-        near = (np.max(np.abs(xs[:, None, :] - xs[None, :, :]), axis=2) <= DEDUP_TOL).tolist()
-        kept: list[int] = []
-        for k in range(K):
-            if not any(near[k][j] for j in kept):
-                kept.append(k)
-        return order[kept].astype(np.int64)
-    keep = np.ones(K, dtype=bool)
-    for k in range(1, K):
-        earlier = xs[:k][keep[:k]]
-        keep[k] = not np.any(np.max(np.abs(earlier - xs[k]), axis=1) <= DEDUP_TOL)
-    return order[keep].astype(np.int64)
+    return order[_kept_mask(x[order][None], np.ones((1, len(x)), dtype=bool))[0]].astype(np.int64)
 
 
 def _kept_mask(xs: np.ndarray, valid: np.ndarray) -> np.ndarray:
     """Greedy dedup of sorted candidates xs (N, K, n) among ``valid`` (N, K), for all targets at once."""
-    N, K, n = xs.shape
-    keep = np.zeros((N, K), dtype=bool)
-    chunk = max(1, _PAIRWISE_CELLS // max(1, K * K * n))
-    for a in range(0, N, chunk):
-        x = xs[a:a + chunk]
-        near = np.max(np.abs(x[:, :, None, :] - x[:, None, :, :]), axis=3) <= DEDUP_TOL   # (c, K, K)
-        v = valid[a:a + chunk]
-        kept = keep[a:a + chunk]
-        for k in range(K):
-            dup = np.any(kept[:, :k] & near[:, k, :k], axis=1) if k else np.zeros(len(x), dtype=bool)
-            kept[:, k] = v[:, k] & ~dup
+    from ._verify_kernel import keep_distinct
+
+    keep = np.empty(valid.shape, dtype=bool)
+    keep_distinct(np.ascontiguousarray(xs, dtype=float), np.ascontiguousarray(valid), DEDUP_TOL, keep)
     return keep
 
 
@@ -149,13 +126,8 @@ def assemble(problem: IKProblem, candidates: Candidates, solver: str, start: flo
     if not problem.all_solutions:
         kept = np.zeros_like(oks)
         kept[:, 0] = oks[:, 0]
-    elif K <= _PAIRWISE_UP_TO:
-        kept = _kept_mask(xs, oks)
     else:
-        kept = np.zeros_like(oks)
-        for i in np.flatnonzero(oks.any(axis=1)):
-            good = np.flatnonzero(oks[i])
-            kept[i, good[distinct_nearest_first(xs[i, good], seeds[i])]] = True
+        kept = _kept_mask(xs, oks)
     success = oks[:, 0]
     # the chosen configuration: the nearest solution, or on failure the closest candidate in limits
     score = np.where(in_limits, pos / problem.tol_pos + rot / problem.tol_rot, np.inf)

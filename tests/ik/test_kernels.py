@@ -75,3 +75,34 @@ def test_uniform01_is_in_range_deterministic_and_order_free() -> None:
     assert abs(values.mean() - 0.5) < 0.05 and 0.07 < values.var() < 0.1
     assert not np.allclose(values[0], values[1])
     assert _kernel.uniform01(7, 0, 1, 0) != _kernel.uniform01(8, 0, 1, 0)
+
+
+def _greedy_reference(x: np.ndarray, ok: np.ndarray, tol: float) -> np.ndarray:
+    """The deduplication rule written out plainly: keep a valid row unless a kept row is within tol
+    in every variable."""
+    kept: list[int] = []
+    for k in range(len(x)):
+        if ok[k] and not any(np.all(np.abs(x[k] - x[j]) <= tol) for j in kept):
+            kept.append(k)
+    mask = np.zeros(len(x), dtype=bool)
+    mask[kept] = True
+    return mask
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.integers(1, 40), st.integers(1, 7))
+def test_keep_distinct_is_the_greedy_rule(seed, K, n) -> None:  # type: ignore[no-untyped-def]
+    from robokin.ik._verify_kernel import keep_distinct
+
+    rng = np.random.default_rng(seed)
+    tol = 1e-6
+    base = rng.uniform(-3, 3, (max(1, K // 3), n))
+    # near-duplicates on both sides of the tolerance in one variable, exact copies, and far rows
+    x = base[rng.integers(0, len(base), (3, K))]
+    x = x + rng.choice([0.0, 0.5 * tol, 0.99 * tol, 1.01 * tol, 3 * tol, 1.0], (3, K, 1)) * \
+        (np.arange(n) == rng.integers(0, n))[None, None, :]
+    ok = rng.random((3, K)) < 0.8
+    keep = np.empty((3, K), dtype=bool)
+    keep_distinct(np.ascontiguousarray(x), ok, tol, keep)
+    for i in range(3):
+        np.testing.assert_array_equal(keep[i], _greedy_reference(x[i], ok[i], tol))
