@@ -201,3 +201,19 @@ def test_bad_goals_are_clear_errors() -> None:
 def test_bio_is_registered_as_a_stochastic_goals_backend() -> None:
     entry = next(e for e in robokin.available_solvers() if e.name == "bio")
     assert entry.kind == "stochastic" and "goals" in entry.capabilities and entry.available
+
+
+@pytest.mark.parametrize("q", [
+    [-2.8229, -0.717, -2.8405, -0.5877, -2.2578, 0.1991, 2.7923],
+    [1.8776, 0.165, 1.6946, -1.853, 2.7494, 2.264, 2.7101],
+    [-1.4994, -1.2227, -0.6339, -1.3642, 2.6686, 2.6611, 1.3817],
+])
+def test_a_soft_goal_never_costs_the_answer(q) -> None:  # type: ignore[no-untyped-def]
+    # poses near the Panda's limits, where a joint-centre goal of weight 0.1 held the whole population
+    # in a region the pose cannot be reached from (0.1-0.18 m away)
+    robot = _load(ROBOTS / "panda.urdf")
+    T = robot.fk(np.array(q), link="panda_link8")
+    res = robokin.ik(robot, goals=[G.Pose("panda_link8", T), G.JointCentre(weight=0.1)], solver="bio")
+    assert res.success, res.reason
+    assert _within_limits(robot, res.q)
+    np.testing.assert_allclose(robot.fk(res.q, link="panda_link8"), T, atol=2e-6)

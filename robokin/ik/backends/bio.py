@@ -40,6 +40,7 @@ _LAMBDA_SCALE, _LAMBDA_BIAS = 0.03, 1e-9
 _ELITE_STEPS = 2        # weighted LM steps per elite per generation
 _POLISH_STEPS = 12      # task-only LM steps of the best per generation
 _EXTINCTION = 0.1       # share of children drawn anew
+_MAX_BOOST = 1e4        # damping boosts after which a row's LM gives up
 
 
 @dataclass
@@ -64,11 +65,22 @@ def _lm(model: GoalModel, X: np.ndarray, lower: np.ndarray, upper: np.ndarray, s
     if rows is not None:
         r, J = r[:, rows], J[:, rows]
     cost = np.sum(r * r, axis=1)
+    boost = np.ones(len(X))   # a rejected step is tried again with ten times the damping
     for _ in range(steps):
-        lam = _LAMBDA_SCALE * 0.5 * cost + _LAMBDA_BIAS
+        lam = (_LAMBDA_SCALE * 0.5 * cost + _LAMBDA_BIAS) * boost
         H = np.swapaxes(J, 1, 2) @ J + lam[:, None, None] * np.eye(n)[None]
         g = np.einsum("pmn,pm->pn", J, r)
         dx = -np.linalg.solve(H, g[..., None])[..., 0]
+        # an active set at the limits: a joint on a bound whose step points out of the range is held
+        # there and the step is solved again without it (clipping alone stalls on the bound)
+        held = ((X <= lower) & (dx < 0)) | ((X >= upper) & (dx > 0))
+        if np.any(held):
+            rows_held = np.flatnonzero(held.any(axis=1))
+            free = ~held[rows_held]
+            Jf = J[rows_held] * free[:, None, :]
+            Hf = np.swapaxes(Jf, 1, 2) @ Jf + lam[rows_held, None, None] * np.eye(n)[None]
+            gf = np.einsum("pmn,pm->pn", Jf, r[rows_held])
+            dx[rows_held] = -np.linalg.solve(Hf, gf[..., None])[..., 0] * free
         trial = np.clip(X + dx, lower, upper)
         rt, Jt = model.residuals(trial, jacobian=True)
         if rows is not None:
@@ -76,7 +88,8 @@ def _lm(model: GoalModel, X: np.ndarray, lower: np.ndarray, upper: np.ndarray, s
         ct = np.sum(rt * rt, axis=1)
         better = ct < cost
         taken += 1
-        if not np.any(better):
+        boost = np.where(better, np.maximum(1.0, boost * 0.1), boost * 10.0)
+        if not np.any(better) and np.all(boost > _MAX_BOOST):
             break
         X[better], r[better], J[better], cost[better] = trial[better], rt[better], Jt[better], ct[better]
     return X, cost, taken
@@ -85,6 +98,24 @@ def _lm(model: GoalModel, X: np.ndarray, lower: np.ndarray, upper: np.ndarray, s
 def _feasible(model: GoalModel, x: np.ndarray) -> bool:
     met = model.met(model.errors(model.full(x[None, :])[0]))
     return all(m is None or m for m in met)
+
+
+def _shape(model: GoalModel, x: np.ndarray, lower: np.ndarray, upper: np.ndarray, rows: np.ndarray,
+           rounds: int = 40) -> tuple[np.ndarray, int]:
+    """Move the answer x towards the goals without a tolerance while it stays an answer: a weighted
+    LM step, then LM on the goals with a tolerance, kept while it meets them and lowers the cost."""
+    best = x[None, :].copy()
+    best_cost = float(model.cost(best)[0])
+    taken = 0
+    for _ in range(rounds):
+        trial, _, k1 = _lm(model, best, lower, upper, _ELITE_STEPS)
+        trial, _, k2 = _lm(model, trial, lower, upper, _POLISH_STEPS, rows)
+        taken += k1 + k2
+        cost = float(model.cost(trial)[0])
+        if not (cost < best_cost - 1e-12 and _feasible(model, trial[0])):
+            break
+        best, best_cost = trial, cost
+    return best[0], taken
 
 
 def memetic_search(model: GoalModel, lower: np.ndarray, upper: np.ndarray, seed: np.ndarray,
@@ -120,6 +151,7 @@ def memetic_search(model: GoalModel, lower: np.ndarray, upper: np.ndarray, seed:
         if np.any(rows) and not only_tasks:
             candidate, _, taken = _lm(model, candidate, lower, upper, _POLISH_STEPS, rows)
             iterations += taken
+            X[0] = candidate[0]
         elif only_tasks:
             candidate, _, taken = _lm(model, candidate, lower, upper, _POLISH_STEPS)
             iterations += taken
@@ -169,8 +201,28 @@ class BioBackend(Backend):
 
     def solve_goals(self, model: GoalModel, lower: np.ndarray, upper: np.ndarray, seed: np.ndarray,
                     sample_lo: np.ndarray, sample_hi: np.ndarray, **settings: object) -> SearchResult:
-        """The goals capability: the variables that best meet ``model``'s goals (see memetic_search)."""
-        return memetic_search(model, lower, upper, seed, sample_lo, sample_hi, **settings)  # type: ignore[arg-type]
+        """The goals capability: the variables that best meet ``model``'s goals (see memetic_search).
+
+        Goals without a tolerance only shape the answer, so they must not cost it: when the search on
+        the weighted cost meets no answer (the soft goals held the population where the goals with
+        a tolerance cannot be met), the goals with a tolerance are searched alone and that answer is
+        then moved towards the soft goals, one weighted step and one polish at a time, for as long
+        as it stays an answer and the weighted cost falls."""
+        from .bio_model import GoalModel
+
+        found = memetic_search(model, lower, upper, seed, sample_lo, sample_hi, **settings)  # type: ignore[arg-type]
+        rows = model.task_rows()
+        if found.feasible or not rows.any() or rows.all():
+            return found
+        tasks = [g for g in model.goals if g.has_tolerance and g.weight > 0]
+        task_model = GoalModel(model.robot, tasks, model.variables, model.q_fixed, model.lower, model.upper)
+        first = memetic_search(task_model, lower, upper, seed, sample_lo, sample_hi, **settings)  # type: ignore[arg-type]
+        generations = found.generations + first.generations
+        iterations = found.iterations + first.iterations
+        if not first.feasible:
+            return SearchResult(found.x, False, generations, iterations)
+        x, taken = _shape(model, first.x, lower, upper, rows)
+        return SearchResult(x, True, generations, iterations + taken)
 
     def solve(self, problem: IKProblem) -> Candidates:
         from .. import goals as G
