@@ -64,20 +64,18 @@ def _reason(problem: IKProblem, i: int, any_candidate: bool, any_in_limits: bool
 
 def _assemble_single(problem: IKProblem, candidates: Candidates, solver: str, start: float) -> IKResult:
     """assemble() for one target whose candidates are all present: the same rules on 1-D arrays."""
-    x, in_limits, pos, rot, ok = verify(problem, candidates.x[0], np.zeros(candidates.x.shape[1], dtype=np.int64))
+    from ._verify_kernel import choose_one
+
+    K = candidates.x.shape[1]
+    x, in_limits, pos, rot, ok = verify(problem, candidates.x[0], np.zeros(K, dtype=np.int64))
     seed = problem.seed_chain[0]
-    idx = np.flatnonzero(ok)
-    if len(idx) > 1:
-        idx = idx[np.argsort(np.sum((x[idx] - seed) ** 2, axis=1), kind="stable")]
-        idx = idx[distinct_nearest_first(x[idx], seed)] if problem.all_solutions else idx[:1]
-    success = len(idx) > 0
-    if success:
-        pick = int(idx[0])
-    else:
-        score = np.where(in_limits, pos / problem.tol_pos + rot / problem.tol_rot, np.inf)
-        pick = int(np.argmin(score))
+    idx = np.empty(K, dtype=np.int64)
+    count, pick = choose_one(x, ok, in_limits, pos, rot, seed, float(problem.tol_pos), float(problem.tol_rot),
+                             bool(problem.all_solutions), DEDUP_TOL, idx)
+    idx = idx[:count]
+    success = count > 0
     q = problem.seed[0].copy()
-    if success or np.isfinite(pos[pick]) and in_limits[pick]:
+    if pick >= 0 and (success or np.isfinite(pos[pick])):
         q[problem.chain.variables] = x[pick]
         chosen = (float(pos[pick]), float(rot[pick]))
     else:  # nothing within the limits: the clamped seed and its errors
@@ -87,11 +85,13 @@ def _assemble_single(problem: IKProblem, candidates: Candidates, solver: str, st
     reason = None if success else _reason(problem, 0, True, bool(in_limits.any()), chosen[0], chosen[1],
                                           int(candidates.restarts[0]),
                                           candidates.notes[0] if candidates.notes else None)
-    sols = np.repeat(problem.seed[:1], len(idx), axis=0)
+    sols = np.repeat(problem.seed[:1], count, axis=0)
     sols[:, problem.chain.variables] = x[idx]
-    labels = tuple(str(b) for b in candidates.branches[0, idx]) if candidates.branches is not None else ()
+    labels = tuple(candidates.branches[0, idx].tolist()) if candidates.branches is not None else ()
+    errors = np.empty((count, 2))
+    errors[:, 0], errors[:, 1] = pos[idx], rot[idx]
     return IKResult(success=success, q=q, solutions=sols, position_error=chosen[0], rotation_error=chosen[1],
-                    solution_errors=np.stack([pos[idx], rot[idx]], axis=1), solver=solver,
+                    solution_errors=errors, solver=solver,
                     iterations=int(candidates.iterations[0]), restarts=int(candidates.restarts[0]),
                     time_s=time.perf_counter() - start, reason=reason, base=problem.base, tip=problem.tip,
                     joint_names=problem.compiled.joint_names, chain_joints=problem.chain.names, branches=labels,

@@ -20,6 +20,8 @@ __all__ = ["rotation_vectors", "residuals", "wrap_near", "full_vectors", "verify
 
 #: slack on the limits for values a backend put exactly on a bound (then clamped onto it)
 LIMIT_SLACK = 1e-10
+#: candidates up to this many are checked on the calling thread
+_SERIAL_UP_TO = 512
 
 
 def rotation_vectors(R: np.ndarray) -> np.ndarray:
@@ -75,22 +77,24 @@ def verify(problem: IKProblem, x: np.ndarray, target_index: np.ndarray
 
     Returns (x wrapped and clamped (M, n), within limits (M,), position error (M,), rotation
     error (M,), within tolerances (M,)). Errors are computed for every candidate, in limits or not.
+    One compiled pass (:mod:`._verify_kernel`): wrap, limits, the tree FK, the residuals.
     """
-    ch = problem.chain
-    if ch.continuous.any():
-        x = wrap_near(x, problem.seed_chain[target_index], ch.continuous)
-    lo, hi = problem.lower, problem.upper
-    in_limits = np.all((x >= lo - LIMIT_SLACK) & (x <= hi + LIMIT_SLACK), axis=1)
-    x = np.clip(x, lo, hi)
-    q = full_vectors(problem, x, target_index)
-    from ..kinematics.fk import kernel_poses
-    from ._verify_kernel import pose_residuals
+    from ..kinematics.fk import kernel_plan
+    from . import _verify_kernel as VK
 
+    ch = problem.chain
     cr = problem.compiled
     tip, base = cr.link_index[problem.tip], cr.link_index[problem.base]
-    poses = kernel_poses(cr, q, (tip, base) if base != 0 else (tip,))
-    pos, rot = np.empty(len(q)), np.empty(len(q))
-    pose_residuals(poses[0], poses[-1], base != 0, np.ascontiguousarray(problem.R_target[target_index]),
-                   np.ascontiguousarray(problem.p_target[target_index]), problem.weights, pos, rot)
-    ok = in_limits & (pos <= problem.tol_pos) & (rot <= problem.tol_rot)
-    return x, in_limits, pos, rot, ok
+    _, needed = kernel_plan(cr, (tip, base) if base != 0 else (tip,))
+    M = len(x)
+    x_out = np.empty((M, ch.n))
+    in_limits = np.empty(M, dtype=np.bool_)
+    ok = np.empty(M, dtype=np.bool_)
+    pos, rot = np.empty(M), np.empty(M)
+    run = VK.check_parallel if M > _SERIAL_UP_TO else VK.check_serial
+    c = np.ascontiguousarray
+    run(c(x, dtype=float), c(target_index, dtype=np.int64), c(problem.seed_chain), c(problem.seed),
+        c(ch.variables, dtype=np.int64), c(ch.continuous, dtype=np.bool_), c(problem.lower), c(problem.upper),
+        LIMIT_SLACK, *cr.arrays().kernel_args(), tip, base, needed, c(problem.R_target), c(problem.p_target),
+        c(problem.weights), float(problem.tol_pos), float(problem.tol_rot), x_out, in_limits, pos, rot, ok)
+    return x_out, in_limits, pos, rot, ok

@@ -73,10 +73,9 @@ def use_kernel(cr: CompiledRobot, n: int | None) -> bool:
     return n >= KERNEL_BATCH or "robokin.kinematics._tree_kernels" in sys.modules
 
 
-def kernel_poses(cr: CompiledRobot, q: np.ndarray, targets: tuple[int, ...] | None) -> np.ndarray:
-    """T_world_link by the compiled kernel: (K, 4, 4) for q (dof,), (K, N, 4, 4) for q (N, dof)."""
-    from . import _tree_kernels as TK
-
+def kernel_plan(cr: CompiledRobot, targets: tuple[int, ...] | None) -> tuple[np.ndarray, np.ndarray]:
+    """(target link indices, the links the kernel must compute for them: their ancestries in
+    order, the root left out), cached per robot."""
     key = ("kernel targets", targets)
     cached = cr._functions.get(key)
     if cached is None:
@@ -87,7 +86,14 @@ def kernel_poses(cr: CompiledRobot, q: np.ndarray, targets: tuple[int, ...] | No
             index = np.array(targets, dtype=np.int64)
             needed = np.array([i for i in cr.ancestry(targets) if i > 0], dtype=np.int64)
         cached = cr._functions[key] = (index, needed)
-    index, needed = cached
+    return cached
+
+
+def kernel_poses(cr: CompiledRobot, q: np.ndarray, targets: tuple[int, ...] | None) -> np.ndarray:
+    """T_world_link by the compiled kernel: (K, 4, 4) for q (dof,), (K, N, 4, 4) for q (N, dof)."""
+    from . import _tree_kernels as TK
+
+    index, needed = kernel_plan(cr, targets)
     args = cr.arrays().kernel_args()
     if q.ndim == 1:
         out = np.empty((len(index), 4, 4))
