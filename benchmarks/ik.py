@@ -12,7 +12,7 @@ For each arm (robots/ and the real arms of tests/corpus/arms.py, or ``PATH:BASE:
 3. single-target time per call (median, p95) and sequential throughput; robokin's batch call solves
    all targets in one call.
 
-Peers: TRAC-IK (pytracik, Speed, 5 ms, eps 1e-5), the Robotics Toolbox's C++ ``ik_LM`` (Chan
+Peers: TRAC-IK (pytracik, Speed, 5 ms, eps ``TRACIK_EPS``), the Robotics Toolbox's C++ ``ik_LM`` (Chan
 damping, 30 iterations, 100 searches, joint limits on), Pinocchio's documented CLIK loop
 (damped least squares, ``log6``, DT 0.1, damping 1e-12, 1,000 iterations) with restarts from random
 seeds for up to 20 ms, and ikpy (one call from the seed; it has no restarts). A peer that cannot
@@ -44,6 +44,13 @@ POS_TOL, ROT_TOL = 1e-5, 1e-4
 #: slack on the limits: TRAC-IK (KDL) keeps limits as float32, so an answer on a limit exceeds it by up to
 #: ~5e-9 rad; that is counted as within, not as a false success
 LIMIT_SLACK = 1e-6
+#: TRAC-IK's eps bounds each component of the twist error (KDL's Equal), so an answer within eps can be
+#: sqrt(3) eps away in norm: eps = POS_TOL / sqrt(3) asks it for what the verification checks (with 1e-5,
+#: 3 % of its answers were 1.0-1.4e-5 m off and counted as false successes)
+TRACIK_EPS = POS_TOL / 3 ** 0.5
+#: the Robotics Toolbox stops at E = e^T e / 2 < tol over the 6-D error e: tol = POS_TOL^2 / 2 asks for |e| <= 1e-5
+#: (its default-like 1e-10 left answers 1.0-1.4e-5 m off, counted as false successes)
+RTB_TOL = POS_TOL ** 2 / 2
 DEFAULT_ARMS = [
     ("robots/panda.urdf", None, "panda_link8"),
     ("robots/puma560.urdf", None, "flange"),
@@ -161,7 +168,7 @@ def _quat_wxyz(R: np.ndarray) -> np.ndarray:
 def tracik_row(arm: Arm) -> Row:
     import pytracik
 
-    solver = pytracik.TRAC_IK(arm.base, arm.tip, _urdf_text(arm), 0.005, 1e-5, pytracik.SolveType.Speed)
+    solver = pytracik.TRAC_IK(arm.base, arm.tip, _urdf_text(arm), 0.005, TRACIK_EPS, pytracik.SolveType.Speed)
     if pytracik.get_num_joints(solver) != len(arm.variables):
         return Row("TRAC-IK (pytracik)", note="n/a: its chain differs (mimic joints?)")
 
@@ -171,7 +178,7 @@ def tracik_row(arm: Arm) -> Row:
         r = pytracik.ik(solver, arm.seeds[k], T[0, 3], T[1, 3], T[2, 3], x, y, z, w)
         return (np.asarray(r[1:]), True) if r[0] >= 0 else (None, False)
 
-    return measure(arm, "TRAC-IK (pytracik)", solve, "Speed, 5 ms, eps 1e-5")
+    return measure(arm, "TRAC-IK (pytracik)", solve, f"Speed, 5 ms, eps {TRACIK_EPS:.2g}")
 
 
 def rtb_row(arm: Arm) -> Row:
@@ -187,10 +194,10 @@ def rtb_row(arm: Arm) -> Row:
         return Row("RTB ik_LM (C++)", note="n/a: its chain differs")
 
     def solve(k: int) -> tuple[np.ndarray | None, bool]:
-        sol = ets.ik_LM(arm.targets[k], q0=arm.seeds[k], ilimit=30, slimit=100, tol=1e-10, joint_limits=True)
+        sol = ets.ik_LM(arm.targets[k], q0=arm.seeds[k], ilimit=30, slimit=100, tol=RTB_TOL, joint_limits=True)
         return np.asarray(sol.q), bool(sol.success)
 
-    return measure(arm, "RTB ik_LM (C++)", solve, "Chan damping, 30 iterations x 100 searches, tol 1e-10")
+    return measure(arm, "RTB ik_LM (C++)", solve, f"Chan damping, 30 iterations x 100 searches, tol {RTB_TOL:g}")
 
 
 def pinocchio_row(arm: Arm) -> Row:
