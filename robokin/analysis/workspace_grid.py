@@ -176,15 +176,16 @@ class Accumulator:
 
     def add_points(self, x: np.ndarray, y: np.ndarray, z: np.ndarray) -> np.ndarray:
         """Count tip positions [m], each shape (N,); returns their voxel keys, shape (N,) int32."""
-        keys = self.grid.keys(x, y, z)
-        np.add.at(self.counts, keys, 1)
+        from ._grid_kernel import count_points
+
+        keys = np.empty(len(x), dtype=np.int32)
+        ext = np.concatenate([self.lo, self.hi, [self.r2_min, self.r2_max]])
+        g = self.grid
+        count_points(x, y, z, np.asarray(g.origin, dtype=float), 1.0 / g.voxel, np.asarray(g.shape, dtype=np.int64),
+                     self.counts, keys, ext)
         self.samples += len(keys)
-        for a, c in enumerate((x, y, z)):
-            self.lo[a] = min(self.lo[a], float(c.min()))
-            self.hi[a] = max(self.hi[a], float(c.max()))
-        r2 = x * x + y * y + z * z
-        self.r2_min = min(self.r2_min, float(r2.min()))
-        self.r2_max = max(self.r2_max, float(r2.max()))
+        self.lo[:], self.hi[:] = ext[:3], ext[3:6]
+        self.r2_min, self.r2_max = float(ext[6]), float(ext[7])
         return keys
 
     def add_manipulability(self, keys: np.ndarray, w: np.ndarray) -> None:

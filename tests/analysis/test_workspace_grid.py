@@ -111,3 +111,23 @@ def test_huge_grid_is_refused_with_a_voxel_that_fits():
     with pytest.raises(RobokinError, match="positive"):
         grid_for(1.0, -0.1, (False, False, False), (0.0,) * 3)
     assert math.isclose(grid_for(1.0, 0.001, (False, False, True), (0.0,) * 3).size, 2000 ** 2)
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.sampled_from([0.013, 0.05, 0.25]), st.integers(0, 2**32 - 1), st.sampled_from([(False,) * 3, (False, False, True)]))
+def test_compiled_count_equals_the_numpy_keys_and_extremes(voxel, seed, flat):
+    grid = grid_for(0.8, voxel, flat, (0.0, 0.0, 0.1))
+    rng = np.random.default_rng(seed)
+    T = np.zeros((3000, 4, 4))
+    T[:, :3, 3] = rng.uniform(-0.85, 0.85, size=(3000, 3))       # some points a little outside the grid
+    T[:50, :3, 3] = np.round(T[:50, :3, 3] / voxel) * voxel       # on voxel faces
+    x, y, z = T[:, 0, 3], T[:, 1, 3], T[:, 2, 3]                 # strided views, as the sampler passes them
+    acc = Accumulator(grid)
+    keys = acc.add_points(x, y, z)
+    expected = grid.keys(x.copy(), y.copy(), z.copy())
+    assert np.array_equal(keys, expected)
+    assert np.array_equal(acc.counts, np.bincount(expected, minlength=grid.size))
+    p = T[:, :3, 3]
+    assert acc.lo.tolist() == p.min(axis=0).tolist() and acc.hi.tolist() == p.max(axis=0).tolist()
+    r2 = np.sum(p * p, axis=1)
+    assert acc.r2_min == pytest.approx(r2.min(), rel=1e-15) and acc.r2_max == pytest.approx(r2.max(), rel=1e-15)
