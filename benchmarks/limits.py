@@ -23,6 +23,7 @@ from __future__ import annotations
 import argparse
 import os
 import platform
+import subprocess
 import sys
 import tempfile
 import time
@@ -145,6 +146,30 @@ def _cases(tmp: Path) -> list[tuple[str, float, Callable[[], object]]]:
     cases.append(("xacro memory limit (512 MiB) ends 'a' * 10**10", 5.0,
                   limited('<link name="${\'a\' * 10**10}"/>', memory_mb=512)))
     cases.append(("xacro time limit (1 s) ends 9**9**9", 4.0, limited('<link name="${9**9**9}"/>', timeout_s=1.0)))
+
+    # a 16,000-link serial chain through the command line (the security issue's goal: under 5 s each)
+    deep = tmp / "chain16k.urdf"
+    parts = ['<robot name="deep">', '<link name="l0"/>']
+    for i in range(1, 16_001):
+        parts.append(f'<link name="l{i}"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" '
+                     f'iyy="0.01" iyz="0" izz="0.01"/></inertial></link>')
+        parts.append(f'<joint name="j{i}" type="revolute"><parent link="l{i - 1}"/><child link="l{i}"/>'
+                     '<origin xyz="0 0 0.1"/><axis xyz="0 0 1"/>'
+                     '<limit lower="-1" upper="1" effort="1" velocity="1"/></joint>')
+    deep.write_text("\n".join(parts + ["</robot>"]))
+
+    def cli(*args: str) -> Callable[[], None]:
+        def run() -> None:
+            out = subprocess.run([sys.executable, "-m", "robokin", *args], capture_output=True, text=True,
+                                 timeout=300)
+            if out.returncode not in (0, 1):
+                raise RuntimeError(out.stderr[-500:])
+        return run
+
+    for what, args in (("tree", ("tree", str(deep))), ("fk", ("fk", str(deep), "--link", "l16000")),
+                       ("check", ("check", "--format", "concise", str(deep))),
+                       ("convert", ("convert", str(deep), "-o", str(tmp / "out16k.urdf")))):
+        cases.append((f"robokin {what}, a 16,000-link chain (subprocess)", 5.0, cli(*args)))
     return cases
 
 
