@@ -11,7 +11,7 @@ from numba import njit, prange
 from ..kinematics._chain_kernels import rotation_log
 from ..kinematics._tree_kernels import _frames
 
-__all__ = ["check_serial", "check_parallel", "keep_distinct"]
+__all__ = ["check_serial", "check_parallel", "choose_one", "choose_batch"]
 
 _CHECK_BLOCK = 256   # candidates per parallel task
 
@@ -115,40 +115,11 @@ def check_parallel(X, target, seed_chain, q_seed, variables, continuous, lower, 
 
 
 @njit(cache=True, nogil=True)
-def keep_distinct(xs, ok, tol, keep):
-    """keep [N, K] <- the greedy dedup of each target's sorted candidates xs [N, K, n]: candidate k is
-    kept when ``ok[i, k]`` and it is farther than ``tol`` in some variable from every candidate kept
-    before it. O(K * kept * n) per target, no pairwise table."""
-    N, K, n = xs.shape
-    kept = np.empty(K, dtype=np.int64)
-    for i in range(N):
-        count = 0
-        for k in range(K):
-            keep[i, k] = False
-            if not ok[i, k]:
-                continue
-            duplicate = False
-            for c in range(count):
-                j = kept[c]
-                far = False
-                for v in range(n):
-                    if abs(xs[i, k, v] - xs[i, j, v]) > tol:
-                        far = True
-                        break
-                if not far:
-                    duplicate = True
-                    break
-            if not duplicate:
-                keep[i, k] = True
-                kept[count] = k
-                count += 1
-
-
-@njit(cache=True, nogil=True)
 def choose_one(x, ok, in_limits, pos, rot, seed, tol_pos, tol_rot, all_solutions, tol, idx):
     """One target's checked candidates x [K, n] -> (count, pick): idx[:count] <- the solutions (``ok``)
-    nearest the seed first (a stable order), without duplicates (see keep_distinct) when
-    ``all_solutions``, else only the nearest; ``pick`` the chosen candidate: the nearest solution, or
+    nearest the seed first (a stable order), without duplicates when ``all_solutions`` (a solution is
+    kept when it is farther than ``tol`` in some variable from every solution kept before it), else
+    only the nearest; ``pick`` the chosen candidate: the nearest solution, or
     without one the candidate within the limits with the least pos / tol_pos + rot / tol_rot (-1:
     none is within the limits)."""
     K, n = x.shape
@@ -199,3 +170,16 @@ def choose_one(x, ok, in_limits, pos, rot, seed, tol_pos, tol_rot, all_solutions
                 best = score
                 pick = k
     return 0, pick
+
+
+@njit(cache=True, nogil=True)
+def choose_batch(x, ok, in_limits, pos, rot, seeds, tol_pos, tol_rot, all_solutions, tol, idx, count, pick):
+    """choose_one for every target: x [N, K, n] and its checks [N, K], seeds [N, n] -> idx [N, K] (the
+    kept candidates first, the rest 0), count [N], pick [N]."""
+    for i in range(x.shape[0]):
+        c, p = choose_one(x[i], ok[i], in_limits[i], pos[i], rot[i], seeds[i], tol_pos, tol_rot, all_solutions,
+                          tol, idx[i])
+        for k in range(c, idx.shape[1]):
+            idx[i, k] = 0
+        count[i] = c
+        pick[i] = p

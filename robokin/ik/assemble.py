@@ -1,7 +1,7 @@
 """From a backend's candidates to the result: verify, keep what is valid, order, deduplicate.
 
 Shared by every backend. Vectorised over targets and candidates, with the greedy deduplication
-compiled (:func:`._verify_kernel.keep_distinct`): a Python step is taken only per target that
+compiled (:mod:`._verify_kernel`, ``choose_one`` and ``choose_batch``): a Python step is taken only per target that
 failed, to write its reason.
 """
 
@@ -19,26 +19,10 @@ if TYPE_CHECKING:
     from .backend import Candidates
     from .problem import IKProblem
 
-__all__ = ["assemble", "DEDUP_TOL", "distinct_nearest_first"]
+__all__ = ["assemble", "DEDUP_TOL"]
 
 #: candidates closer than this in every chain variable [rad, m] are one solution
 DEDUP_TOL = 1e-6
-
-
-def distinct_nearest_first(x: np.ndarray, seed: np.ndarray) -> np.ndarray:
-    """Indices of distinct rows of x (K, n), nearest the seed first: a row is kept when it is farther
-    than DEDUP_TOL (in some variable) from every row kept before it."""
-    order = np.argsort(np.sum((x - seed) ** 2, axis=1), kind="stable")
-    return order[_kept_mask(x[order][None], np.ones((1, len(x)), dtype=bool))[0]].astype(np.int64)
-
-
-def _kept_mask(xs: np.ndarray, valid: np.ndarray) -> np.ndarray:
-    """Greedy dedup of sorted candidates xs (N, K, n) among ``valid`` (N, K), for all targets at once."""
-    from ._verify_kernel import keep_distinct
-
-    keep = np.empty(valid.shape, dtype=bool)
-    keep_distinct(np.ascontiguousarray(xs, dtype=float), np.ascontiguousarray(valid), DEDUP_TOL, keep)
-    return keep
 
 
 def _reason(problem: IKProblem, i: int, any_candidate: bool, any_in_limits: bool, pos: float, rot: float,
@@ -118,26 +102,23 @@ def assemble(problem: IKProblem, candidates: Candidates, solver: str, start: flo
     x, in_limits, pos, rot, ok, present = (a.reshape(N, K, *a.shape[1:])
                                            for a in (x, in_limits, pos, rot, ok, present))
     seeds = problem.seed_chain
-    # order every target's candidates: verified solutions first, nearest the seed first
-    dist = np.where(ok, np.sum((x - seeds[:, None, :]) ** 2, axis=2), np.inf)
-    order = np.argsort(dist, axis=1, kind="stable")
-    xs = np.take_along_axis(x, order[:, :, None], axis=1)
-    oks = np.take_along_axis(ok, order, axis=1)
-    if not problem.all_solutions:
-        kept = np.zeros_like(oks)
-        kept[:, 0] = oks[:, 0]
-    else:
-        kept = _kept_mask(xs, oks)
-    success = oks[:, 0]
-    # the chosen configuration: the nearest solution, or on failure the closest candidate in limits
-    score = np.where(in_limits, pos / problem.tol_pos + rot / problem.tol_rot, np.inf)
-    closest = np.argmin(score, axis=1)
-    pick = np.where(success, order[:, 0], closest)
-    has = success | np.isfinite(score[np.arange(N), closest])
-    chosen_x = np.where(has[:, None], x[np.arange(N), pick], np.clip(seeds, problem.lower, problem.upper))
-    chosen_pos = np.where(has, pos[np.arange(N), pick], np.nan)
-    chosen_rot = np.where(has, rot[np.arange(N), pick], np.nan)
-    if not np.all(has):  # no candidate at all: report the (clamped) seed's errors
+    # per target, compiled: the solutions nearest the seed first (deduplicated with all_solutions),
+    # and the chosen candidate: the nearest solution, or on failure the closest candidate in limits
+    from ._verify_kernel import choose_batch
+
+    idx = np.empty((N, K), dtype=np.int64)
+    count = np.empty(N, dtype=np.int64)
+    pick = np.empty(N, dtype=np.int64)
+    choose_batch(x, ok, in_limits, pos, rot, seeds, float(problem.tol_pos), float(problem.tol_rot),
+                 bool(problem.all_solutions), DEDUP_TOL, idx, count, pick)
+    success = count > 0
+    has = pick >= 0
+    rows = np.arange(N)
+    safe = np.where(has, pick, 0)
+    chosen_x = np.where(has[:, None], x[rows, safe], np.clip(seeds, problem.lower, problem.upper))
+    chosen_pos = np.where(has, pos[rows, safe], np.nan)
+    chosen_rot = np.where(has, rot[rows, safe], np.nan)
+    if not np.all(has):  # no candidate within the limits: report the (clamped) seed's errors
         missing = np.flatnonzero(~has)
         _, _, chosen_pos[missing], chosen_rot[missing], _ = verify(problem, chosen_x[missing], missing)
     reasons: list[str | None] = [None] * N
@@ -148,17 +129,15 @@ def assemble(problem: IKProblem, candidates: Candidates, solver: str, start: flo
     q = problem.seed.copy()
     q[:, problem.chain.variables] = chosen_x
     # the kept solutions, packed to the front of each row
-    pack = np.argsort(~kept, axis=1, kind="stable")
-    width = max(1, int(kept.sum(axis=1).max())) if problem.all_solutions else 1
-    pack = pack[:, :width]
-    valid = np.take_along_axis(kept, pack, axis=1)
-    sol_x = np.take_along_axis(xs, pack[:, :, None], axis=1)
-    src = np.take_along_axis(order, pack, axis=1)           # candidate index of each kept solution
-    sol_pos = np.where(valid, np.take_along_axis(pos, src, axis=1), np.nan)
-    sol_rot = np.where(valid, np.take_along_axis(rot, src, axis=1), np.nan)
+    width = max(1, int(count.max())) if problem.all_solutions else 1
+    src = idx[:, :width]                                    # candidate index of each kept solution
+    valid = np.arange(width)[None, :] < count[:, None]
+    sol_x = x[rows[:, None], src]
+    sol_pos = np.where(valid, pos[rows[:, None], src], np.nan)
+    sol_rot = np.where(valid, rot[rows[:, None], src], np.nan)
     labels = None
     if candidates.branches is not None:
-        labels = np.where(valid, np.take_along_axis(candidates.branches, src, axis=1), "")
+        labels = np.where(valid, candidates.branches[rows[:, None], src], "")
     common = dict(solver=solver, base=problem.base, tip=problem.tip, joint_names=problem.compiled.joint_names,
                   chain_joints=problem.chain.names, position_only=problem.position_only)
     elapsed = time.perf_counter() - start

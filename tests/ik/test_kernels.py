@@ -77,22 +77,28 @@ def test_uniform01_is_in_range_deterministic_and_order_free() -> None:
     assert _kernel.uniform01(7, 0, 1, 0) != _kernel.uniform01(8, 0, 1, 0)
 
 
-def _greedy_reference(x: np.ndarray, ok: np.ndarray, tol: float) -> np.ndarray:
-    """The deduplication rule written out plainly: keep a valid row unless a kept row is within tol
-    in every variable."""
+def _reference_choice(x, ok, in_limits, pos, rot, seed, tol, all_solutions):
+    """The rule written out plainly: solutions by distance to the seed (stable), then a solution is
+    kept unless a kept one is within tol in every variable; without a solution the in-limit
+    candidate with the least pos / 1e-6 + rot / 1e-6."""
+    good = [k for k in range(len(x)) if ok[k]]
+    good.sort(key=lambda k: float(np.sum((x[k] - seed) ** 2)))
     kept: list[int] = []
-    for k in range(len(x)):
-        if ok[k] and not any(np.all(np.abs(x[k] - x[j]) <= tol) for j in kept):
+    for k in good:
+        if not any(np.all(np.abs(x[k] - x[j]) <= tol) for j in kept):
             kept.append(k)
-    mask = np.zeros(len(x), dtype=bool)
-    mask[kept] = True
-    return mask
+    if not all_solutions:
+        kept = kept[:1]
+    if kept:
+        return kept, kept[0]
+    scores = [(pos[k] / 1e-6 + rot[k] / 1e-6, k) for k in range(len(x)) if in_limits[k]]
+    return [], (min(scores)[1] if scores else -1)
 
 
 @settings(max_examples=60, deadline=None)
-@given(st.integers(0, 2**32 - 1), st.integers(1, 40), st.integers(1, 7))
-def test_keep_distinct_is_the_greedy_rule(seed, K, n) -> None:  # type: ignore[no-untyped-def]
-    from robokin.ik._verify_kernel import keep_distinct
+@given(st.integers(0, 2**32 - 1), st.integers(1, 40), st.integers(1, 7), st.booleans())
+def test_choose_is_the_nearest_first_greedy_rule(seed, K, n, all_solutions) -> None:  # type: ignore[no-untyped-def]
+    from robokin.ik._verify_kernel import choose_batch, choose_one
 
     rng = np.random.default_rng(seed)
     tol = 1e-6
@@ -101,8 +107,18 @@ def test_keep_distinct_is_the_greedy_rule(seed, K, n) -> None:  # type: ignore[n
     x = base[rng.integers(0, len(base), (3, K))]
     x = x + rng.choice([0.0, 0.5 * tol, 0.99 * tol, 1.01 * tol, 3 * tol, 1.0], (3, K, 1)) * \
         (np.arange(n) == rng.integers(0, n))[None, None, :]
-    ok = rng.random((3, K)) < 0.8
-    keep = np.empty((3, K), dtype=bool)
-    keep_distinct(np.ascontiguousarray(x), ok, tol, keep)
+    ok = rng.random((3, K)) < rng.choice([0.0, 0.8])
+    in_limits = ok | (rng.random((3, K)) < 0.5)
+    pos, rot = rng.random((3, K)) * 1e-3, rng.random((3, K)) * 1e-3
+    seeds = rng.uniform(-3, 3, (3, n))
+    idx = np.empty((3, K), dtype=np.int64)
+    count, pick = np.empty(3, dtype=np.int64), np.empty(3, dtype=np.int64)
+    choose_batch(np.ascontiguousarray(x), ok, in_limits, pos, rot, seeds, 1e-6, 1e-6, all_solutions, tol, idx, count,
+                 pick)
     for i in range(3):
-        np.testing.assert_array_equal(keep[i], _greedy_reference(x[i], ok[i], tol))
+        kept, chosen = _reference_choice(x[i], ok[i], in_limits[i], pos[i], rot[i], seeds[i], tol, all_solutions)
+        assert idx[i, :count[i]].tolist() == kept and pick[i] == chosen
+        one = np.empty(K, dtype=np.int64)
+        c, p = choose_one(np.ascontiguousarray(x[i]), ok[i], in_limits[i], pos[i], rot[i], seeds[i], 1e-6, 1e-6,
+                          all_solutions, tol, one)
+        assert one[:c].tolist() == kept and p == chosen
