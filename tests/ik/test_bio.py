@@ -217,3 +217,22 @@ def test_a_soft_goal_never_costs_the_answer(q) -> None:  # type: ignore[no-untyp
     assert res.success, res.reason
     assert _within_limits(robot, res.q)
     np.testing.assert_allclose(robot.fk(res.q, link="panda_link8"), T, atol=2e-6)
+
+
+@pytest.mark.parametrize("q", [
+    [-0.1231, 0.2945, 0.535, 1.3834, 0.9238, -0.3157, -0.2233, -2.3876, 0.0042, -0.7358, -1.1437, -1.142, 1.4886,
+     2.8858, 1.2682, 1.7812, 0.0158],
+    [0.7213, -0.4772, -0.098, -0.727, 0.9678, 0.0233, -1.5095, -0.0393, 0.0202, -0.7301, 0.2428, -0.3495, 0.5084,
+     2.4778, -1.5091, -1.2021, 0.0208],
+    [-0.3193, -1.6342, -1.8855, -1.732, 1.0563, -0.2249, 1.6708, -1.1217, 0.0004, 1.1103, -1.9495, -2.4862, 2.5198,
+     1.5501, -0.3326, -2.2503, 0.0081],
+])
+def test_two_arms_stuck_apart_are_restarted_apart(q) -> None:  # type: ignore[no-untyped-def]
+    # dual-arm reaches where one arm sat in a local minimum 1-4 cm away for all 300 generations
+    robot = _load(BAXTER)
+    goals = [G.Pose(link, robot.fk(np.array(q), link=link)) for link in ("left_gripper", "right_gripper")]
+    res = robokin.ik(robot, goals=goals, solver="bio")
+    assert res.success, res.reason
+    assert _within_limits(robot, res.q)
+    for goal in goals:
+        np.testing.assert_allclose(robot.fk(res.q, link=goal.link), goal.T, atol=2e-6)

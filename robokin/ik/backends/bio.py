@@ -11,6 +11,9 @@ Several weighted goals over the whole tree (:mod:`robokin.ik.goals`) are one cos
   (the child keeps a share of its slot's last move, pulled towards the best, as in particle swarm
   optimisation) and Gaussian mutation whose size adapts (it shrinks while the best improves, grows
   when it stalls); a child now and then is drawn anew (BioIK's extinction);
+* when the goals fall into independent parts (goals whose links move by variables no other goal
+  uses, such as two arms) and the search stalls, two children per generation are the best with the variables of its
+  worst part drawn anew and relearnt by LM: a part stuck in a local minimum restarts alone;
 * the search ends when every goal with a tolerance is met and, if other goals shape the answer, the
   best such answer has not improved for ``patience`` generations; or at the generation cap or the
   time budget.
@@ -41,6 +44,8 @@ _ELITE_STEPS = 2        # weighted LM steps per elite per generation
 _POLISH_STEPS = 12      # task-only LM steps of the best per generation
 _EXTINCTION = 0.1       # share of children drawn anew
 _MAX_BOOST = 1e4        # damping boosts after which a row's LM gives up
+_PART_RESTARTS = 2      # children per generation that restart the worst independent part
+_PART_PATIENCE = 2      # generations without improvement before they do
 
 
 @dataclass
@@ -134,6 +139,7 @@ def memetic_search(model: GoalModel, lower: np.ndarray, upper: np.ndarray, seed:
     sigma = 0.25
     rows = model.task_rows()
     only_tasks = bool(np.all(rows)) or not np.any(rows)
+    parts = model.separable()
     best_x, best_cost, best_feasible = X[0].copy(), np.inf, False
     since, iterations, deadline = 0, 0, None
     generations = 0
@@ -185,6 +191,18 @@ def memetic_search(model: GoalModel, lower: np.ndarray, upper: np.ndarray, seed:
         fresh = rng.random(P - E) < _EXTINCTION
         child[fresh] = sample_lo + span * rng.random((int(fresh.sum()), n))
         child = np.clip(child, lower, upper)
+        if parts and not best_feasible and since >= _PART_PATIENCE:
+            # independent parts (two arms): the best with the variables of its worst part drawn anew and
+            # that part relearnt, so a part stuck in a local minimum restarts without losing the others
+            r_best, _ = model.residuals(X[:1])
+            worst = max(parts, key=lambda part: float(np.sum(r_best[0, part[0]] ** 2)))
+            if float(np.sum(r_best[0, worst[0]] ** 2)) > 0.0:
+                restart = np.repeat(X[:1], _PART_RESTARTS, axis=0)
+                own = worst[1]
+                restart[:, own] = sample_lo[own] + span[own] * rng.random((_PART_RESTARTS, int(own.sum())))
+                restart, _, taken = _lm(model, np.clip(restart, lower, upper), lower, upper, _POLISH_STEPS)
+                iterations += taken
+                child[-_PART_RESTARTS:] = restart
         velocity[E:] = child - X[E:]
         X[E:] = child
     return SearchResult(best_x, best_feasible, generations, iterations)

@@ -243,6 +243,32 @@ class GoalModel:
                         Jr[:, sl.start, k] = s * (self._manipulability(Xk, goal) - r[:, sl.start] / s) / h
         return r, Jr
 
+    def separable(self) -> list[tuple[slice, np.ndarray]]:
+        """For each goal with a tolerance on a link: (its residual rows, the variables that move its
+        link or base and no other such goal's), where that set is not empty: the independent parts of
+        the problem, such as the two arms of a dual-arm reach."""
+        spatial = []
+        row = 0
+        for goal, size in zip(self.goals, self.sizes):
+            if isinstance(goal, G.SPATIAL) and goal.has_tolerance and goal.weight > 0:
+                mask = np.zeros(self.n, dtype=bool)
+                for name in (goal.link, getattr(goal, "base", None)):
+                    if name is not None:
+                        _, columns = self._chains[self.cr.link_index[name]]
+                        mask[columns[columns >= 0]] = True
+                spatial.append((slice(row, row + size), mask))
+            row += size
+        out = []
+        for k, (rows, mask) in enumerate(spatial):
+            others = np.zeros(self.n, dtype=bool)
+            for j, (_, m) in enumerate(spatial):
+                if j != k:
+                    others |= m
+            own = mask & ~others
+            if own.any() and others.any():
+                out.append((rows, own))
+        return out
+
     def cost(self, X: np.ndarray) -> np.ndarray:
         """sum of weighted squared residuals, (P,)."""
         r, _ = self.residuals(X)
