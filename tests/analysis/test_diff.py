@@ -4,6 +4,7 @@ edited independently here (ElementTree and scipy's rotations, not robokin's read
 from __future__ import annotations
 
 import math
+import warnings
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -26,7 +27,11 @@ def _kinds(report, *kinds):  # type: ignore[no-untyped-def]
 
 
 def _rpy(R: np.ndarray) -> list[float]:
-    return list(Rotation.from_matrix(R).as_euler("xyz"))   # URDF rpy: fixed axes x, y, z
+    # URDF rpy: fixed axes x, y, z. At pitch +-pi/2 scipy warns that it sets the third angle to zero;
+    # the angles it returns still give R, which is all these tests need
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message="Gimbal lock detected")
+        return list(Rotation.from_matrix(R).as_euler("xyz"))
 
 
 def _R(rpy) -> np.ndarray:  # type: ignore[no-untyped-def]
