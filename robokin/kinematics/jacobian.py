@@ -100,7 +100,8 @@ def manipulability(robot: Robot | CompiledRobot, q: Any, link: str, base: str | 
                    part: str = "full") -> float | np.ndarray:
     """Yoshikawa's manipulability: the product of the singular values of J.
 
-    Equal to sqrt(det(J J^T)) when dof >= rows and sqrt(det(J^T J)) otherwise; 0 at a singularity.
+    Equal to sqrt(det(J J^T)) when dof >= rows and sqrt(det(J^T J)) otherwise, |det J| when J is
+    square (computed so, by LU); 0 at a singularity.
     ``part`` selects the rows: ``"full"`` (6), ``"position"`` (3) or ``"rotation"`` (3).
 
     Returns:
@@ -109,6 +110,8 @@ def manipulability(robot: Robot | CompiledRobot, q: Any, link: str, base: str | 
     J = jacobian(robot, q, link, base=base)
     rows = {"full": slice(0, 6), "position": slice(0, 3), "rotation": slice(3, 6)}[part]
     J = J[..., rows, :]
-    s = np.linalg.svd(J, compute_uv=False)
-    w = np.prod(s, axis=-1)
+    if J.shape[-1] == J.shape[-2]:   # square: |det J| by LU, the same product, several times faster
+        w = np.abs(np.linalg.det(J))
+    else:
+        w = np.prod(np.linalg.svd(J, compute_uv=False), axis=-1)
     return float(w) if np.ndim(w) == 0 else w

@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+import robokin
 from robokin.kinematics import jacobian, manipulability
 
 from ._random_robots import random_robots, serial_chain
@@ -66,3 +69,19 @@ def test_manipulability_is_product_of_singular_values_and_zero_at_singularity():
     # the 3x2 position Jacobian has a zero z row: its singular values are those of the 2x2 block
     assert w[0] == pytest.approx(0.0, abs=1e-15)
     assert w[1] == pytest.approx(0.28 * np.sin(0.9), rel=1e-12)
+
+
+def test_square_manipulability_is_the_product_of_the_singular_values():
+    # a 6-joint arm's full Jacobian is square (|det J|, by LU): equal to the SVD product, also at and
+    # next to the wrist singularity (joint 5 at 0), where it must vanish rather than keep noise
+    robot = robokin.load(Path(__file__).resolve().parents[2] / "robots" / "ur5_dh.urdf")
+    rng = np.random.default_rng(4)
+    Q = rng.uniform(-3, 3, (200, 6))
+    Q[:20, 4] = 0.0
+    Q[20:40, 4] = rng.choice([-1, 1], 20) * 10.0 ** rng.uniform(-9, -3, 20)
+    w = manipulability(robot, Q, "flange")
+    J = np.stack([jacobian(robot, q, "flange") for q in Q])
+    s = np.linalg.svd(J, compute_uv=False)
+    expected = np.prod(s, axis=1)
+    np.testing.assert_allclose(w, expected, rtol=1e-9, atol=1e-15 * s[:, 0].max() ** 6)
+    assert np.all(w[:20] < 1e-14) and np.all(w[40:] > 0)
