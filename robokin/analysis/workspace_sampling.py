@@ -151,17 +151,18 @@ def chunk_configurations(spec: WorkspaceSpec, index: int) -> np.ndarray:
 
     Drawn from ``numpy.random.default_rng([random_state, index])``: the k-th sampled variable
     (in ``spec.variables`` order) takes the k-th block of n draws of ``random()``, scaled to its
-    range. The array is column-major, the layout batched FK reads without a copy.
+    range. The array is row-major, the layout the compiled FK kernel reads without a copy.
     """
     n = min(spec.chunk_size, spec.samples - index * spec.chunk_size)
     rng = np.random.default_rng([spec.random_state, index])
-    Qt = np.zeros((spec.dof, n))
-    for v, a, b in zip(spec.variables, spec.lower, spec.upper):
-        row = Qt[v]
-        rng.random(out=row)
-        row *= b - a
-        row += a
-    return Qt.T
+    draws = rng.random((len(spec.variables), n))     # block k: the k-th variable's n draws
+    lower = np.asarray(spec.lower, dtype=float)[:, None]
+    span = np.asarray(spec.upper, dtype=float)[:, None] - lower
+    draws *= span
+    draws += lower
+    Q = np.zeros((n, spec.dof))
+    Q[:, list(spec.variables)] = draws.T
+    return Q
 
 
 _scratch = threading.local()
