@@ -160,8 +160,12 @@ def chunk_configurations(spec: WorkspaceSpec, index: int) -> np.ndarray:
     span = np.asarray(spec.upper, dtype=float)[:, None] - lower
     draws *= span
     draws += lower
-    Q = np.zeros((n, spec.dof))
-    Q[:, list(spec.variables)] = draws.T
+    if list(spec.variables) == list(range(spec.dof)):   # every variable sampled: a plain transpose
+        Q = np.empty((n, spec.dof))
+        Q[:] = draws.T
+    else:
+        Q = np.zeros((n, spec.dof))
+        Q[:, list(spec.variables)] = draws.T
     return Q
 
 
