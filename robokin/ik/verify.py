@@ -3,8 +3,10 @@
 Nothing a backend claims is believed. Each candidate configuration is put into the full robot
 vector, its continuous joints are wrapped to within pi of the seed, it is dropped if any chain
 variable (or a mimic joint that follows one) leaves its limits, and its errors are recomputed with
-the compiled tree FK of :mod:`robokin.kinematics` (``kernel_poses``: its own code, not the chain
-kernels the numeric backends iterate with) and compiled residuals.
+the tree FK of :mod:`robokin.kinematics` (``_frames`` of the tree kernels: its own code, not the
+chain kernels the numeric backends iterate with), all in one compiled pass
+(:mod:`._verify_kernel`). ``residuals`` and ``rotation_vectors`` are the same arithmetic in numpy,
+for callers outside the solve.
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ import numpy as np
 if TYPE_CHECKING:
     from .problem import IKProblem
 
-__all__ = ["rotation_vectors", "residuals", "wrap_near", "full_vectors", "verify"]
+__all__ = ["rotation_vectors", "residuals", "wrap_near", "verify"]
 
 #: slack on the limits for values a backend put exactly on a bound (then clamped onto it)
 LIMIT_SLACK = 1e-10
@@ -62,13 +64,6 @@ def wrap_near(x: np.ndarray, reference: np.ndarray, continuous: np.ndarray) -> n
     d = x - reference
     wrapped = reference + (d + np.pi) % (2 * np.pi) - np.pi
     return np.where(continuous, wrapped, x)
-
-
-def full_vectors(problem: IKProblem, x: np.ndarray, target_index: np.ndarray) -> np.ndarray:
-    """Robot vectors (M, dof): the seed of each candidate's target with the chain variables set."""
-    q = problem.seed[target_index].copy()
-    q[:, problem.chain.variables] = x
-    return q
 
 
 def verify(problem: IKProblem, x: np.ndarray, target_index: np.ndarray
