@@ -25,6 +25,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from ..errors import ParseError
+from ._xml_scan import describe_prefix, find_declaration, scan_start_tags
+from .xml_names import element_path, path_segment, qualified_tag
 
 __all__ = [
     "XmlDocument", "XmlNote", "parse_xml", "element_path", "path_segment", "qualified_tag",
@@ -42,8 +44,6 @@ _PARSER_OPTIONS = dict(
     resolve_entities=False, no_network=True, load_dtd=False, dtd_validation=False,
     recover=False, huge_tree=False, remove_comments=False, remove_pis=False,
 )
-_TAG_NAME = re.compile(r"[^\s/>]+")  # matched at one position, linear in the name's length
-_XML_SPACE = " \t\r\n"
 #: how far into the file the XML declaration is looked for (after blank text and comments) [chars]
 _DECLARATION_SCAN = 65536
 
@@ -104,41 +104,6 @@ class XmlDocument:
         if pos is None:
             return (el.sourceline or 1, 1)
         return pos
-
-
-def qualified_tag(el: Any) -> str:
-    """The tag as written: ``link``, or ``xacro:macro`` for a prefixed element."""
-    tag = el.tag
-    if tag[:1] != "{":
-        return tag
-    local = tag.rpartition("}")[2]
-    return f"{el.prefix}:{local}" if el.prefix else local
-
-
-def path_segment(el: Any) -> str:
-    """One step of :func:`element_path`: ``tag[@name='x']``, ``tag[n]`` for a later unnamed
-    sibling of the same tag (n 1-based), else ``tag``."""
-    tag = qualified_tag(el)
-    name = el.get("name")
-    if name is not None:
-        quote = '"' if "'" in name else "'"
-        return f"{tag}[@name={quote}{name}{quote}]"
-    n = 1 + sum(1 for _ in el.itersiblings(el.tag, preceding=True))
-    return f"{tag}[{n}]" if n > 1 else tag
-
-
-def element_path(el: Any) -> str:
-    """A readable path to ``el`` from the document root, the root itself left out.
-
-    ``link[@name='base']/inertial/inertia``; the root element gives ``""``. A child with a
-    ``name`` attribute is named by it; an unnamed element that is not the first of its tag among
-    its siblings gets its 1-based position, ``visual[2]``.
-    """
-    parts: list[str] = []
-    while el is not None and el.getparent() is not None:
-        parts.append(path_segment(el))
-        el = el.getparent()
-    return "/".join(reversed(parts))
 
 
 def parse_xml(data: bytes | str, path: str | None = None, *, max_bytes: int = MAX_BYTES,
@@ -253,7 +218,7 @@ def _tolerate_declaration(raw: bytes, notes: list[XmlNote]) -> tuple[bytes, str 
     if raw[:2] in (codecs.BOM_UTF16_LE, codecs.BOM_UTF16_BE):
         return raw, None  # not an ASCII-compatible encoding: lxml handles its declaration
     head = raw[:_DECLARATION_SCAN].decode("latin-1")  # one char per byte: offsets are byte offsets
-    found = _find_declaration(head)
+    found = find_declaration(head)
     if found is None:
         return raw, None
     start, end, attrs = found
@@ -264,7 +229,7 @@ def _tolerate_declaration(raw: bytes, notes: list[XmlNote]) -> tuple[bytes, str 
     if start > bom:
         notes.append(XmlNote("xml-declaration-position",
                              f"the XML declaration is not at the very start of the file "
-                             f"(after {_describe_prefix(head[bom:start])}); XML allows nothing before it, "
+                             f"(after {describe_prefix(head[bom:start])}); XML allows nothing before it, "
                              f"so strict parsers refuse the file: remove what precedes it", line, column))
     if version != "1.0":
         said = f"version {version!r}" if version is not None else "no version"
@@ -275,64 +240,6 @@ def _tolerate_declaration(raw: bytes, notes: list[XmlNote]) -> tuple[bytes, str 
         return raw, None
     blank = bytes(b if b in (10, 13) else 32 for b in raw[start:end])
     return raw[:start] + blank + raw[end:], attrs.get("encoding")
-
-
-def _find_declaration(head: str) -> tuple[int, int, dict[str, str]] | None:
-    """(start, end, pseudo-attributes) of an XML declaration preceded only by a BOM, blank text
-    and comments; None when there is none. A linear scan."""
-    i = 1 if head.startswith("\ufeff") else 3 if head.startswith("\xef\xbb\xbf") else 0
-    n = len(head)
-    while i < n:
-        if head[i] in _XML_SPACE:
-            i += 1
-        elif head.startswith("<!--", i):
-            close = head.find("-->", i + 4)
-            if close < 0:
-                return None
-            i = close + 3
-        else:
-            break
-    if not head.startswith("<?xml", i) or head[i + 5:i + 6] not in (*_XML_SPACE, "?"):
-        return None
-    close = head.find("?>", i + 5)
-    if close < 0:
-        return None
-    return i, close + 2, _pseudo_attributes(head[i + 5:close])
-
-
-def _pseudo_attributes(body: str) -> dict[str, str]:
-    """``version="1.0" encoding='utf-8'`` -> dict; stops at the first thing that is not one."""
-    out: dict[str, str] = {}
-    i, n = 0, len(body)
-    while i < n:
-        while i < n and body[i] in _XML_SPACE:
-            i += 1
-        j = i
-        while j < n and body[j] not in _XML_SPACE and body[j] != "=":
-            j += 1
-        name = body[i:j]
-        while j < n and body[j] in _XML_SPACE:
-            j += 1
-        if not name or j >= n or body[j] != "=":
-            break
-        j += 1
-        while j < n and body[j] in _XML_SPACE:
-            j += 1
-        if j >= n or body[j] not in "\"'":
-            break
-        close = body.find(body[j], j + 1)
-        if close < 0:
-            break
-        out[name] = body[j + 1:close]
-        i = close + 1
-    return out
-
-
-def _describe_prefix(prefix: str) -> str:
-    if "<!--" in prefix:
-        return "a comment"
-    lines = prefix.count("\n")
-    return f"{lines} blank line{'s' * (lines != 1)}" if lines else f"{len(prefix)} space{'s' * (len(prefix) != 1)}"
 
 
 def _namespace_notes(doc: XmlDocument, elements: list[Any], errors: list[Any]) -> list[XmlNote]:
@@ -376,7 +283,7 @@ _KNOWN_PREFIXES = {"drake": "http://drake.mit.edu", "xacro": "http://www.ros.org
 
 def _encode_text(text: str, path: str | None) -> bytes:
     """Bytes for lxml (which refuses text with an encoding declaration), in the declared encoding."""
-    found = _find_declaration(text[:_DECLARATION_SCAN])
+    found = find_declaration(text[:_DECLARATION_SCAN])
     encoding = (found[2].get("encoding") if found else None) or "utf-8"
     try:
         return text.encode(encoding)
@@ -425,7 +332,7 @@ def _check_depth(root: Any, max_depth: int, path: str | None) -> None:
 def _locate(doc: XmlDocument, elements: list[Any]) -> None:
     """Fill ``doc.positions``, ``doc.doctype`` and ``doc.entities`` by scanning ``doc.text``."""
     text = doc.text
-    starts, doctype, subset = _scan_start_tags(text)
+    starts, doctype, subset = scan_start_tags(text)
     if doctype is not None:
         doc.doctype = doctype
         doc.internal_subset = subset
@@ -451,111 +358,6 @@ def _entity_names(root: Any) -> tuple[str, ...]:
     if dtd is None:
         return ()
     return tuple(e.name for e in dtd.iterentities() if e.name)
-
-
-def _scan_start_tags(text: str) -> tuple[list[tuple[int, str]], str | None, bool]:
-    """Offsets and names of the start tags of ``text`` in document order, the DOCTYPE, and
-    whether it has an internal subset.
-
-    In well-formed XML every ``<`` outside comments, CDATA, processing instructions and the
-    DOCTYPE opens a tag: it cannot appear in text or attribute values. One pass, no regular
-    expression over the document (each character is looked at a bounded number of times).
-    """
-    out: list[tuple[int, str]] = []
-    doctype: str | None = None
-    subset = False
-    find = text.find
-    pos = find("<")
-    while pos >= 0:
-        nxt = text[pos + 1:pos + 2]
-        if nxt == "/":
-            pos = find("<", pos + 2)
-            continue
-        if nxt == "?":
-            end = find("?>", pos + 2)
-            pos = find("<", end + 2) if end >= 0 else -1
-            continue
-        if nxt == "!":
-            if text.startswith("<!--", pos):
-                end = find("-->", pos + 4)
-                pos = find("<", end + 3) if end >= 0 else -1
-            elif text.startswith("<![CDATA[", pos):
-                end = find("]]>", pos + 9)
-                pos = find("<", end + 3) if end >= 0 else -1
-            else:
-                found = _doctype_end(text, pos)
-                if found is None:
-                    return out, doctype, subset  # cannot happen for a document lxml accepted
-                end, subset = found
-                doctype = text[pos:end]
-                pos = find("<", end)
-            continue
-        m = _TAG_NAME.match(text, pos + 1)
-        out.append((pos, m.group(0) if m else ""))
-        pos = find("<", pos + 1)
-    return out, doctype, subset
-
-
-def _doctype_end(text: str, pos: int) -> tuple[int, bool] | None:
-    """(the offset just past the ``<!DOCTYPE ...>`` that starts at ``pos``, whether it has an
-    internal subset), or None.
-
-    A linear scan: quoted literals are skipped whole, and the internal subset ``[...]`` is read
-    declaration by declaration (comments, processing instructions and quoted values skipped
-    whole), so that no ``>`` or ``]`` inside them ends it early.
-    """
-    i, n = pos + 2, len(text)
-    subset = False
-    while i < n:
-        c = text[i]
-        if c in "\"'":
-            close = text.find(c, i + 1)
-            if close < 0:
-                return None
-            i = close + 1
-        elif c == "[":
-            end = _internal_subset_end(text, i + 1)
-            if end is None:
-                return None
-            i, subset = end, True
-        elif c == ">":
-            return i + 1, subset
-        else:
-            i += 1
-    return None
-
-
-def _internal_subset_end(text: str, i: int) -> int | None:
-    """The offset just past the ``]`` that closes an internal subset whose body starts at ``i``."""
-    n = len(text)
-    while i < n:
-        c = text[i]
-        if c == "]":
-            return i + 1
-        if text.startswith("<!--", i):
-            close = text.find("-->", i + 4)
-            if close < 0:
-                return None
-            i = close + 3
-        elif text.startswith("<?", i):
-            close = text.find("?>", i + 2)
-            if close < 0:
-                return None
-            i = close + 2
-        elif c == "<":
-            i += 1
-            while i < n and text[i] != ">":
-                if text[i] in "\"'":
-                    close = text.find(text[i], i + 1)
-                    if close < 0:
-                        return None
-                    i = close + 1
-                else:
-                    i += 1
-            i += 1
-        else:
-            i += 1
-    return None
 
 
 def _local(name: str) -> str:

@@ -163,7 +163,7 @@ def test_importing_robokin_io_does_not_import_lxml():
 def test_falls_back_to_lxml_lines_when_the_scan_disagrees(monkeypatch):
     import robokin.io.xml as xml_module
 
-    monkeypatch.setattr(xml_module, "_scan_start_tags", lambda text: ([], None, False))
+    monkeypatch.setattr(xml_module, "scan_start_tags", lambda text: ([], None, False))
     doc = parse_xml("<robot>\n  <link\n   name='a'/>\n</robot>")
     assert not doc.exact_columns
     assert sorted(doc.positions.values()) == [(1, 1), (3, 1)]  # lxml's line is where the tag ends
