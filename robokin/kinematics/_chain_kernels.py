@@ -22,58 +22,11 @@ import math
 
 from numba import njit
 
+from ._frame_steps import times_constant, times_motion
+
 __all__ = ["chain_fk", "chain_jacobian", "pose_error", "rotation_log"]
 
 _OPTS = dict(cache=True, nogil=True, error_model="numpy")
-
-
-@njit(**_OPTS)
-def _rotate_columns(R, code, ax, c, s, tmp):
-    """R <- R @ Rot(axis, angle) in place, with c = cos(angle), s = sin(angle)."""
-    if code < 6:
-        if code >= 3:
-            s = -s
-            code -= 3
-        i = (code + 1) % 3
-        j = (code + 2) % 3
-        # Rot about e_code: column i -> c e_i + s e_j, column j -> -s e_i + c e_j
-        for r in range(3):
-            a = R[r, i]
-            b = R[r, j]
-            R[r, i] = c * a + s * b
-            R[r, j] = c * b - s * a
-        return
-    x, y, z = ax[0], ax[1], ax[2]
-    omc = 1.0 - c
-    # Rodrigues: c I + s [k]x + (1 - c) k k^T
-    tmp[0, 0] = c + omc * x * x
-    tmp[0, 1] = omc * x * y - s * z
-    tmp[0, 2] = omc * x * z + s * y
-    tmp[1, 0] = omc * x * y + s * z
-    tmp[1, 1] = c + omc * y * y
-    tmp[1, 2] = omc * y * z - s * x
-    tmp[2, 0] = omc * x * z - s * y
-    tmp[2, 1] = omc * y * z + s * x
-    tmp[2, 2] = c + omc * z * z
-    for r in range(3):
-        a0, a1, a2 = R[r, 0], R[r, 1], R[r, 2]
-        for k in range(3):
-            R[r, k] = a0 * tmp[0, k] + a1 * tmp[1, k] + a2 * tmp[2, k]
-
-
-@njit(**_OPTS)
-def _apply_constant(R, p, C, kind):
-    """(R, p) <- (R, p) @ C for a constant 3x4 C of kind 0 (identity), 1 (translation), 2 (general)."""
-    if kind == 0:
-        return
-    t0, t1, t2 = C[0, 3], C[1, 3], C[2, 3]
-    for r in range(3):
-        p[r] += R[r, 0] * t0 + R[r, 1] * t1 + R[r, 2] * t2
-    if kind == 2:
-        for r in range(3):
-            a0, a1, a2 = R[r, 0], R[r, 1], R[r, 2]
-            for k in range(3):
-                R[r, k] = a0 * C[0, k] + a1 * C[1, k] + a2 * C[2, k]
 
 
 @njit(**_OPTS)
@@ -93,15 +46,8 @@ def chain_fk(x, pre, pre_kind, kind, axis, axis_code, var, mult, off, R, p, axes
             p1 += r10 * t0 + r11 * t1 + r12 * t2
             p2 += r20 * t0 + r21 * t1 + r22 * t2
             if k == 2:
-                c00, c01, c02 = pre[e, 0, 0], pre[e, 0, 1], pre[e, 0, 2]
-                c10, c11, c12 = pre[e, 1, 0], pre[e, 1, 1], pre[e, 1, 2]
-                c20, c21, c22 = pre[e, 2, 0], pre[e, 2, 1], pre[e, 2, 2]
-                r00, r01, r02 = (r00 * c00 + r01 * c10 + r02 * c20, r00 * c01 + r01 * c11 + r02 * c21,
-                                 r00 * c02 + r01 * c12 + r02 * c22)
-                r10, r11, r12 = (r10 * c00 + r11 * c10 + r12 * c20, r10 * c01 + r11 * c11 + r12 * c21,
-                                 r10 * c02 + r11 * c12 + r12 * c22)
-                r20, r21, r22 = (r20 * c00 + r21 * c10 + r22 * c20, r20 * c01 + r21 * c11 + r22 * c21,
-                                 r20 * c02 + r21 * c12 + r22 * c22)
+                r00, r01, r02, r10, r11, r12, r20, r21, r22 = times_constant(
+                    r00, r01, r02, r10, r11, r12, r20, r21, r22, pre[e])
         if e == E:
             break
         value = mult[e] * x[var[e]] + off[e]
@@ -117,34 +63,8 @@ def chain_fk(x, pre, pre_kind, kind, axis, axis_code, var, mult, off, R, p, axes
             p1 += a1 * value
             p2 += a2 * value
             continue
-        c = math.cos(value)
-        s = math.sin(value)
-        if code >= 3 and code < 6:
-            s = -s
-            code -= 3
-        if code == 0:      # about x: columns 1, 2
-            r01, r02 = c * r01 + s * r02, c * r02 - s * r01
-            r11, r12 = c * r11 + s * r12, c * r12 - s * r11
-            r21, r22 = c * r21 + s * r22, c * r22 - s * r21
-        elif code == 1:    # about y: columns 2, 0
-            r02, r00 = c * r02 + s * r00, c * r00 - s * r02
-            r12, r10 = c * r12 + s * r10, c * r10 - s * r12
-            r22, r20 = c * r22 + s * r20, c * r20 - s * r22
-        elif code == 2:    # about z: columns 0, 1
-            r00, r01 = c * r00 + s * r01, c * r01 - s * r00
-            r10, r11 = c * r10 + s * r11, c * r11 - s * r10
-            r20, r21 = c * r20 + s * r21, c * r21 - s * r20
-        else:              # Rodrigues: c I + s [k]x + (1 - c) k k^T
-            o = 1.0 - c
-            b00, b01, b02 = c + o * ax * ax, o * ax * ay - s * az, o * ax * az + s * ay
-            b10, b11, b12 = o * ax * ay + s * az, c + o * ay * ay, o * ay * az - s * ax
-            b20, b21, b22 = o * ax * az - s * ay, o * ay * az + s * ax, c + o * az * az
-            r00, r01, r02 = (r00 * b00 + r01 * b10 + r02 * b20, r00 * b01 + r01 * b11 + r02 * b21,
-                             r00 * b02 + r01 * b12 + r02 * b22)
-            r10, r11, r12 = (r10 * b00 + r11 * b10 + r12 * b20, r10 * b01 + r11 * b11 + r12 * b21,
-                             r10 * b02 + r11 * b12 + r12 * b22)
-            r20, r21, r22 = (r20 * b00 + r21 * b10 + r22 * b20, r20 * b01 + r21 * b11 + r22 * b21,
-                             r20 * b02 + r21 * b12 + r22 * b22)
+        r00, r01, r02, r10, r11, r12, r20, r21, r22 = times_motion(
+            r00, r01, r02, r10, r11, r12, r20, r21, r22, code, math.cos(value), math.sin(value), ax, ay, az)
     R[0, 0], R[0, 1], R[0, 2], R[1, 0], R[1, 1], R[1, 2] = r00, r01, r02, r10, r11, r12
     R[2, 0], R[2, 1], R[2, 2] = r20, r21, r22
     p[0], p[1], p[2] = p0, p1, p2

@@ -16,6 +16,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
+from ._frame_steps import times_constant, times_motion
 from ._sincos import SINCOS_LIMIT, sincos_block
 
 __all__ = ["tree_fk_batch", "tree_fk_serial", "tree_fk_one"]
@@ -51,48 +52,15 @@ def _frames(q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, ax
                 r01, r11, r21 = s1 * b1[0], s1 * b1[1], s1 * b1[2]
                 r02, r12, r22 = s2 * b2[0], s2 * b2[1], s2 * b2[2]
             elif k == 3:
-                c00, c01, c02 = origin[link, 0, 0], origin[link, 0, 1], origin[link, 0, 2]
-                c10, c11, c12 = origin[link, 1, 0], origin[link, 1, 1], origin[link, 1, 2]
-                c20, c21, c22 = origin[link, 2, 0], origin[link, 2, 1], origin[link, 2, 2]
-                r00, r01, r02 = (r00 * c00 + r01 * c10 + r02 * c20, r00 * c01 + r01 * c11 + r02 * c21,
-                                 r00 * c02 + r01 * c12 + r02 * c22)
-                r10, r11, r12 = (r10 * c00 + r11 * c10 + r12 * c20, r10 * c01 + r11 * c11 + r12 * c21,
-                                 r10 * c02 + r11 * c12 + r12 * c22)
-                r20, r21, r22 = (r20 * c00 + r21 * c10 + r22 * c20, r20 * c01 + r21 * c11 + r22 * c21,
-                                 r20 * c02 + r21 * c12 + r22 * c22)
+                r00, r01, r02, r10, r11, r12, r20, r21, r22 = times_constant(
+                    r00, r01, r02, r10, r11, r12, r20, r21, r22, origin[link])
         for m in range(m_start[link], m_end[link]):
             value = mult[m] * q[var[m]] + off[m]
             code = axis_code[m]
             if kind[m] == 0:
-                c = math.cos(value)
-                s = math.sin(value)
-                if code >= 3 and code < 6:
-                    s = -s
-                    code -= 3
-                if code == 0:      # about x: columns 1, 2
-                    r01, r02 = c * r01 + s * r02, c * r02 - s * r01
-                    r11, r12 = c * r11 + s * r12, c * r12 - s * r11
-                    r21, r22 = c * r21 + s * r22, c * r22 - s * r21
-                elif code == 1:    # about y: columns 2, 0
-                    r02, r00 = c * r02 + s * r00, c * r00 - s * r02
-                    r12, r10 = c * r12 + s * r10, c * r10 - s * r12
-                    r22, r20 = c * r22 + s * r20, c * r20 - s * r22
-                elif code == 2:    # about z: columns 0, 1
-                    r00, r01 = c * r00 + s * r01, c * r01 - s * r00
-                    r10, r11 = c * r10 + s * r11, c * r11 - s * r10
-                    r20, r21 = c * r20 + s * r21, c * r21 - s * r20
-                else:              # Rodrigues
-                    x, y, z = axis[m, 0], axis[m, 1], axis[m, 2]
-                    o = 1.0 - c
-                    a00, a01, a02 = c + o * x * x, o * x * y - s * z, o * x * z + s * y
-                    a10, a11, a12 = o * x * y + s * z, c + o * y * y, o * y * z - s * x
-                    a20, a21, a22 = o * x * z - s * y, o * y * z + s * x, c + o * z * z
-                    r00, r01, r02 = (r00 * a00 + r01 * a10 + r02 * a20, r00 * a01 + r01 * a11 + r02 * a21,
-                                     r00 * a02 + r01 * a12 + r02 * a22)
-                    r10, r11, r12 = (r10 * a00 + r11 * a10 + r12 * a20, r10 * a01 + r11 * a11 + r12 * a21,
-                                     r10 * a02 + r11 * a12 + r12 * a22)
-                    r20, r21, r22 = (r20 * a00 + r21 * a10 + r22 * a20, r20 * a01 + r21 * a11 + r22 * a21,
-                                     r20 * a02 + r21 * a12 + r22 * a22)
+                r00, r01, r02, r10, r11, r12, r20, r21, r22 = times_motion(
+                    r00, r01, r02, r10, r11, r12, r20, r21, r22, code, math.cos(value), math.sin(value),
+                    axis[m, 0], axis[m, 1], axis[m, 2])
             else:
                 x, y, z = axis[m, 0], axis[m, 1], axis[m, 2]
                 p0 += value * (r00 * x + r01 * y + r02 * z)
