@@ -95,11 +95,12 @@ class Goal:
 
     @property
     def has_tolerance(self) -> bool:
-        return False
+        """Whether ``success`` asks something of this goal (a ``tol_pos`` or ``tol_rot`` that is set)."""
+        return getattr(self, "tol_pos", None) is not None or getattr(self, "tol_rot", None) is not None
 
     def tolerances(self) -> tuple[float | None, float | None]:
         """(position [m], rotation [rad]) tolerances, None where the goal has none."""
-        return None, None
+        return getattr(self, "tol_pos", None), getattr(self, "tol_rot", None)
 
 
 @dataclass(frozen=True, eq=False, init=False)
@@ -134,10 +135,6 @@ class Pose(Goal):
                             ("axis_weights", w)):
             object.__setattr__(self, name, value)
 
-    @property
-    def has_tolerance(self) -> bool:
-        return self.tol_pos is not None or self.tol_rot is not None
-
     def tolerances(self) -> tuple[float | None, float | None]:
         rot = self.tol_rot if np.any(self.axis_weights[3:] > 0) else None
         pos = self.tol_pos if np.any(self.axis_weights[:3] > 0) else None
@@ -160,13 +157,6 @@ class Position(Goal):
                             ("tol_pos", _check_tol(tol_pos, "tol_pos"))):
             object.__setattr__(self, name, value)
 
-    @property
-    def has_tolerance(self) -> bool:
-        return self.tol_pos is not None
-
-    def tolerances(self) -> tuple[float | None, float | None]:
-        return self.tol_pos, None
-
 
 @dataclass(frozen=True, eq=False, init=False)
 class Orientation(Goal):
@@ -183,13 +173,6 @@ class Orientation(Goal):
                             ("weight", _check_weight(weight)), ("base", base),
                             ("tol_rot", _check_tol(tol_rot, "tol_rot"))):
             object.__setattr__(self, name, value)
-
-    @property
-    def has_tolerance(self) -> bool:
-        return self.tol_rot is not None
-
-    def tolerances(self) -> tuple[float | None, float | None]:
-        return None, self.tol_rot
 
 
 @dataclass(frozen=True, eq=False, init=False)
@@ -210,13 +193,6 @@ class Direction(Goal):
                             ("tol_rot", _check_tol(tol_rot, "tol_rot"))):
             object.__setattr__(self, name, value)
 
-    @property
-    def has_tolerance(self) -> bool:
-        return self.tol_rot is not None
-
-    def tolerances(self) -> tuple[float | None, float | None]:
-        return None, self.tol_rot
-
 
 @dataclass(frozen=True, eq=False, init=False)
 class LookAt(Goal):
@@ -235,13 +211,6 @@ class LookAt(Goal):
                             ("target", _vector(target, 3, "target")), ("weight", _check_weight(weight)),
                             ("base", base), ("tol_rot", _check_tol(tol_rot, "tol_rot"))):
             object.__setattr__(self, name, value)
-
-    @property
-    def has_tolerance(self) -> bool:
-        return self.tol_rot is not None
-
-    def tolerances(self) -> tuple[float | None, float | None]:
-        return None, self.tol_rot
 
 
 @dataclass(frozen=True, eq=False, init=False)
