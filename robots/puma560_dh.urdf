@@ -49,7 +49,7 @@
     <inertial>
       <origin xyz="0.2159 0 0.074545" rpy="1.2383365195912444 0 1.5707963267948966"/>
       <mass value="17.4"/>
-      <inertia ixx="0.3116621882073501" ixy="0" ixz="0" iyy="0.3116621882073501" iyz="0" izz="0.018155078924700002"/>
+      <inertia ixx="0.31166218820735" ixy="0" ixz="0" iyy="0.31166218820735" iyz="0" izz="0.018155078924700002"/>
     </inertial>
   </link>
   <joint name="joint3" type="revolute">

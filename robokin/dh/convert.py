@@ -8,7 +8,8 @@
 
 so modified row i takes (a, alpha) of standard row i-1, modified row 1 has a = alpha = 0, and the
 last standard (a_n, alpha_n) moves into the tool. The reverse moves the first modified
-(a_0, alpha_0) into the base. Joint variables, offsets, limits and names are kept exactly.
+(a_0, alpha_0) into the base. Joint variables, offsets, limits and names are kept exactly; the
+moved transforms are scalar products (:mod:`._scalar`), the same bits on every machine.
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from . import _scalar as sc
 from .table import DHConvention, DHTable
 
 __all__ = ["convert_convention", "x_screw"]
@@ -24,8 +26,7 @@ __all__ = ["convert_convention", "x_screw"]
 
 def x_screw(a: float, alpha: float) -> np.ndarray:
     """Tx(a) Rx(alpha) (= Rx(alpha) Tx(a)), shape (4, 4)."""
-    c, s = np.cos(alpha), np.sin(alpha)
-    return np.array([[1.0, 0, 0, a], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1]])
+    return np.array(sc.tx_rx(a, alpha))
 
 
 def convert_convention(table: DHTable, to: DHConvention | str) -> DHTable:
@@ -40,9 +41,9 @@ def convert_convention(table: DHTable, to: DHConvention | str) -> DHTable:
     if to is DHConvention.MODIFIED:
         shifted = [(0.0, 0.0)] + [(r.a, r.alpha) for r in rows[:-1]]
         new_rows = tuple(replace(r, a=a, alpha=al) for r, (a, al) in zip(rows, shifted))
-        tool = x_screw(rows[-1].a, rows[-1].alpha) @ table.tool
+        tool = np.array(sc.mul(sc.tx_rx(rows[-1].a, rows[-1].alpha), sc.mat(table.tool)))
         return replace(table, convention=to, rows=new_rows, tool=tool)
     shifted = [(r.a, r.alpha) for r in rows[1:]] + [(0.0, 0.0)]
     new_rows = tuple(replace(r, a=a, alpha=al) for r, (a, al) in zip(rows, shifted))
-    base = table.base @ x_screw(rows[0].a, rows[0].alpha)
+    base = np.array(sc.mul(sc.mat(table.base), sc.tx_rx(rows[0].a, rows[0].alpha)))
     return replace(table, convention=to, rows=new_rows, base=base)

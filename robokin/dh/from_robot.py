@@ -30,121 +30,124 @@ import numpy as np
 
 from ..errors import ConversionError
 from ..model import Robot
+from . import _scalar as sc
 from ._chain import Chain, chain_between, chain_fk
 from .table import DHConvention, DHJointType, DHRow, DHTable, fk_dh
 
-__all__ = ["dh_from_robot", "dh_from_chain"]
+__all__ = ["dh_from_robot", "dh_from_chain", "verify_written"]
 
 _PARALLEL = 1e-9   # |z_a x z_b| below this: parallel axes
 _MEETS = 1e-9      # [m] distance below this: intersecting / collinear axes
 _SNAP = 1e-13
 
 
-def _perpendicular(u: np.ndarray) -> np.ndarray:
-    helper = np.array([1.0, 0, 0]) if abs(u[0]) < 0.9 else np.array([0, 1.0, 0])
-    x = np.cross(u, np.cross(helper, u))
-    return x / np.linalg.norm(x)
+def _perpendicular(u: sc.Vec) -> sc.Vec:
+    helper = (1.0, 0.0, 0.0) if abs(u[0]) < 0.9 else (0.0, 1.0, 0.0)
+    x = sc.cross(u, sc.cross(helper, u))
+    return sc.scale(1.0 / sc.norm(x), x)
 
 
-def _orient(x: np.ndarray, prefer: np.ndarray) -> np.ndarray:
+def _orient(x: sc.Vec, prefer: sc.Vec) -> sc.Vec:
     """x or -x, whichever points along ``prefer`` (x itself when they are perpendicular)."""
-    return -x if float(x @ prefer) < -1e-9 else x
+    return sc.scale(-1.0, x) if sc.dot(x, prefer) < -1e-9 else x
 
 
-def _common_normal(pa: np.ndarray, ua: np.ndarray, pb: np.ndarray, ub: np.ndarray,
-                   ref_point: np.ndarray, ref_x: np.ndarray, ref_on_b: bool
-                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _common_normal(pa: sc.Vec, ua: sc.Vec, pb: sc.Vec, ub: sc.Vec, ref_point: sc.Vec, ref_x: sc.Vec,
+                   ref_on_b: bool) -> tuple[sc.Vec, sc.Vec, sc.Vec]:
     """(P on line a, Q on line b, unit x perpendicular to both axes) of the chosen common normal.
 
     ``ref_point`` lies on line a (or on line b with ``ref_on_b``) and fixes the normal's position
     where it is free; ``ref_x`` is the preferred direction of x.
     """
-    w = np.cross(ua, ub)
-    r = pb - pa
-    if np.linalg.norm(w) > _PARALLEL:
-        b = float(ua @ ub)
-        denom = float(w @ w)  # = 1 - b^2 for unit axes, without the cancellation
-        s = (float(r @ ua) - b * float(r @ ub)) / denom
-        t = (b * float(r @ ua) - float(r @ ub)) / denom
-        P, Q = pa + s * ua, pb + t * ub
+    w = sc.cross(ua, ub)
+    r = sc.sub(pb, pa)
+    w_norm = sc.norm(w)
+    if w_norm > _PARALLEL:
+        b = sc.dot(ua, ub)
+        denom = sc.dot(w, w)  # = 1 - b^2 for unit axes, without the cancellation
+        ra, rb = sc.dot(r, ua), sc.dot(r, ub)
+        s, t = (ra - b * rb) / denom, (b * ra - rb) / denom
+        P, Q = sc.add(pa, sc.scale(s, ua)), sc.add(pb, sc.scale(t, ub))
         # the normal's direction is w (exactly perpendicular to both axes); the feet only give
         # its sign, which would be noise for nearly intersecting axes
-        normal = w / np.linalg.norm(w)
-        gap = float((Q - P) @ normal)
+        normal = sc.scale(1.0 / w_norm, w)
+        gap = sc.dot(sc.sub(Q, P), normal)
         if abs(gap) > _MEETS:
-            x = _orient(normal if gap > 0 else -normal, ref_x)
-            return P, P + float(gap * (normal @ x)) * x, x
-        X = (P + Q) / 2
+            x = _orient(normal if gap > 0 else sc.scale(-1.0, normal), ref_x)
+            return P, sc.add(P, sc.scale(gap * sc.dot(normal, x), x)), x
+        X = sc.scale(0.5, sc.add(P, Q))
         return X, X, _orient(normal, ref_x)
-    r_perp = r - float(r @ ua) * ua
-    dist = float(np.linalg.norm(r_perp))
+    r_perp = sc.sub(r, sc.scale(sc.dot(r, ua), ua))
+    dist = sc.norm(r_perp)
     if ref_on_b:
         Q = ref_point
-        P = Q - r_perp
+        P = sc.sub(Q, r_perp)
     else:
         P = ref_point
-        Q = P + r_perp
+        Q = sc.add(P, r_perp)
     if dist > _MEETS:
-        return P, Q, _orient(r_perp / dist, ref_x)
-    x = ref_x - float(ref_x @ ua) * ua
-    n = float(np.linalg.norm(x))
-    x = x / n if n > 1e-6 else _perpendicular(ua)
+        return P, Q, _orient(sc.scale(1.0 / dist, r_perp), ref_x)
+    x = sc.sub(ref_x, sc.scale(sc.dot(ref_x, ua), ua))
+    n = sc.norm(x)
+    x = sc.scale(1.0 / n, x) if n > 1e-6 else _perpendicular(ua)
     return P, P, x
 
 
-def _project(point: np.ndarray, p: np.ndarray, u: np.ndarray) -> np.ndarray:
-    return p + float((point - p) @ u) * u
-
-
-def _frame(origin: np.ndarray, z: np.ndarray, x: np.ndarray) -> np.ndarray:
-    T = np.eye(4)
-    T[:3, :3] = np.column_stack([x, np.cross(z, x), z])
-    T[:3, 3] = origin
-    return T
+def _project(point: sc.Vec, p: sc.Vec, u: sc.Vec) -> sc.Vec:
+    return sc.add(p, sc.scale(sc.dot(sc.sub(point, p), u), u))
 
 
 def _snap(v: float) -> float:
     return 0.0 if abs(v) < _SNAP else float(v)
 
 
-def _row_parameters(M: np.ndarray, convention: DHConvention) -> tuple[float, float, float, float]:
+def _row_parameters(M: sc.Mat, convention: DHConvention) -> tuple[float, float, float, float]:
     """(a, alpha, d, theta) of a transform of DH shape between consecutive frames."""
-    R, t = M[:3, :3], M[:3, 3]
+    t = sc.translation(M)
     if convention is DHConvention.STANDARD:   # Rz(theta) Tz(d) Tx(a) Rx(alpha)
-        theta = math.atan2(R[1, 0], R[0, 0])
-        alpha = math.atan2(R[2, 1], R[2, 2])
+        theta = math.atan2(M[1][0], M[0][0])
+        alpha = math.atan2(M[2][1], M[2][2])
         return t[0] * math.cos(theta) + t[1] * math.sin(theta), alpha, t[2], theta
-    alpha = math.atan2(-R[1, 2], R[2, 2])       # Rx(alpha) Tx(a) Rz(theta) Tz(d)
-    theta = math.atan2(-R[0, 1], R[0, 0])
+    alpha = math.atan2(-M[1][2], M[2][2])       # Rx(alpha) Tx(a) Rz(theta) Tz(d)
+    theta = math.atan2(-M[0][1], M[0][0])
     return t[0], alpha, -math.sin(alpha) * t[1] + math.cos(alpha) * t[2], theta
 
 
+def _rotate(T: sc.Mat, u: sc.Vec) -> sc.Vec:
+    return tuple(T[i][0] * u[0] + T[i][1] * u[1] + T[i][2] * u[2] for i in range(3))  # type: ignore[return-value]
+
+
 def dh_from_chain(chain: Chain, convention: DHConvention | str, *, robot: Robot | None = None) -> DHTable:
-    """The DH table of a chain (see the module docstring); ``robot`` supplies names and masses."""
+    """The DH table of a chain (see the module docstring); ``robot`` supplies names and masses.
+
+    The geometry is computed in scalars (:mod:`._scalar`), so the table is the same to the bit on
+    every machine.
+    """
     convention = DHConvention.parse(convention)
     movable = chain.movable
     n = len(movable)
     # lines at q = 0, in the base frame: L_0 (base z), L_1..L_n (joint axes), L_{n+1} (tip z)
-    points, dirs = [np.zeros(3)], [np.array([0.0, 0, 1])]
-    T = np.eye(4)
+    points: list[sc.Vec] = [(0.0, 0.0, 0.0)]
+    dirs: list[sc.Vec] = [(0.0, 0.0, 1.0)]
+    T = sc.IDENTITY
     movable_ids = {id(j) for j in movable}
     for j in chain.joints:
         if j.origin is not None:
-            T = T @ j.origin.matrix
+            T = sc.mul(T, sc.mat(j.origin.matrix))
         if id(j) in movable_ids:
-            u = np.asarray(j.effective_axis, dtype=float)
-            points.append(T[:3, 3].copy())
-            dirs.append(T[:3, :3] @ (u / np.linalg.norm(u)))
+            u = tuple(float(v) for v in j.effective_axis)
+            points.append(sc.translation(T))
+            dirs.append(_rotate(T, sc.scale(1.0 / sc.norm(u), u)))  # type: ignore[arg-type]
     T_tip = T
-    points.append(T_tip[:3, 3].copy())
-    dirs.append(T_tip[:3, 2].copy())
+    points.append(sc.translation(T_tip))
+    dirs.append(sc.column(T_tip, 2))
 
     feet_p, feet_q, xs = [], [], []
-    ref_point, ref_x = np.zeros(3), np.array([1.0, 0, 0])
+    ref_point, ref_x = (0.0, 0.0, 0.0), (1.0, 0.0, 0.0)
     for k in range(n + 1):
         last = k == n
         if last:
-            ref_point, ref_x = T_tip[:3, 3], T_tip[:3, 0]
+            ref_point, ref_x = sc.translation(T_tip), sc.column(T_tip, 0)
         else:
             ref_point = _project(ref_point, points[k], dirs[k])
         P, Q, x = _common_normal(points[k], dirs[k], points[k + 1], dirs[k + 1], ref_point, ref_x,
@@ -155,25 +158,25 @@ def dh_from_chain(chain: Chain, convention: DHConvention | str, *, robot: Robot 
         ref_point, ref_x = Q, x
 
     if convention is DHConvention.MODIFIED:
-        frames = [_frame(feet_p[k], dirs[k], xs[k]) for k in range(n + 1)]
+        frames = [sc.frame(feet_p[k], dirs[k], xs[k]) for k in range(n + 1)]
     else:
-        frames = [_frame(feet_q[k], dirs[k + 1], xs[k]) for k in range(n + 1)]
+        frames = [sc.frame(feet_q[k], dirs[k + 1], xs[k]) for k in range(n + 1)]
 
     rows = []
     for i, j in enumerate(movable, 1):
-        M = np.linalg.solve(frames[i - 1], frames[i])
+        M = sc.inverse_times(frames[i - 1], frames[i])
         a, alpha, d, theta = (_snap(v) for v in _row_parameters(M, convention))
         rows.append(_row(j, a, alpha, d, theta, robot))
     table = DHTable(convention=convention, rows=tuple(rows), base=_clean(frames[0]),
-                    tool=_clean(np.linalg.solve(frames[n], T_tip)),
+                    tool=_clean(sc.inverse_times(frames[n], T_tip)),
                     name=robot.name if robot is not None else None,
                     base_link=chain.base, tool_link=chain.tip)
     _verify(chain, table)
     return table
 
 
-def _clean(T: np.ndarray) -> np.ndarray:
-    out = np.where(np.abs(T) < _SNAP, 0.0, T)
+def _clean(T: sc.Mat) -> np.ndarray:
+    out = np.array([[_snap(v) for v in row] for row in T])
     out[3] = (0.0, 0.0, 0.0, 1.0)
     return out
 
@@ -205,6 +208,18 @@ def _verify(chain: Chain, table: DHTable) -> None:
     if not err <= 1e-9 * scale:
         raise ConversionError(f"internal error: the extracted DH table differs from the chain's FK by "
                               f"{err:.3g}; please report this with the URDF")
+
+
+def verify_written(robot: Robot, base: str, tip: str, text: str) -> None:
+    """Check that the YAML text of a table (angles rounded as written) has the chain's FK.
+
+    Raises:
+        ConversionError: the written table differs from the chain by more than 1e-9 (relative to
+            the reach); this would be a bug of the writer.
+    """
+    from ..io.dh import read_dh_text
+
+    _verify(chain_between(robot, base, tip), read_dh_text(text, "yaml"))
 
 
 def dh_from_robot(robot: Robot, base: str, tip: str,

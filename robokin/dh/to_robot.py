@@ -19,14 +19,14 @@ for IK); a prismatic joint [-1, 1] m. Velocity and effort default to 1 rad/s or 
 a solid cylinder of that mass from the link's frame to the next one (radius a tenth of its length,
 at least 0.02 m). robokin invents no mass by default: a moving link without one is reported by
 ``robokin check`` (MS02), which is the truth about such a table.
+
+Every number is computed by the scalar formulas of :mod:`._scalar` (no BLAS, no SIMD), so that
+the written URDF is the same text on every machine.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
-
-import numpy as np
 
 from ..model import (
     Cylinder,
@@ -42,6 +42,7 @@ from ..model import (
     Sphere,
     Visual,
 )
+from . import _scalar as sc
 from .convert import convert_convention
 from .table import DHConvention, DHRow, DHTable, default_limits
 
@@ -99,43 +100,35 @@ def _snap(x: float) -> float:
     return 0.0 if abs(x) < _SNAP else float(x)
 
 
-def pose_from_matrix(T: np.ndarray) -> Pose:
+def pose_from_matrix(T: sc.Mat) -> Pose:
     """A URDF origin (xyz [m], rpy [rad]) of a rigid transform, tiny round-off set to 0."""
-    from ..kinematics.transforms import rpy_from_matrix
-
-    rpy = rpy_from_matrix(T)
-    return Pose(xyz=tuple(_snap(v) for v in T[:3, 3]), rpy=tuple(_snap(v) for v in rpy))  # type: ignore[arg-type]
+    return Pose(xyz=tuple(_snap(v) for v in sc.translation(T)),  # type: ignore[arg-type]
+                rpy=tuple(_snap(v) for v in sc.rpy(T)))  # type: ignore[arg-type]
 
 
-def _fixed_part(row: DHRow) -> np.ndarray:
-    """Rx(alpha) Tx(a) Rz(theta) Tz(d) of a modified row at q = 0, shape (4, 4)."""
-    ca, sa, ct, st = math.cos(row.alpha), math.sin(row.alpha), math.cos(row.theta), math.sin(row.theta)
-    return np.array([[ct, -st, 0.0, row.a],
-                     [st * ca, ct * ca, -sa, -sa * row.d],
-                     [st * sa, ct * sa, ca, ca * row.d],
-                     [0.0, 0.0, 0.0, 1.0]])
+def _row_origin(row: DHRow, before: sc.Mat) -> tuple[sc.Mat, Pose]:
+    """``before`` @ Rx(alpha) Tx(a) Rz(theta) Tz(d) of a modified row at q = 0, and its URDF origin.
+
+    Where nothing comes before and theta or alpha is 0, the rotation is Rx(alpha) or Rz(theta)
+    and its rpy is the table's own angle (wrapped into (-pi, pi]), not its round trip through
+    atan2, so that ``alpha: 0.3`` is written 0.3.
+    """
+    T = sc.mul(before, sc.rx_tx_rz_tz(row.alpha, row.a, row.theta, row.d))
+    if sc.is_identity(before) and (row.theta == 0 or row.alpha == 0):
+        xyz = tuple(_snap(v) for v in sc.translation(T))
+        angles = (sc.wrap_pi(row.alpha), 0.0, 0.0) if row.theta == 0 else (0.0, 0.0, sc.wrap_pi(row.theta))
+        return T, Pose(xyz=xyz, rpy=tuple(_snap(v) for v in angles))  # type: ignore[arg-type]
+    return T, pose_from_matrix(T)
 
 
-def _frame_with_z(u: np.ndarray) -> np.ndarray:
-    """A rotation whose z column is the unit vector u, shape (3, 3); its x column is horizontal
-    (no z component) so that the rpy of a non-vertical u has pitch 0, away from gimbal lock."""
-    x = np.cross(np.array([0.0, 0, 1]), u)
-    n = float(np.linalg.norm(x))
-    x = x / n if n > 1e-9 else np.array([1.0, 0, 0])
-    return np.column_stack([x, np.cross(u, x), u])
+def _segment_pose(p: sc.Vec) -> tuple[Pose, float]:
+    """Origin of a cylinder from 0 to p (its z along p, x horizontal, centred), and its length [m]."""
+    length = sc.norm(p)
+    rpy = sc.rpy_of_z_along(p) if length > 1e-12 else (0.0, 0.0, 0.0)
+    return Pose(xyz=tuple(_snap(v / 2) for v in p), rpy=tuple(_snap(v) for v in rpy)), length  # type: ignore[arg-type]
 
 
-def _segment_pose(p: np.ndarray) -> tuple[Pose, float]:
-    """Origin of a cylinder from 0 to p (its z along p, centred), and its length [m]."""
-    length = float(np.linalg.norm(p))
-    T = np.eye(4)
-    if length > 1e-12:
-        T[:3, :3] = _frame_with_z(p / length)
-    T[:3, 3] = p / 2
-    return pose_from_matrix(T), length
-
-
-def _cylinder_inertial(mass: float, p: np.ndarray) -> Inertial:
+def _cylinder_inertial(mass: float, p: sc.Vec) -> Inertial:
     """A solid cylinder of ``mass`` [kg] from the link frame to point p [m]; inertia about its
     centre: Izz = m r^2 / 2 (axial), Ixx = Iyy = m (3 r^2 + L^2) / 12."""
     origin, length = _segment_pose(p)
@@ -146,7 +139,7 @@ def _cylinder_inertial(mass: float, p: np.ndarray) -> Inertial:
                     inertia=Inertia(ixx=ixx, ixy=0.0, ixz=0.0, iyy=ixx, iyz=0.0, izz=izz))
 
 
-def _visuals(p_next: np.ndarray, scale: float, joint_axis: bool) -> tuple[Visual, ...]:
+def _visuals(p_next: sc.Vec, scale: float, joint_axis: bool) -> tuple[Visual, ...]:
     out = []
     if joint_axis:
         out.append(Visual(name="joint_axis", origin=Pose(xyz=(0.0, 0.0, 0.0), rpy=(0.0, 0.0, 0.0)),
@@ -180,12 +173,12 @@ def robot_from_dh(table: DHTable, *, visual: bool = False, source: str | None = 
     mod = convert_convention(table, DHConvention.MODIFIED)
     root, link_names, tool, joint_names, tool_joint = dh_names(table)
     # joint i's <origin>: the fixed part of modified row i, the base folded into the first
-    origins = [_fixed_part(r) for r in mod.rows]
-    origins[0] = mod.base @ origins[0]
-    after = origins[1:] + [mod.tool]
+    tool_T = sc.mat(mod.tool)
+    placed = [_row_origin(r, sc.mat(mod.base) if i == 0 else sc.IDENTITY) for i, r in enumerate(mod.rows)]
+    origins = [T for T, _ in placed]
     # the next frame's origin in each link: link_0 -> joint_1, link_i -> joint_{i+1} or the tool
-    next_points = [T[:3, 3] for T in [origins[0], *after]]
-    lengths = [float(np.linalg.norm(p)) for p in next_points]
+    next_points = [sc.translation(T) for T in [*origins, tool_T]]
+    lengths = [sc.norm(p) for p in next_points]
     scale = max(max(lengths, default=0.0), 0.1)
 
     d_lim, d_vel, d_eff, d_mass = [], [], [], []
@@ -205,7 +198,7 @@ def robot_from_dh(table: DHTable, *, visual: bool = False, source: str | None = 
                            velocity=DEFAULT_VELOCITY if row.velocity is None else row.velocity)
         name = link_names[i - 1]
         joints.append(Joint(name=joint_names[i - 1], type=row.type.value, parent=parent, child=name,
-                            origin=pose_from_matrix(origins[i - 1]), axis=(0.0, 0.0, 1.0), limit=limit))
+                            origin=placed[i - 1][1], axis=(0.0, 0.0, 1.0), limit=limit))
         p_next = next_points[i]
         mass = row.mass if row.mass is not None else default_mass
         if row.mass is None and default_mass is not None:
@@ -219,7 +212,7 @@ def robot_from_dh(table: DHTable, *, visual: bool = False, source: str | None = 
         geometry=Geometry(shapes=(Sphere(radius=0.03 * scale),)), material=Material(name="dh_joint")),)
         if visual else ()))
     joints.append(Joint(name=tool_joint, type="fixed", parent=parent, child=tool,
-                        origin=pose_from_matrix(mod.tool)))
+                        origin=pose_from_matrix(tool_T)))
     materials = (Material(name="dh_joint", color=(0.2, 0.4, 0.8, 1.0)),
                  Material(name="dh_link", color=(0.7, 0.7, 0.7, 1.0))) if visual else ()
     order = [f"material:{m.name}" for m in materials] + [f"link:{root}"]

@@ -8,9 +8,16 @@ import re
 
 import numpy as np
 
+from . import _scalar as sc
 from .table import DHTable
 
-__all__ = ["dh_table_to_yaml", "format_value"]
+__all__ = ["dh_table_to_yaml", "format_value", "snap_angle"]
+
+#: [rad] an angle this close to a multiple of 15 degrees is written as that multiple: URDFs write
+#: pi/2 as 1.570796325 or 1.5707963, and their products leave angles like 4.9e-12 rad in a table.
+#: urdf2dh verifies the FK of the table as written, so the snap never goes unchecked.
+ANGLE_SNAP = 1e-9
+_STEP = math.pi / 12
 
 _PLAIN = re.compile(r"^[A-Za-z_][A-Za-z0-9_.\-/]*$")
 _YAML_WORDS = {"true", "false", "yes", "no", "on", "off", "null", "y", "n", "~"}
@@ -30,17 +37,27 @@ def format_value(x: float) -> str:
     return repr(x)
 
 
+def snap_angle(x: float) -> float:
+    """x [rad], or the multiple of 15 degrees within :data:`ANGLE_SNAP` of it."""
+    k = round(x / _STEP)
+    return k * math.pi / 12 if abs(x - k * _STEP) <= ANGLE_SNAP else x
+
+
+def _angle(x: float, angle: float) -> str:
+    """An angle [rad] in the written unit (``angle`` rad per unit), snapped."""
+    return format_value(snap_angle(x) / angle)
+
+
 def _text(s: str) -> str:
     return s if _PLAIN.match(s) and s.lower() not in _YAML_WORDS else json.dumps(s)
 
 
 def _pose(T: np.ndarray, angle: float) -> str | None:
-    from ..kinematics.transforms import rpy_from_matrix
-
-    if np.allclose(T, np.eye(4), rtol=0, atol=1e-15):
+    M = sc.mat(T)
+    if all(abs(M[i][j] - (i == j)) <= 1e-15 for i in range(4) for j in range(4)):
         return None
-    xyz = ", ".join(format_value(v) for v in T[:3, 3])
-    rpy = ", ".join(format_value(v / angle) for v in rpy_from_matrix(T))
+    xyz = ", ".join(format_value(v) for v in sc.translation(M))
+    rpy = ", ".join(_angle(v, angle) for v in sc.rpy(M))
     return f"{{xyz: [{xyz}], rpy: [{rpy}]}}"
 
 
@@ -79,8 +96,9 @@ def dh_table_to_yaml(table: DHTable, *, angle_unit: str = "deg", header: str | N
         if row.link:
             items.append(f"link: {_text(row.link)}")
         items.append(f"type: {row.type.value}")
-        items += [f"a: {format_value(row.a)}", f"alpha: {format_value(row.alpha / angle)}",
-                  f"d: {format_value(row.d)}", f"theta: {format_value(row.theta / angle)}"]
+        items += [f"a: {format_value(row.a)}", f"alpha: {_angle(row.alpha, angle)}",
+                  f"d: {format_value(row.d)}",
+                  f"theta: {_angle(row.theta, angle)}"]
         for key in ("lower", "upper", "velocity"):
             value = getattr(row, key)
             if value is not None:

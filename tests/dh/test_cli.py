@@ -96,3 +96,32 @@ def test_dh_convert(to: str) -> None:
     np.testing.assert_allclose(fk_dh(out, q), fk_dh(table, q), atol=1e-9)
     if to == "modified":  # standard's last (a, alpha) = (0, 0): the tool stays the identity
         assert [round(r.a, 6) for r in out.rows] == [0, 0, 0.4318, -0.02032, 0, 0]
+
+
+ERD_UR5 = ROBOTS.parent / "tests" / "corpus" / "example-robot-data" / "ur_description" / "urdf" / "ur5_robot.urdf"
+
+
+def test_urdf2dh_of_a_published_ur5_writes_round_angles_and_defaults_base_to_the_root() -> None:
+    # the file writes pi/2 as 1.570796325 (1.8e-9 rad short); the table's angles come out 4.9e-12
+    # rad from round numbers, which are written as the round numbers (and the FK is verified after)
+    res = _run("urdf2dh", str(ERD_UR5), "--tip", "tool0")
+    assert res.exit_code == 0, res.output
+    table = read_dh_text(res.stdout, "yaml")
+    assert table.base_link == "world"   # the root
+    deg = np.degrees([[r.alpha, r.theta] for r in table.rows])
+    assert set(np.round(deg, 9).ravel()) <= {-90.0, 0.0, 90.0, 180.0}
+    assert np.array_equal(deg, np.round(deg)), res.stdout   # exactly, not 1e-10 away
+    assert "e-1" not in res.stdout.split("joints:")[1]
+
+
+def test_urdf2dh_keeps_an_angle_that_is_not_round(tmp_path: Path) -> None:
+    urdf = tmp_path / "tilt.urdf"
+    urdf.write_text("""<robot name="tilt"><link name="a"/><link name="b"/><link name="c"/>
+      <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+        <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+      <joint name="j2" type="revolute"><parent link="b"/><child link="c"/><origin xyz="0.3 0 0" rpy="0.000001 0 0"/>
+        <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>""")
+    res = _run("urdf2dh", str(urdf), "--tip", "c", "--rad")
+    assert res.exit_code == 0, res.output
+    table = read_dh_text(res.stdout, "yaml")
+    assert table.rows[0].alpha == pytest.approx(1e-6, rel=1e-9)
