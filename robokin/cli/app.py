@@ -71,8 +71,15 @@ def _register_all() -> None:
 _register_all()
 
 
+def _compile_notice(text: str) -> None:
+    typer.echo(f"robokin: {text}", err=True)
+
+
 def main(argv: list[str] | None = None) -> None:
     """Console entry point: exit 0/1 from the command, 2 with one line on stderr for any user error."""
+    from .._jit import set_compile_notice
+
+    set_compile_notice(_compile_notice)
     try:
         code = app(args=argv, prog_name="robokin", standalone_mode=False)
     except typer.TyperException as exc:  # typer's (vendored click's) usage errors

@@ -23,6 +23,12 @@ __all__ = ["assemble", "DEDUP_TOL"]
 
 #: candidates closer than this in every chain variable [rad, m] are one solution
 DEDUP_TOL = 1e-6
+_CHOOSE = "robokin.ik._verify_kernel"
+
+
+def _elapsed(problem: IKProblem, start: float) -> float:
+    """The solve's time: since ``start``, less the time spent loading or compiling kernels."""
+    return max(time.perf_counter() - start - problem.kernels.load_s, 0.0)
 
 
 def _reason(problem: IKProblem, i: int, any_candidate: bool, any_in_limits: bool, pos: float, rot: float,
@@ -48,14 +54,13 @@ def _reason(problem: IKProblem, i: int, any_candidate: bool, any_in_limits: bool
 
 def _assemble_single(problem: IKProblem, candidates: Candidates, solver: str, start: float) -> IKResult:
     """assemble() for one target whose candidates are all present: the same rules on 1-D arrays."""
-    from ._verify_kernel import choose_one
-
     K = candidates.x.shape[1]
     x, in_limits, pos, rot, ok = verify(problem, candidates.x[0], np.zeros(K, dtype=np.int64))
     seed = problem.seed_chain[0]
     idx = np.empty(K, dtype=np.int64)
-    count, pick = choose_one(x, ok, in_limits, pos, rot, seed, float(problem.tol_pos), float(problem.tol_rot),
-                             bool(problem.all_solutions), DEDUP_TOL, idx)
+    count, pick = problem.kernels.call(_CHOOSE, "choose_one", x, ok, in_limits, pos, rot, seed,
+                                       float(problem.tol_pos), float(problem.tol_rot),
+                                       bool(problem.all_solutions), DEDUP_TOL, idx)
     idx = idx[:count]
     success = count > 0
     q = problem.seed[0].copy()
@@ -77,7 +82,7 @@ def _assemble_single(problem: IKProblem, candidates: Candidates, solver: str, st
     return IKResult(success=success, q=q, solutions=sols, position_error=chosen[0], rotation_error=chosen[1],
                     solution_errors=errors, solver=solver,
                     iterations=int(candidates.iterations[0]), restarts=int(candidates.restarts[0]),
-                    time_s=time.perf_counter() - start, reason=reason, base=problem.base, tip=problem.tip,
+                    time_s=_elapsed(problem, start), reason=reason, base=problem.base, tip=problem.tip,
                     joint_names=problem.compiled.joint_names, chain_joints=problem.chain.names, branches=labels,
                     position_only=problem.position_only)
 
@@ -104,13 +109,11 @@ def assemble(problem: IKProblem, candidates: Candidates, solver: str, start: flo
     seeds = problem.seed_chain
     # per target, compiled: the solutions nearest the seed first (deduplicated with all_solutions),
     # and the chosen candidate: the nearest solution, or on failure the closest candidate in limits
-    from ._verify_kernel import choose_batch
-
     idx = np.empty((N, K), dtype=np.int64)
     count = np.empty(N, dtype=np.int64)
     pick = np.empty(N, dtype=np.int64)
-    choose_batch(x, ok, in_limits, pos, rot, seeds, float(problem.tol_pos), float(problem.tol_rot),
-                 bool(problem.all_solutions), DEDUP_TOL, idx, count, pick)
+    problem.kernels.call(_CHOOSE, "choose_batch", x, ok, in_limits, pos, rot, seeds, float(problem.tol_pos),
+                         float(problem.tol_rot), bool(problem.all_solutions), DEDUP_TOL, idx, count, pick)
     success = count > 0
     has = pick >= 0
     rows = np.arange(N)
@@ -140,7 +143,7 @@ def assemble(problem: IKProblem, candidates: Candidates, solver: str, start: flo
         labels = np.where(valid, candidates.branches[rows[:, None], src], "")
     common = dict(solver=solver, base=problem.base, tip=problem.tip, joint_names=problem.compiled.joint_names,
                   chain_joints=problem.chain.names, position_only=problem.position_only)
-    elapsed = time.perf_counter() - start
+    elapsed = _elapsed(problem, start)
     if not problem.batched:
         k = int(valid[0].sum())
         sols = np.repeat(problem.seed[:1], k, axis=0)

@@ -132,9 +132,8 @@ class StepBackend(Backend):
         raise NotImplementedError
 
     def solve_one(self, problem: IKProblem, i: int) -> tuple[np.ndarray, int, int]:
-        from ..kinematics import _chain_kernels as K
-        from ._kernel import uniform01
-
+        call = problem.kernels.call
+        chain = "robokin.kinematics._chain_kernels"
         ch = problem.chain
         n, E = ch.n, len(ch.kind)
         R, p, tmp = np.empty((3, 3)), np.empty(3), np.empty((3, 3))
@@ -149,12 +148,13 @@ class StepBackend(Backend):
             if attempt == 0:
                 x = seed.copy()
             else:
-                u = np.array([uniform01(problem.random_state, problem.target_keys[i], attempt, k) for k in range(n)])
+                u = np.array([call("robokin.ik._kernel", "uniform01", problem.random_state, problem.target_keys[i],
+                                   attempt, k) for k in range(n)])
                 x = np.where(lo_s < hi_s, lo_s + (hi_s - lo_s) * u, seed)
             for _ in range(problem.max_iterations + 1):
-                K.chain_fk(x, *ch.kernel_args(), R, p, axes_w, points_w, tmp)
-                K.chain_jacobian(p, ch.kind, ch.var, ch.mult, axes_w, points_w, J)
-                K.pose_error(R, p, problem.R_target[i], problem.p_target[i], J, err, Je, tmp)
+                call(chain, "chain_fk", x, *ch.kernel_args(), R, p, axes_w, points_w, tmp)
+                call(chain, "chain_jacobian", p, ch.kind, ch.var, ch.mult, axes_w, points_w, J)
+                call(chain, "pose_error", R, p, problem.R_target[i], problem.p_target[i], J, err, Je, tmp)
                 ep = float(np.sqrt(np.sum((err[:3] ** 2)[w[:3] > 0])))
                 er = float(np.sqrt(np.sum((err[3:] ** 2)[w[3:] > 0])))
                 score = ep / problem.tol_pos + er / problem.tol_rot

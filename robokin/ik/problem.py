@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .._jit import KernelRun, interpreted_seconds
 from ..errors import ModelError, RobokinError, UnknownNameError
 
 if TYPE_CHECKING:
@@ -63,6 +64,8 @@ class IKProblem:
         options: backend-specific options (for example ``objective`` for ``trac``).
         explicit: the budget options the caller gave (``timeout``, ``max_attempts``,
             ``max_iterations``); a backend may choose its own defaults for the others.
+        kernels: the form of the kernels this problem runs (see :func:`kernel_form`) and the
+            time spent loading them, which the result's ``time_s`` leaves out.
     """
 
     robot: Robot
@@ -84,6 +87,7 @@ class IKProblem:
     all_solutions: bool = False
     options: Mapping[str, Any] = field(default_factory=dict)
     explicit: frozenset[str] = frozenset()
+    kernels: KernelRun = field(default_factory=lambda: KernelRun(True))
 
     @property
     def base(self) -> str:
@@ -111,10 +115,8 @@ class IKProblem:
         """A 63-bit key per target, a hash of its pose and its seed, shape (N,) int64. Random restarts
         are keyed on it (with ``random_state`` and the attempt number), so a target gets the same
         restarts alone or anywhere in a batch."""
-        from ._kernel import row_keys
-
         rows = np.concatenate([self.R_target.reshape(self.n_targets, 9), self.p_target, self.seed_chain], axis=1)
-        return row_keys(np.ascontiguousarray(rows))
+        return self.kernels.call("robokin.ik._kernel", "row_keys", np.ascontiguousarray(rows))
 
     @cached_property
     def _sample_bounds(self) -> tuple[np.ndarray, np.ndarray]:
@@ -254,7 +256,7 @@ def build_problem(robot: Robot, target: Any, *, tip: str, base: str | None = Non
                   tol_pos: float = DEFAULTS["tol_pos"], tol_rot: float = DEFAULTS["tol_rot"],
                   timeout: float | None = None, max_attempts: int | None = None,
                   max_iterations: int | None = None, random_state: int | None = 0,
-                  all_solutions: bool = False, **options: Any) -> IKProblem:
+                  all_solutions: bool = False, compiled: bool | None = None, **options: Any) -> IKProblem:
     """Validate the inputs and build an :class:`IKProblem`.
 
     Args:
@@ -266,6 +268,8 @@ def build_problem(robot: Robot, target: Any, *, tip: str, base: str | None = Non
         limits: name -> (lower, upper) overriding the description's limits of chain variables.
         tol_pos [m], tol_rot [rad], timeout [s], max_attempts, max_iterations: see IKProblem.
         random_state: an int >= 0 (None: 0); the restarts depend on it and nothing else.
+        compiled: run the compiled kernels (True), the interpreted ones (False), or choose
+            (None, see :func:`kernel_form`). Both give the same answer to the bit.
 
     Raises:
         UnknownNameError: tip, base or a limits name that does not exist (lists the valid names).
@@ -294,5 +298,22 @@ def build_problem(robot: Robot, target: Any, *, tip: str, base: str | None = Non
         weights=_weights(weights, position_only), seed=_as_seed(cr, seed, R.shape[0]), lower=lower, upper=upper,
         tol_pos=float(tol_pos), tol_rot=float(tol_rot), timeout=float(timeout), max_attempts=int(max_attempts),
         max_iterations=int(max_iterations), random_state=state, all_solutions=bool(all_solutions),
-        options=dict(options), explicit=explicit,
+        options=dict(options), explicit=explicit, kernels=KernelRun(kernel_form(compiled, R.shape[0])),
     )
+
+
+#: [s] of interpreted kernel time after which a process runs single targets compiled too
+INTERPRETED_BUDGET = 0.25
+
+
+def kernel_form(compiled: bool | None, n_targets: int) -> bool | None:
+    """The kernels an IK call runs: as asked; compiled for a batch, and for one target once the
+    process has spent :data:`INTERPRETED_BUDGET` in interpreted kernels (a program that keeps
+    asking); else None: interpreted, and compiled only if the search outgrows its first block of
+    attempts. One target then needs no compiled code: the first ``robokin ik`` of an installation
+    does not wait for numba. The two forms give the same answer to the bit (robokin._jit)."""
+    if compiled is not None:
+        return bool(compiled)
+    if n_targets > 1 or interpreted_seconds() > INTERPRETED_BUDGET:
+        return True
+    return None

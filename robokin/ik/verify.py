@@ -4,9 +4,9 @@ Nothing a backend claims is believed. Each candidate configuration is put into t
 vector, its continuous joints are wrapped to within pi of the seed, it is dropped if any chain
 variable (or a mimic joint that follows one) leaves its limits, and its errors are recomputed with
 the tree FK of :mod:`robokin.kinematics` (``_frames`` of the tree kernels: its own code, not the
-chain kernels the numeric backends iterate with), all in one compiled pass
-(:mod:`._verify_kernel`). ``residuals`` and ``rotation_vectors`` are the same arithmetic in numpy,
-for callers outside the solve.
+chain kernels the numeric backends iterate with), all in one pass of :mod:`._verify_kernel`
+(compiled, or interpreted for one target: ``problem.kernels``). ``residuals`` and
+``rotation_vectors`` are the same arithmetic in numpy, for callers outside the solve.
 """
 
 from __future__ import annotations
@@ -75,7 +75,6 @@ def verify(problem: IKProblem, x: np.ndarray, target_index: np.ndarray
     One compiled pass (:mod:`._verify_kernel`): wrap, limits, the tree FK, the residuals.
     """
     from ..kinematics.fk import kernel_plan
-    from . import _verify_kernel as VK
 
     ch = problem.chain
     cr = problem.compiled
@@ -86,9 +85,11 @@ def verify(problem: IKProblem, x: np.ndarray, target_index: np.ndarray
     in_limits = np.empty(M, dtype=np.bool_)
     ok = np.empty(M, dtype=np.bool_)
     pos, rot = np.empty(M), np.empty(M)
-    run = VK.check_parallel if M > _SERIAL_UP_TO else VK.check_serial
     c = np.ascontiguousarray
-    run(c(x, dtype=float), c(target_index, dtype=np.int64), c(problem.seed_chain), c(problem.seed),
+    kernel = "check_parallel" if M > _SERIAL_UP_TO else "check_serial"
+    problem.kernels.call(
+        "robokin.ik._verify_kernel", kernel, c(x, dtype=float), c(target_index, dtype=np.int64),
+        c(problem.seed_chain), c(problem.seed),
         c(ch.variables, dtype=np.int64), c(ch.continuous, dtype=np.bool_), c(problem.lower), c(problem.upper),
         LIMIT_SLACK, *cr.arrays().kernel_args(), tip, base, needed, c(problem.R_target), c(problem.p_target),
         c(problem.weights), float(problem.tol_pos), float(problem.tol_rot), x_out, in_limits, pos, rot, ok)

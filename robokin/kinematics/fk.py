@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import sys
 from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
@@ -54,23 +53,26 @@ def _index(cr: CompiledRobot, link: str) -> int:
         raise UnknownNameError("link", link, cr.link_index) from None
 
 
-#: configurations from which a batch goes to the compiled kernel even if numba is not loaded yet
-#: (importing numba and loading the kernel costs about 0.5 s, the generated code ~0.3 us a link)
-KERNEL_BATCH = 200_000
-#: links from which every FK goes to the compiled kernel (generated code grows with the tree)
+#: configurations from which a batch runs on the compiled kernel: at 2,048 Panda configurations the
+#: generated code takes about 2 ms and the kernel under half of it; a process pays numba's import and
+#: the kernel's loading (about 0.5 s; compiling it, once per installation, 10-20 s) on the first such
+#: call only, and a smaller batch never pays it
+KERNEL_BATCH = 2_048
+#: links from which FK runs on the tree kernel (generated code grows with the tree): compiled for a
+#: batch, interpreted for one configuration (no compile for a one-off query of a huge tree)
 KERNEL_LINKS = 1_000
 #: batches up to this size run on the calling thread (waking the thread pool costs more)
 _SERIAL_UP_TO = 256
 
 
 def use_kernel(cr: CompiledRobot, n: int | None) -> bool:
-    """Whether FK of ``n`` configurations (None: one) runs on the compiled tree kernel: for very
-    large trees, for very large batches, and for any batch once the kernels are loaded."""
+    """Whether FK of ``n`` configurations (None: one) runs on the tree kernel rather than the
+    generated code: for trees of KERNEL_LINKS links and more, and for batches of KERNEL_BATCH
+    configurations and more. The choice depends on the inputs alone (the robot and the shape of
+    q), never on what the process has loaded, so the same call gives the same bits every time."""
     if len(cr.links) >= KERNEL_LINKS:
         return True
-    if n is None:
-        return False
-    return n >= KERNEL_BATCH or "robokin.kinematics._tree_kernels" in sys.modules
+    return n is not None and n >= KERNEL_BATCH
 
 
 def kernel_plan(cr: CompiledRobot, targets: tuple[int, ...] | None) -> tuple[np.ndarray, np.ndarray]:
@@ -90,19 +92,25 @@ def kernel_plan(cr: CompiledRobot, targets: tuple[int, ...] | None) -> tuple[np.
 
 
 def kernel_poses(cr: CompiledRobot, q: np.ndarray, targets: tuple[int, ...] | None) -> np.ndarray:
-    """T_world_link by the compiled kernel: (K, 4, 4) for q (dof,), (K, N, 4, 4) for q (N, dof)."""
-    from . import _tree_kernels as TK
+    """T_world_link by the tree kernel: (K, 4, 4) for q (dof,), (K, N, 4, 4) for q (N, dof).
+
+    One configuration runs the kernel interpreted (no compile; the same bits as compiled, see
+    :mod:`robokin._jit`), a batch compiled."""
+    from .._jit import KernelRun
 
     index, needed = kernel_plan(cr, targets)
     args = cr.arrays().kernel_args()
     if q.ndim == 1:
         out = np.empty((len(index), 4, 4))
-        TK.tree_fk_one(np.ascontiguousarray(q, dtype=float), *args, index, needed, out)
+        KernelRun(False).call(_TREE, "tree_fk_one", np.ascontiguousarray(q, dtype=float), *args, index, needed, out)
         return out
     out = np.empty((len(index), q.shape[0], 4, 4))
-    run = TK.tree_fk_batch if q.shape[0] > _SERIAL_UP_TO else TK.tree_fk_serial
-    run(np.ascontiguousarray(q, dtype=float), *args, index, needed, out)
+    KernelRun(True).call(_TREE, "tree_fk_batch" if q.shape[0] > _SERIAL_UP_TO else "tree_fk_serial",
+                         np.ascontiguousarray(q, dtype=float), *args, index, needed, out)
     return out
+
+
+_TREE = "robokin.kinematics._tree_kernels"
 
 
 def _world_poses(cr: CompiledRobot, q: np.ndarray, targets: tuple[int, ...] | None,
@@ -147,9 +155,9 @@ def fk(robot: Robot | CompiledRobot, q: Any = None, link: str | None = None,
             a mapping name -> value; or None for the zero configuration.
         link: one link name; None for every link of the tree.
         base: the frame the poses are expressed in; None for the root link.
-        compiled: True for the compiled (numba) kernel, False for the generated code, None to
-            choose (:func:`use_kernel`: the kernel for trees of 1,000 links and more, batches of
-            200,000 and more, and any batch once the kernels are loaded in the process).
+        compiled: True for the tree kernel, False for the generated code, None to choose from
+            the inputs (:func:`use_kernel`: the kernel for trees of 1,000 links and more and for
+            batches of 2,048 configurations and more).
 
     Returns:
         For ``link``: T_base_link, shape (4, 4), or (N, 4, 4) for batched q.

@@ -142,8 +142,9 @@ class GoalModel:
     def _evaluate(self, X: np.ndarray) -> dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]]:
         """Per goal link (and base): T_root_link as (R (P, 3, 3), p (P, 3)) and its geometric
         Jacobian over the problem's variables (P, 6, n), from the compiled chain kernels."""
-        from .bio_kernel import population_chain
+        from ..._jit import KernelRun
 
+        run = KernelRun(True)   # populations are batches: always compiled (announced when it compiles)
         P = X.shape[0]
         out = {}
         for index, (ch, columns) in self._chains.items():
@@ -152,7 +153,8 @@ class GoalModel:
             Xc = np.repeat(self.q_fixed[ch.variables][None, :], P, axis=0)
             solved = columns >= 0
             Xc[:, solved] = X[:, columns[solved]]
-            population_chain(np.ascontiguousarray(Xc), *ch.kernel_args(), R, p, Jc)
+            run.call("robokin.ik.backends.bio_kernel", "population_chain", np.ascontiguousarray(Xc),
+                     *ch.kernel_args(), R, p, Jc)
             J = np.zeros((P, 6, self.n))
             J[:, :, columns[solved]] = Jc[:, :, solved]
             out[index] = (R, p, J)

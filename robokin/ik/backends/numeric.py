@@ -1,9 +1,14 @@
-"""``lm`` and ``newton``: the compiled attempt loop of :mod:`robokin.ik._kernel`, driven in blocks.
+"""``lm`` and ``newton``: the attempt loop of :mod:`robokin.ik._kernel`, driven in blocks.
 
 The kernel runs a block of attempts per call; between blocks the driver checks the time budget, so
 the budget caps the work without making the answer depend on timing: attempt k always starts from
 the same point, whatever the block size or the machine's speed. A single target runs on the calling
 thread; a batch runs in parallel over targets (numba ``prange``).
+
+A single target's first block runs the kernel interpreted (``problem.kernels``, see
+:func:`robokin.ik.problem.kernel_form`): most targets converge within it, in milliseconds and
+without compiled code. The blocks after it run compiled; the attempts are the same either way, so
+the answer does not depend on which form ran them.
 """
 
 from __future__ import annotations
@@ -35,17 +40,24 @@ def _common(problem: IKProblem) -> tuple:
     return ch.kernel_args(), lo_s, hi_s
 
 
-def run_attempts(problem: IKProblem, method: int, max_attempts: int, max_iterations: int) -> Candidates:
-    """Run the compiled loop for every target: the first converged attempt of each, or its closest."""
-    from .. import _kernel as K
+_KERNEL = "robokin.ik._kernel"
+METHOD_LM, METHOD_NEWTON = 0, 1   # the kernel's method codes (robokin.ik._kernel)
 
+
+def _search_clock(problem: IKProblem) -> float:
+    """Seconds on a clock that stops while kernels load or compile: the budget is the search's."""
+    return time.perf_counter() - problem.kernels.load_s
+
+
+def run_attempts(problem: IKProblem, method: int, max_attempts: int, max_iterations: int) -> Candidates:
+    """Run the attempt loop for every target: the first converged attempt of each, or its closest."""
     if problem.n_targets == 1:
         return _run_one(problem, method, max_attempts, max_iterations)
     args, lo_s, hi_s = _common(problem)
     N, n = problem.n_targets, problem.chain.n
     seeds = np.ascontiguousarray(np.clip(problem.seed_chain, problem.lower, problem.upper))
     tail = (problem.weights, )
-    stall = STALL if method == K.METHOD_LM else max_iterations
+    stall = STALL if method == METHOD_LM else max_iterations
     keys = problem.target_keys
     x_out = np.empty((N, n))
     attempt_out = np.full(N, -1, dtype=np.int64)
@@ -60,16 +72,16 @@ def run_attempts(problem: IKProblem, method: int, max_attempts: int, max_iterati
     scale = np.array([1.0 / problem.tol_pos, 1.0 / problem.tol_rot])
     while a0 < max_attempts and not np.all(done):
         a1 = min(max_attempts, a0 + block)
-        K.solve_batch(*args, problem.R_target, problem.p_target, *tail, seeds, problem.lower, problem.upper,
-                      lo_s, hi_s, method, problem.tol_pos, problem.tol_rot, max_iterations, stall,
-                      LAMBDA_SCALE, LAMBDA_BIAS, a0, a1, problem.random_state, keys,
-                      ~done, x_out, attempt_out, iters, errors)
+        problem.kernels.call(_KERNEL, "solve_batch", *args, problem.R_target, problem.p_target, *tail, seeds,
+                             problem.lower, problem.upper, lo_s, hi_s, method, problem.tol_pos, problem.tol_rot,
+                             max_iterations, stall, LAMBDA_SCALE, LAMBDA_BIAS, a0, a1, problem.random_state, keys,
+                             ~done, x_out, attempt_out, iters, errors)
         score = errors @ scale
         better = ~done & (score < best_score)
         best_x[better], best_score[better] = x_out[better], score[better]
         done |= attempt_out >= 0
         a0, block = a1, min(2 * block, _MAX_BLOCK)
-        now = time.perf_counter()
+        now = _search_clock(problem)
         deadline = deadline or now + budget
         if now > deadline:
             break
@@ -78,29 +90,29 @@ def run_attempts(problem: IKProblem, method: int, max_attempts: int, max_iterati
 
 
 def _run_one(problem: IKProblem, method: int, max_attempts: int, max_iterations: int) -> Candidates:
-    """run_attempts for one target, on the calling thread, with as little Python around it as can be."""
-    from .. import _kernel as K
-
+    """run_attempts for one target, on the calling thread, with as little Python around it as can be.
+    The first block runs in the problem's kernel form; the later ones compiled (see the module)."""
     args, lo_s, hi_s = _common(problem)
     seed = np.clip(problem.seed_chain[0], problem.lower, problem.upper)
-    stall = STALL if method == K.METHOD_LM else max_iterations
+    stall = STALL if method == METHOD_LM else max_iterations
     key = problem.target_keys[0]
     x, best_x = np.empty(problem.chain.n), seed
     best_score, total, a0, block, deadline = np.inf, 0, 0, _FIRST_BLOCK, None
     while a0 < max_attempts:
         a1 = min(max_attempts, a0 + block)
-        a, it, ep, er = K.solve_first(*args, problem.R_target[0], problem.p_target[0], problem.weights, seed,
-                                      problem.lower, problem.upper, lo_s, hi_s, method, problem.tol_pos,
-                                      problem.tol_rot, max_iterations, stall, LAMBDA_SCALE, LAMBDA_BIAS,
-                                      a0, a1, problem.random_state, key, x)
+        a, it, ep, er = problem.kernels.call(
+            _KERNEL, "solve_first", *args, problem.R_target[0], problem.p_target[0], problem.weights, seed,
+            problem.lower, problem.upper, lo_s, hi_s, method, problem.tol_pos, problem.tol_rot, max_iterations,
+            stall, LAMBDA_SCALE, LAMBDA_BIAS, a0, a1, problem.random_state, key, x)
         total += it
         if a >= 0:
             return Candidates(x[None, None, :], np.array([total]), np.array([a]))
+        problem.kernels.escalate()
         score = ep / problem.tol_pos + er / problem.tol_rot
         if score < best_score:
             best_score, best_x = score, x.copy()
         a0, block = a1, min(2 * block, _MAX_BLOCK)
-        now = time.perf_counter()
+        now = _search_clock(problem)
         deadline = deadline or now + problem.timeout
         if now > deadline:
             break
@@ -109,29 +121,28 @@ def _run_one(problem: IKProblem, method: int, max_attempts: int, max_iterations:
 
 def run_all(problem: IKProblem, method: int, max_attempts: int, max_iterations: int) -> Candidates:
     """Every attempt run to its end for each target; the converged ones, distinct, as candidates."""
-    from .. import _kernel as K
-
     args, lo_s, hi_s = _common(problem)
     N, n = problem.n_targets, problem.chain.n
     seeds = np.ascontiguousarray(np.clip(problem.seed_chain, problem.lower, problem.upper))
-    stall = STALL if method == K.METHOD_LM else max_iterations
+    stall = STALL if method == METHOD_LM else max_iterations
     keys = problem.target_keys
     per_target, iters, restarts = [], [], []
     deadline = None   # set after the first call: compiling or loading the kernel is not the search's time
     for i in range(N):
         found: list[np.ndarray] = []
         total, a0, block = 0, 0, _FIRST_BLOCK
-        while a0 < max_attempts and (deadline is None or time.perf_counter() <= deadline):
+        while a0 < max_attempts and (deadline is None or _search_clock(problem) <= deadline):
             a1 = min(max_attempts, a0 + block)
             xs = np.empty((a1 - a0, n))
             ok = np.zeros(a1 - a0, dtype=np.bool_)
-            total += K.solve_all(*args, problem.R_target[i], problem.p_target[i], problem.weights, seeds[i],
-                                 problem.lower, problem.upper, lo_s, hi_s, method, problem.tol_pos, problem.tol_rot,
-                                 max_iterations, stall, LAMBDA_SCALE, LAMBDA_BIAS, a0, a1,
-                                 problem.random_state, keys[i], xs, ok)
+            total += problem.kernels.call(
+                _KERNEL, "solve_all", *args, problem.R_target[i], problem.p_target[i], problem.weights, seeds[i],
+                problem.lower, problem.upper, lo_s, hi_s, method, problem.tol_pos, problem.tol_rot,
+                max_iterations, stall, LAMBDA_SCALE, LAMBDA_BIAS, a0, a1, problem.random_state, keys[i], xs, ok)
+            problem.kernels.escalate()
             found.extend(xs[ok])
             a0, block = a1, min(2 * block, _MAX_BLOCK)
-            deadline = deadline or time.perf_counter() + problem.timeout * N
+            deadline = deadline or _search_clock(problem) + problem.timeout * N
         per_target.append(_distinct(np.array(found).reshape(-1, n)))
         iters.append(total)
         restarts.append(a0 - 1)
@@ -176,7 +187,7 @@ class LMBackend(_CompiledLoop):
 
     name = "lm"
     description = "Levenberg-Marquardt, error-scaled damping (Sugihara 2011), limits, random restarts; compiled"
-    method = 0
+    method = METHOD_LM
 
 
 class NewtonBackend(_CompiledLoop):
@@ -185,5 +196,5 @@ class NewtonBackend(_CompiledLoop):
 
     name = "newton"
     description = "Newton-Raphson, truncated pseudo-inverse, joint-limit clamping (KDL's NR_JL); compiled"
-    method = 1
+    method = METHOD_NEWTON
     own_budget = (1, 100)  # KDL's defaults: no restarts, 100 iterations

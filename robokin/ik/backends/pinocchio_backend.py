@@ -102,8 +102,6 @@ class PinocchioBackend(Backend):
         return self._models[key]
 
     def solve_one(self, problem: IKProblem, i: int) -> tuple[np.ndarray, int, int]:
-        from .._kernel import uniform01
-
         m = self._model(problem)
         pin = m.pin
         SE3 = pin.SE3
@@ -118,7 +116,8 @@ class PinocchioBackend(Backend):
         for attempt in range(problem.max_attempts):
             q = seed_full.copy()
             if attempt > 0:
-                u = np.array([uniform01(problem.random_state, problem.target_keys[i], attempt, k) for k in range(ch.n)])
+                u = np.array([problem.kernels.call("robokin.ik._kernel", "uniform01", problem.random_state,
+                                                   problem.target_keys[i], attempt, k) for k in range(ch.n)])
                 q[ch.variables] = np.where(lo_s < hi_s, lo_s + (hi_s - lo_s) * u, seed_full[ch.variables])
             for _ in range(_ITERATIONS):
                 qp = m.to_pin(q)

@@ -15,7 +15,6 @@ the ranking objectives spend the timeout, 5 ms unless one is given.
 
 from __future__ import annotations
 
-import time
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -34,12 +33,11 @@ _SQP_OFFSET = 1 << 30    # SQP starts draw from attempt numbers the LM attempts 
 
 
 class _Residual:
-    """The weighted residual of one target and its gradient, on the compiled chain kernels."""
+    """The weighted residual of one target and its gradient, on the chain kernels (in the problem's
+    kernel form)."""
 
     def __init__(self, problem: IKProblem, i: int) -> None:
-        from ...kinematics import _chain_kernels as K
-
-        self.K = K
+        self.kernels = problem.kernels
         ch = problem.chain
         self.args = ch.kernel_args()
         n, E = ch.n, len(ch.kind)
@@ -50,9 +48,11 @@ class _Residual:
         self.kind, self.var, self.mult = ch.kind, ch.var, ch.mult
 
     def evaluate(self, x: np.ndarray) -> None:
-        self.K.chain_fk(x, *self.args, self.R, self.p, self.axes_w, self.points_w, self.tmp)
-        self.K.chain_jacobian(self.p, self.kind, self.var, self.mult, self.axes_w, self.points_w, self.J)
-        self.K.pose_error(self.R, self.p, self.Rt, self.pt, self.J, self.err, self.Je, self.tmp)
+        call, chain = self.kernels.call, "robokin.kinematics._chain_kernels"
+        call(chain, "chain_fk", np.ascontiguousarray(x, dtype=float), *self.args, self.R, self.p, self.axes_w,
+             self.points_w, self.tmp)
+        call(chain, "chain_jacobian", self.p, self.kind, self.var, self.mult, self.axes_w, self.points_w, self.J)
+        call(chain, "pose_error", self.R, self.p, self.Rt, self.pt, self.J, self.err, self.Je, self.tmp)
 
     def cost(self, x: np.ndarray) -> tuple[float, np.ndarray]:
         """(1/2 e^T W e, its gradient J_e^T W e)."""
@@ -115,8 +115,7 @@ class TracBackend(Backend):
         return Candidates.stack(per, iters, restarts)
 
     def _solve_target(self, problem: IKProblem, i: int) -> tuple[np.ndarray, int, int]:
-        from .. import _kernel as K
-        from .numeric import LAMBDA_BIAS, LAMBDA_SCALE, STALL
+        from .numeric import LAMBDA_BIAS, LAMBDA_SCALE, METHOD_LM, STALL, _search_clock
 
         objective = problem.options.get("objective", "speed")
         ranking = objective != "speed" or problem.all_solutions
@@ -135,20 +134,23 @@ class TracBackend(Backend):
             a1 = min(problem.max_attempts, a0 + _LM_BLOCK)
             xs = np.empty((a1 - a0, ch.n))
             ok = np.zeros(a1 - a0, dtype=np.bool_)
-            total += K.solve_all(*ch.kernel_args(), problem.R_target[i], problem.p_target[i], problem.weights, seed,
-                                 problem.lower, problem.upper, lo_s, hi_s, K.METHOD_LM, problem.tol_pos,
-                                 problem.tol_rot, problem.max_iterations, STALL, LAMBDA_SCALE, LAMBDA_BIAS, a0, a1,
-                                 problem.random_state, problem.target_keys[i], xs, ok)
+            total += problem.kernels.call(
+                "robokin.ik._kernel", "solve_all", *ch.kernel_args(), problem.R_target[i], problem.p_target[i],
+                problem.weights, seed, problem.lower, problem.upper, lo_s, hi_s, METHOD_LM, problem.tol_pos,
+                problem.tol_rot, problem.max_iterations, STALL, LAMBDA_SCALE, LAMBDA_BIAS, a0, a1,
+                problem.random_state, problem.target_keys[i], xs, ok)
+            problem.kernels.escalate()
             found.extend(xs[ok])
             a0 = a1
             if deadline == np.inf:
-                deadline = time.perf_counter() + budget
+                deadline = _search_clock(problem) + budget
             if found and not ranking:
                 break
-            if time.perf_counter() > deadline:
+            if _search_clock(problem) > deadline:
                 break
             key = problem.target_keys[i]
-            start = np.array([K.uniform01(problem.random_state, key, _SQP_OFFSET + sqp_runs, k) for k in range(ch.n)])
+            start = np.array([problem.kernels.call("robokin.ik._kernel", "uniform01", problem.random_state, key,
+                                                   _SQP_OFFSET + sqp_runs, k) for k in range(ch.n)])
             start = np.where(lo_s < hi_s, lo_s + (hi_s - lo_s) * start, seed)
             sqp_runs += 1
             x = _sqp(problem, residual, start)
@@ -160,7 +162,7 @@ class TracBackend(Backend):
                 found.append(x)
                 if not ranking:
                     break
-            if time.perf_counter() > deadline:
+            if _search_clock(problem) > deadline:
                 break
         if not found:
             return best_x[None, :], total, a0 + sqp_runs - 1

@@ -1,4 +1,5 @@
-"""``analytic``: the closed-form backend (every solution, inside the limits, a compiled batch)."""
+"""``analytic``: the closed-form backend (every solution, inside the limits, a compiled batch; one
+target runs the same kernels interpreted)."""
 
 from __future__ import annotations
 
@@ -90,8 +91,7 @@ class AnalyticBackend(Backend):
         return self.analysis(problem).reason
 
     def solve(self, problem: IKProblem) -> Candidates:
-        from . import _kernel as K
-
+        K = _Kernels(problem)
         analysis = self.analysis(problem)
         prep = _prepared(analysis, problem)
         family = prep.family
@@ -128,6 +128,17 @@ class AnalyticBackend(Backend):
 
 
 _NO_SWEEP = np.zeros(0)
+
+
+class _Kernels:
+    """The closed-form kernels (:mod:`._kernel`) in the problem's form: interpreted for one target
+    unless the process runs them compiled already (see robokin.ik.problem.kernel_form)."""
+
+    def __init__(self, problem: IKProblem) -> None:
+        self._call = problem.kernels.call
+
+    def __getattr__(self, name: str):  # type: ignore[no-untyped-def]
+        return lambda *args: self._call("robokin.ik.backends.analytic._kernel", name, *args)
 
 
 class _Prepared:
