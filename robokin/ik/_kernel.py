@@ -93,23 +93,15 @@ def _errors(err, w):
     return math.sqrt(ep), math.sqrt(er)
 
 
+#: chains with more variables than this solve the LM step in its 6 x 6 (task-space) form
+DUAL_ABOVE = 8
+
+
 @njit(**_OPTS)
-def _lm_step(Je, err, w, lam, H, g, dx):
-    """dx <- -(Je^T W Je + lam I)^-1 Je^T W e, by Cholesky; False if H is not positive definite."""
-    n = Je.shape[1]
-    for a in range(n):
-        s = 0.0
-        for r in range(6):
-            s += Je[r, a] * w[r] * err[r]
-        g[a] = s
-        for b in range(a + 1):
-            s = 0.0
-            for r in range(6):
-                s += Je[r, a] * w[r] * Je[r, b]
-            H[a, b] = s
-        H[a, a] += lam
-    # Cholesky H = L L^T in the lower triangle
-    for a in range(n):
+def _cholesky_solve(H, m, rhs, out):
+    """out <- H^-1 rhs for the symmetric H [m, m] (lower triangle given, overwritten by L); False
+    if H is not positive definite."""
+    for a in range(m):
         s = H[a, a]
         for k in range(a):
             s -= H[a, k] * H[a, k]
@@ -117,22 +109,66 @@ def _lm_step(Je, err, w, lam, H, g, dx):
             return False
         d = math.sqrt(s)
         H[a, a] = d
-        for b in range(a + 1, n):
+        for b in range(a + 1, m):
             s = H[b, a]
             for k in range(a):
                 s -= H[b, k] * H[a, k]
             H[b, a] = s / d
-    for a in range(n):  # L y = -g
-        s = -g[a]
+    for a in range(m):  # L y = rhs
+        s = rhs[a]
         for k in range(a):
-            s -= H[a, k] * dx[k]
-        dx[a] = s / H[a, a]
-    for a in range(n - 1, -1, -1):  # L^T dx = y
-        s = dx[a]
-        for k in range(a + 1, n):
-            s -= H[k, a] * dx[k]
-        dx[a] = s / H[a, a]
+            s -= H[a, k] * out[k]
+        out[a] = s / H[a, a]
+    for a in range(m - 1, -1, -1):  # L^T out = y
+        s = out[a]
+        for k in range(a + 1, m):
+            s -= H[k, a] * out[k]
+        out[a] = s / H[a, a]
     return True
+
+
+@njit(**_OPTS)
+def _lm_step(Je, err, w, lam, H, g, dx):
+    """dx <- -(Je^T W Je + lam I)^-1 Je^T W e, by Cholesky; False if the system is not positive
+    definite.
+
+    Up to DUAL_ABOVE variables the n x n normal equations are solved. Above, the same step in its
+    task-space form, dx = -A^T (A A^T + lam I)^-1 b with A = W^1/2 Je and b = W^1/2 e (the
+    push-through identity (A^T A + lam I)^-1 A^T = A^T (A A^T + lam I)^-1): a 6 x 6 system, so a
+    chain of 1,000 joints costs O(n) per iteration, not O(n^2). ``H`` is (n, n) or (6, 6), ``g``
+    (n,) or (6,).
+    """
+    n = Je.shape[1]
+    if n > DUAL_ABOVE:
+        for a in range(6):
+            for b in range(a + 1):
+                s = 0.0
+                for c in range(n):
+                    s += Je[a, c] * Je[b, c]
+                H[a, b] = math.sqrt(w[a] * w[b]) * s
+            H[a, a] += lam
+            g[a] = -math.sqrt(w[a]) * err[a]
+        y = np.empty(6)
+        if not _cholesky_solve(H, 6, g, y):
+            return False
+        for c in range(n):
+            s = 0.0
+            for r in range(6):
+                s += Je[r, c] * math.sqrt(w[r]) * y[r]
+            dx[c] = s
+        return True
+    for a in range(n):
+        s = 0.0
+        for r in range(6):
+            s += Je[r, a] * w[r] * err[r]
+        g[a] = -s
+        for b in range(a + 1):
+            s = 0.0
+            for r in range(6):
+                s += Je[r, a] * w[r] * Je[r, b]
+            H[a, b] = s
+        H[a, a] += lam
+    return _cholesky_solve(H, n, g, dx)
 
 
 @njit(**_OPTS)
@@ -216,8 +252,9 @@ def _attempt(x, pre, pre_kind, kind, axis, axis_code, var, mult, off, Rt, pt, w,
 
 @njit(**_OPTS)
 def _work(E, n):
+    m = 6 if n > DUAL_ABOVE else n   # the size of the LM system (see _lm_step)
     return (np.empty((3, 3)), np.empty(3), np.empty((E, 3)), np.empty((E, 3)), np.empty((3, 3)),
-            np.empty((6, n)), np.empty((6, n)), np.empty(6), np.empty((n, n)), np.empty(n), np.empty(n))
+            np.empty((6, n)), np.empty((6, n)), np.empty(6), np.empty((m, m)), np.empty(max(m, n)), np.empty(n))
 
 
 @njit(**_OPTS)

@@ -298,7 +298,7 @@ def build_problem(robot: Robot, target: Any, *, tip: str, base: str | None = Non
         weights=_weights(weights, position_only), seed=_as_seed(cr, seed, R.shape[0]), lower=lower, upper=upper,
         tol_pos=float(tol_pos), tol_rot=float(tol_rot), timeout=float(timeout), max_attempts=int(max_attempts),
         max_iterations=int(max_iterations), random_state=state, all_solutions=bool(all_solutions),
-        options=dict(options), explicit=explicit, kernels=KernelRun(kernel_form(compiled, R.shape[0])),
+        options=dict(options), explicit=explicit, kernels=KernelRun(kernel_form(compiled, R.shape[0], chain.n)),
     )
 
 
@@ -306,14 +306,19 @@ def build_problem(robot: Robot, target: Any, *, tip: str, base: str | None = Non
 INTERPRETED_BUDGET = 0.25
 
 
-def kernel_form(compiled: bool | None, n_targets: int) -> bool | None:
-    """The kernels an IK call runs: as asked; compiled for a batch, and for one target once the
-    process has spent :data:`INTERPRETED_BUDGET` in interpreted kernels (a program that keeps
-    asking); else None: interpreted, and compiled only if the search outgrows its first block of
-    attempts. One target then needs no compiled code: the first ``robokin ik`` of an installation
-    does not wait for numba. The two forms give the same answer to the bit (robokin._jit)."""
+#: chains with more variables than this run compiled (interpreted, an attempt would take seconds)
+INTERPRETED_MAX_VARIABLES = 32
+
+
+def kernel_form(compiled: bool | None, n_targets: int, n_variables: int = 6) -> bool | None:
+    """The kernels an IK call runs: as asked; compiled for a batch, for a chain of more than
+    INTERPRETED_MAX_VARIABLES variables, and for one target once the process has spent
+    :data:`INTERPRETED_BUDGET` in interpreted kernels (a program that keeps asking); else None:
+    interpreted, and compiled only if the search outgrows its first block of attempts. One target
+    then needs no compiled code: the first ``robokin ik`` of an installation does not wait for
+    numba. The two forms give the same answer to the bit (robokin._jit)."""
     if compiled is not None:
         return bool(compiled)
-    if n_targets > 1 or interpreted_seconds() > INTERPRETED_BUDGET:
+    if n_targets > 1 or n_variables > INTERPRETED_MAX_VARIABLES or interpreted_seconds() > INTERPRETED_BUDGET:
         return True
     return None

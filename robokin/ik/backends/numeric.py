@@ -44,6 +44,16 @@ _KERNEL = "robokin.ik._kernel"
 METHOD_LM, METHOD_NEWTON = 0, 1   # the kernel's method codes (robokin.ik._kernel)
 
 
+def _next_block(block: int, done_attempts: int, seconds: float, remaining: float) -> int:
+    """The next block's attempts: twice the last, up to _MAX_BLOCK, and no more than the time
+    left allows at the last block's pace (a long chain's attempts take milliseconds each: a block
+    sized by count alone would overrun the budget many times over)."""
+    nxt = min(2 * block, _MAX_BLOCK)
+    if done_attempts > 0 and seconds > 0.0:
+        nxt = min(nxt, max(1, int(remaining / (seconds / done_attempts))))
+    return nxt
+
+
 def _search_clock(problem: IKProblem) -> float:
     """Seconds on a clock that stops while kernels load or compile: the budget is the search's."""
     return time.perf_counter() - problem.kernels.load_s
@@ -72,6 +82,7 @@ def run_attempts(problem: IKProblem, method: int, max_attempts: int, max_iterati
     scale = np.array([1.0 / problem.tol_pos, 1.0 / problem.tol_rot])
     while a0 < max_attempts and not np.all(done):
         a1 = min(max_attempts, a0 + block)
+        t_block = _search_clock(problem)
         problem.kernels.call(_KERNEL, "solve_batch", *args, problem.R_target, problem.p_target, *tail, seeds,
                              problem.lower, problem.upper, lo_s, hi_s, method, problem.tol_pos, problem.tol_rot,
                              max_iterations, stall, LAMBDA_SCALE, LAMBDA_BIAS, a0, a1, problem.random_state, keys,
@@ -80,11 +91,12 @@ def run_attempts(problem: IKProblem, method: int, max_attempts: int, max_iterati
         better = ~done & (score < best_score)
         best_x[better], best_score[better] = x_out[better], score[better]
         done |= attempt_out >= 0
-        a0, block = a1, min(2 * block, _MAX_BLOCK)
         now = _search_clock(problem)
         deadline = deadline or now + budget
         if now > deadline:
+            a0 = a1
             break
+        a0, block = a1, _next_block(block, a1 - a0, now - t_block, deadline - now)
     restarts = np.where(attempt_out >= 0, attempt_out, a0 - 1).astype(np.int64)
     return Candidates(best_x[:, None, :], iters, restarts)
 
@@ -100,6 +112,7 @@ def _run_one(problem: IKProblem, method: int, max_attempts: int, max_iterations:
     best_score, total, a0, block, deadline = np.inf, 0, 0, _FIRST_BLOCK, None
     while a0 < max_attempts:
         a1 = min(max_attempts, a0 + block)
+        t_block = _search_clock(problem)
         a, it, ep, er = problem.kernels.call(
             _KERNEL, "solve_first", *args, problem.R_target[0], problem.p_target[0], problem.weights, seed,
             problem.lower, problem.upper, lo_s, hi_s, method, problem.tol_pos, problem.tol_rot, max_iterations,
@@ -111,11 +124,12 @@ def _run_one(problem: IKProblem, method: int, max_attempts: int, max_iterations:
         score = ep / problem.tol_pos + er / problem.tol_rot
         if score < best_score:
             best_score, best_x = score, x.copy()
-        a0, block = a1, min(2 * block, _MAX_BLOCK)
         now = _search_clock(problem)
         deadline = deadline or now + problem.timeout
         if now > deadline:
+            a0 = a1
             break
+        a0, block = a1, _next_block(block, a1 - a0, now - t_block, deadline - now)
     return Candidates(best_x[None, None, :], np.array([total]), np.array([a0 - 1]))
 
 
@@ -135,14 +149,16 @@ def run_all(problem: IKProblem, method: int, max_attempts: int, max_iterations: 
             a1 = min(max_attempts, a0 + block)
             xs = np.empty((a1 - a0, n))
             ok = np.zeros(a1 - a0, dtype=np.bool_)
+            t_block = _search_clock(problem)
             total += problem.kernels.call(
                 _KERNEL, "solve_all", *args, problem.R_target[i], problem.p_target[i], problem.weights, seeds[i],
                 problem.lower, problem.upper, lo_s, hi_s, method, problem.tol_pos, problem.tol_rot,
                 max_iterations, stall, LAMBDA_SCALE, LAMBDA_BIAS, a0, a1, problem.random_state, keys[i], xs, ok)
             problem.kernels.escalate()
             found.extend(xs[ok])
-            a0, block = a1, min(2 * block, _MAX_BLOCK)
-            deadline = deadline or _search_clock(problem) + problem.timeout * N
+            now = _search_clock(problem)
+            deadline = deadline or now + problem.timeout * N
+            a0, block = a1, _next_block(block, a1 - a0, now - t_block, deadline - now)
         per_target.append(_distinct(np.array(found).reshape(-1, n)))
         iters.append(total)
         restarts.append(a0 - 1)
