@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import os
 from collections.abc import Mapping, Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from .errors import RobokinError
-from .model import Robot
+
+if TYPE_CHECKING:
+    from .model import Robot
 
 __version__ = "0.1.0"
 
@@ -32,15 +34,18 @@ def check(paths: str | os.PathLike[str] | Sequence[str | os.PathLike[str]], **op
     return _check(paths, **options)
 
 
-
 def __getattr__(name: str) -> Any:
     # ``robokin.ik`` is the subpackage, and it is callable: robokin.ik(robot, T, tip=...) is
-    # robokin.ik.ik(...). Imported on first use so that ``import robokin`` stays light.
-    if name == "ik":
-        import importlib
+    # robokin.ik.ik(...); ``robokin.Robot`` is the model class. Both are imported on first use so
+    # that ``import robokin`` (and ``robokin --help``) stays light.
+    import importlib
 
+    if name == "ik":
         return importlib.import_module(".ik", __name__)
+    if name == "Robot":
+        return importlib.import_module(".model", __name__).Robot
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
 
 def available_solvers() -> list:
     """The registered IK backends; see :func:`robokin.ik.available_solvers`."""

@@ -22,6 +22,7 @@ app = typer.Typer(
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
+    rich_markup_mode=None,   # plain click help: rich's help formatter costs 0.2 s of start-up
     context_settings={"help_option_names": ["-h", "--help"]},
 )
 
