@@ -174,6 +174,10 @@ def _find_xacro_markup(doc: XmlDocument) -> tuple[Any, str] | None:
     xacro), or ``${...}`` / ``$(...)`` in an attribute value or in text (an element's text, or
     the text after any node). Namespace declarations and comments are not looked at.
     """
+    text = doc.text
+    if "xacro" not in text and "${" not in text and "$(" not in text and "&#" not in text:
+        return None   # the common case, decided by scans of the text in C (a character reference
+        #               such as &#36; could spell a $ that the text does not show)
     for node in doc.root.iter():
         el = node if isinstance(node.tag, str) else node.getparent()
         if isinstance(node.tag, str):
