@@ -43,7 +43,7 @@ def _reason(problem: IKProblem, i: int, any_candidate: bool, any_in_limits: bool
     else:
         closest = f"{pos:.3g} m" + ("" if problem.position_only else f", {rot:.3g} rad")
         text = (f"no configuration within the joint limits reaches the target to {tol} "
-                f"({restarts + 1} attempts; closest: {closest})")
+                f"({restarts + 1} attempt{'s' if restarts else ''}; closest: {closest})")
     distance = float(np.linalg.norm(problem.p_target[i]))
     reach = problem.reach()
     if distance > reach:
