@@ -8,7 +8,7 @@
 - id: robokin-check
   name: robokin check
   description: Check URDF, xacro files and DH tables (syntax, topology, limits, physics) with robokin.
-  entry: robokin check
+  entry: robokin check --force-exclude
   language: python
   files: '(\.urdf|\.xacro|\.dh\.(ya?ml|toml|csv))$'
   types: [file]

@@ -8,6 +8,9 @@ skipped. Keys::
     ignore = ["JL05"]
     strict = false                   # warnings fail the check too
     target = "mujoco"                # mujoco, gazebo, drake or pinocchio
+    exclude = [".*", "build"]        # globs skipped in a folder search (replaces DEFAULT_EXCLUDE)
+    extend-exclude = ["legacy/**"]   # globs skipped besides ``exclude``
+    force-exclude = false            # exclude files named on the command line too
     [per-file-ignores]               # glob relative to the config file's folder -> selectors
     "robots/legacy/*.urdf" = ["IN"]
     [severity]                       # selector -> error, warning or info
@@ -16,7 +19,11 @@ skipped. Keys::
     factor = 10.0
 
 Unknown keys, wrong types, unknown selectors and unknown targets raise :class:`ConfigError` naming
-the file and the key. Selection: without ``select`` the default-enabled rules run; a rule is on
+the file and the key. Exclusion follows ruff: a pattern without ``/`` matches a file or folder
+name anywhere below the configuration's folder, one with ``/`` the path relative to it; a file
+named on the command line is checked even when excluded, unless ``force-exclude``.
+
+Selection: without ``select`` the default-enabled rules run; a rule is on
 when the most specific selector naming it is in ``select`` (an exact code or name beats a group,
 a longer prefix beats a shorter one, and ``ignore`` wins a tie).
 """
@@ -37,10 +44,15 @@ from .rule import Rule
 
 __all__ = [
     "CheckConfig", "load_config", "find_config", "match_selector", "validate_selectors",
-    "select_rules", "resolve_severity_override",
+    "select_rules", "resolve_severity_override", "DEFAULT_EXCLUDE",
 ]
 
-_KEYS = {"select", "ignore", "strict", "target", "per-file-ignores", "severity", "options"}
+_KEYS = {"select", "ignore", "strict", "target", "per-file-ignores", "severity", "options",
+         "exclude", "extend-exclude", "force-exclude"}
+#: What a folder search skips unless ``exclude`` says otherwise: hidden files and folders (.git,
+#: .venv), build trees (colcon's build/ and install/ hold copies of the sources) and installed
+#: Python packages (which ship URDFs of their own).
+DEFAULT_EXCLUDE = (".*", "build", "install", "dist", "node_modules", "site-packages", "venv", "__pycache__")
 _SEVERITIES = ("error", "warning", "info")
 _EXACT = 1000  # specificity of a selector that names one rule exactly
 
@@ -56,6 +68,9 @@ class CheckConfig:
         per_file_ignores: (glob relative to ``path``'s folder, selectors) pairs.
         severity: selector -> severity overrides.
         options: rule code -> option name -> value.
+        exclude: globs a folder search skips (``exclude`` or :data:`DEFAULT_EXCLUDE`, then
+            ``extend-exclude``).
+        force_exclude: None where the file does not say.
     """
 
     path: Path | None = None
@@ -66,18 +81,44 @@ class CheckConfig:
     per_file_ignores: tuple[tuple[str, tuple[str, ...]], ...] = ()
     severity: dict[str, str] = field(default_factory=dict)
     options: dict[str, dict[str, Any]] = field(default_factory=dict)
+    exclude: tuple[str, ...] = DEFAULT_EXCLUDE
+    force_exclude: bool | None = None
+
+    def excludes(self, path: str | os.PathLike[str]) -> bool:
+        """True when ``path`` (a file or a folder) matches ``exclude``: by its name, or by its path
+        relative to the configuration's folder (the working folder for the defaults)."""
+        if not self.exclude:
+            return False
+        name = os.path.basename(os.path.normpath(os.fspath(path)))
+        rel = _relative(path, self.path.parent if self.path is not None else Path.cwd())
+        return any(_exclude_match(rel, name, p) for p in self.exclude)
 
     def ignores_for(self, file: str | os.PathLike[str]) -> tuple[str, ...]:
         """The selectors that ``per-file-ignores`` ignores for this file."""
         if not self.per_file_ignores:
             return ()
-        root = self.path.parent if self.path is not None else Path.cwd()
-        rel = Path(os.path.relpath(Path(file).resolve(), root.resolve())).as_posix()
+        rel = _relative(file, self.path.parent if self.path is not None else Path.cwd())
         out: list[str] = []
         for pattern, selectors in self.per_file_ignores:
             if _glob_match(rel, pattern):
                 out.extend(selectors)
         return tuple(out)
+
+
+def _relative(path: str | os.PathLike[str], root: Path) -> str:
+    """``path`` relative to ``root``, with ``/`` (``..`` where it lies outside)."""
+    return Path(os.path.relpath(Path(path).resolve(), root.resolve())).as_posix()
+
+
+def _exclude_match(rel: str, name: str, pattern: str) -> bool:
+    """A pattern without ``/`` matches the name; one with ``/`` the relative path, never a path
+    outside the configuration's folder."""
+    p = pattern.removeprefix("./").rstrip("/")
+    if "/" not in p:
+        return fnmatch.fnmatchcase(name, p)
+    if rel == ".." or rel.startswith("../"):
+        return False
+    return fnmatch.fnmatchcase(rel, p) or (p.startswith("**/") and fnmatch.fnmatchcase(rel, p[3:]))
 
 
 def _glob_match(rel: str, pattern: str) -> bool:
@@ -242,6 +283,14 @@ def _from_table(table: dict[str, Any], path: Path, prefix: str) -> CheckConfig:
         kw["severity"] = dict(sev)
     if "options" in table:
         kw["options"] = _parse_options(table["options"], f"{where} options", rules)
+    exclude = tuple(_str_list(table["exclude"], f"{where} exclude")) if "exclude" in table else DEFAULT_EXCLUDE
+    if "extend-exclude" in table:
+        exclude += tuple(_str_list(table["extend-exclude"], f"{where} extend-exclude"))
+    kw["exclude"] = exclude
+    if "force-exclude" in table:
+        if not isinstance(table["force-exclude"], bool):
+            raise ConfigError(f"{where} force-exclude: expected true or false, got {table['force-exclude']!r}")
+        kw["force_exclude"] = table["force-exclude"]
     return CheckConfig(**kw)
 
 

@@ -7,14 +7,15 @@ configuration), apply inline suppressions and report the stale ones. An exceptio
 becomes an ``RK00 internal-error`` finding naming the rule; the other rules still run.
 
 For xacro input the line and column of a finding point into the expanded document; ``path`` is
-the xacro file.
+the xacro file. A xacro fragment (a file another checked file includes, or one that only defines
+macros and properties) is checked through the files that include it, and a finding on an element
+that came from another file is reported in that file, at its own line and column (see
+:mod:`.fragments`).
 """
 
 from __future__ import annotations
 
-import errno
 import os
-import re
 import stat
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -31,6 +32,8 @@ from .config import (
     validate_selectors,
 )
 from .diagnostic import Diagnostic, Severity
+from .discovery import discover, kind_of
+from .fragments import display_names, find_fragments, relocate
 from .registry import TARGETS, all_rules, load_notes
 from .rule import CheckContext, Finding, Rule
 from .suppressions import Suppression, apply_suppressions, covers_code, parse_suppressions
@@ -44,7 +47,6 @@ UNKNOWN_SUPPRESSION_CODE = "RK02"
 FILE_NOT_LOADED = "RK03"
 _ENGINE_CODES = {INTERNAL_ERROR, UNUSED_SUPPRESSION, UNKNOWN_SUPPRESSION_CODE, FILE_NOT_LOADED}
 
-_DH_RE = re.compile(r"\.dh\.[^./\\]+$", re.I)
 #: how much of an unreadable file is searched for ``disable-file`` [bytes]
 _RAW_SCAN_BYTES = 1 << 20
 
@@ -59,6 +61,8 @@ class FileResult:
         diagnostics: sorted findings.
         kind: ``"urdf"``, ``"xacro"`` or ``"dh"``.
         strict: warnings count as failures for this file (``--strict`` or its configuration).
+        included_by: for a xacro fragment, the checked files that include it (empty for one that
+            only defines macros and properties); None for a file checked on its own.
     """
 
     path: str
@@ -66,6 +70,12 @@ class FileResult:
     diagnostics: list[Diagnostic] = field(default_factory=list)
     kind: str = "urdf"
     strict: bool = False
+    included_by: list[str] | None = None
+
+    @property
+    def fragment(self) -> bool:
+        """True for a file checked only through the files that include it."""
+        return self.included_by is not None
 
     def count(self, severity: str) -> int:
         return sum(d.severity == severity for d in self.diagnostics)
@@ -90,6 +100,20 @@ class CheckReport:
                 "infos": sum(f.count("info") for f in self.files)}
 
     @property
+    def fragments(self) -> list[FileResult]:
+        """The xacro fragments among ``files``, checked through the files that include them."""
+        return [f for f in self.files if f.fragment]
+
+    def rule_counts(self) -> list[tuple[str, str, str, int]]:
+        """(code, name, severity, count) per rule and severity that found something, most severe
+        first, then the most frequent."""
+        counts: dict[tuple[str, str, str], int] = {}
+        for d in self.diagnostics:
+            counts[(d.code, d.name, d.severity)] = counts.get((d.code, d.name, d.severity), 0) + 1
+        return sorted(((c, n, s, k) for (c, n, s), k in counts.items()),
+                      key=lambda t: (-Severity(t[2]).rank, -t[3], t[0]))
+
+    @property
     def exit_code(self) -> int:
         return exit_code_of(self)
 
@@ -102,68 +126,6 @@ def exit_code_of(report: CheckReport) -> int:
         if f.count("error") or (f.strict and f.count("warning")):
             return 1
     return 0
-
-
-# --- finding the files -----------------------------------------------------------------------
-
-def kind_of(path: str | os.PathLike[str]) -> str:
-    """``"xacro"`` for ``*.xacro``, ``"dh"`` for ``*.dh.*``, else ``"urdf"``."""
-    name = os.path.basename(os.fspath(path)).lower()
-    if name.endswith(".xacro"):
-        return "xacro"
-    return "dh" if _DH_RE.search(name) else "urdf"
-
-
-def _is_description(name: str) -> bool:
-    low = name.lower()
-    return low.endswith((".urdf", ".xacro")) or bool(_DH_RE.search(low))
-
-
-def discover(paths: Iterable[str | os.PathLike[str]]) -> list[str]:
-    """The files to check: files as given, folders searched (sorted) for ``*.urdf``,
-    ``*.xacro`` and ``*.dh.*`` with hidden folders skipped; each file once.
-
-    Symbolic links to folders are not followed, and a symbolic link loop found in a folder is
-    skipped. Anything else with a matching name is checked, so that a FIFO or a device named
-    ``robot.urdf`` becomes a finding (the loader refuses it without opening it).
-
-    Raises:
-        ConfigError: a path that does not exist, or a symbolic link loop given by name.
-    """
-    out: list[str] = []
-    seen: set[str] = set()
-
-    def add(p: str) -> None:
-        key = os.path.realpath(p)  # never raises on a loop, unlike Path.resolve
-        if key not in seen:
-            seen.add(key)
-            out.append(p)
-
-    for raw in paths:
-        p = os.fspath(raw)
-        if os.path.isdir(p):
-            for folder, dirs, files in os.walk(p):
-                dirs[:] = sorted(d for d in dirs if not d.startswith("."))
-                for name in sorted(files):
-                    if _is_description(name) and not name.startswith("."):
-                        found = os.path.normpath(os.path.join(folder, name))
-                        if not _is_link_loop(found):
-                            add(found)
-        elif _is_link_loop(p):
-            raise ConfigError(f"{p}: a symbolic link loop")
-        elif os.path.exists(p):
-            add(p)
-        else:
-            raise ConfigError(f"{p}: no such file or folder")
-    return out
-
-
-def _is_link_loop(path: str) -> bool:
-    try:
-        os.stat(path)
-    except OSError as exc:
-        return exc.errno == errno.ELOOP
-    return False
 
 
 # --- settings per file -----------------------------------------------------------------------
@@ -248,10 +210,15 @@ def _run_rule(rule_cls: type[Rule], ctx: CheckContext, settings: _Settings, path
     return out
 
 
+_Loaded = tuple[Any, list[Any], Exception | None]
+
+
 def _check_file(path: str, settings: _Settings, all_: Sequence[type[Rule]], package_paths: Sequence[str],
-                xacro_args: Mapping[str, str] | None) -> FileResult:
+                xacro_args: Mapping[str, str] | None, loaded: _Loaded | None = None,
+                name: Any = None) -> tuple[FileResult, dict[str, list[Diagnostic]]]:
+    """The file's findings, and those that belong to files its xacro expansion came from."""
     kind = kind_of(path)
-    robot, problems, error = _load(path, package_paths, xacro_args)
+    robot, problems, error = loaded if loaded is not None else _load(path, package_paths, xacro_args)
     text = getattr(robot, "source_text", None) if robot is not None else None
     if kind == "dh" and text is None:
         text = _raw_text(path)  # the table as written: its rules and ``#`` suppressions read it
@@ -281,8 +248,11 @@ def _check_file(path: str, settings: _Settings, all_: Sequence[type[Rule]], pack
         sups = [s for s in sups if s.file_level]
     diags = apply_suppressions(diags, sups)
     diags.extend(_suppression_findings(path, sups, settings, all_))
+    moved: dict[str, list[Diagnostic]] = {}
+    if kind == "xacro" and name is not None:
+        diags, moved = relocate(diags, path, robot, error, name)
     return FileResult(path=path, robot_name=getattr(robot, "name", None), diagnostics=sorted(diags),
-                      kind=kind, strict=settings.strict)
+                      kind=kind, strict=settings.strict), moved
 
 
 def _suppression_findings(path: str, sups: Sequence[Suppression], settings: _Settings,
@@ -322,11 +292,13 @@ def check_paths(paths: Iterable[str | os.PathLike[str]], *, select: Sequence[str
                 ignore: Sequence[str] | None = None, strict: bool | None = None,
                 target: str | None = None, package_paths: Sequence[str | os.PathLike[str]] = (),
                 xacro_args: Mapping[str, str] | None = None,
-                config: str | os.PathLike[str] | None = None) -> CheckReport:
+                config: str | os.PathLike[str] | None = None,
+                force_exclude: bool | None = None) -> CheckReport:
     """Check files and folders; every problem of every file in one pass.
 
     Args:
-        paths: files and folders (searched for ``*.urdf``, ``*.xacro``, ``*.dh.*``).
+        paths: files and folders (searched for ``*.urdf``, ``*.xacro``, ``*.dh.*``, skipping
+            what the configuration's ``exclude`` names).
         select, ignore: selectors (codes, groups, rule names) that override / extend the
             configuration's.
         strict: warnings fail too (None: as configured).
@@ -334,10 +306,11 @@ def check_paths(paths: Iterable[str | os.PathLike[str]], *, select: Sequence[str
         package_paths: ``--package-path`` roots.
         xacro_args: ``--arg name:=value`` for xacro files.
         config: one configuration file for every path instead of the search upward.
+        force_exclude: apply ``exclude`` to files named in ``paths`` too (None: as configured).
 
     Raises:
-        ConfigError: a path that does not exist, an unknown selector or target, a bad
-            configuration file.
+        ConfigError: a path that does not exist or has nothing to check, an unknown selector or
+            target, a bad configuration file.
     """
     rules = all_rules()
     if select is not None:
@@ -346,18 +319,65 @@ def check_paths(paths: Iterable[str | os.PathLike[str]], *, select: Sequence[str
     if target is not None and target not in TARGETS:
         raise ConfigError(f"--target: unknown target {target!r} (known: {', '.join(TARGETS)})")
     explicit = load_config(config) if config is not None else None
-    files = discover(paths)
     cache: dict[Path, CheckConfig | None] = {}
+
+    def config_for(path: str) -> CheckConfig:
+        return explicit or find_config(path, cache) or CheckConfig()
+
+    files = discover(paths, config_for=config_for, force_exclude=force_exclude)
     pkgs = tuple(os.fspath(p) for p in package_paths)
     report = CheckReport(notes=load_notes())
+    settings_of = {p: _settings(config_for(p), p, rules, select, ignore, strict, target) for p in files}
+    # xacro files first: what they include decides which are fragments
+    loaded = {p: _preload(p, pkgs, xacro_args) for p in files if kind_of(p) == "xacro"}
+    fragments = find_fragments(list(loaded), {p: _includes(v) for p, v in loaded.items()})
+    name = display_names(files)
+    results: dict[str, FileResult] = {}
+    moved: dict[str, list[Diagnostic]] = {}
     for path in files:
-        cfg = explicit or find_config(path, cache) or CheckConfig()
-        settings = _settings(cfg, path, rules, select, ignore, strict, target)
+        if path in fragments:
+            continue
         try:
-            report.files.append(_check_file(path, settings, rules, pkgs, xacro_args))
+            pre = loaded.pop(path, None)
+            if isinstance(pre, BaseException):
+                raise pre
+            results[path], elsewhere = _check_file(path, settings_of[path], rules, pkgs, xacro_args, pre, name)
         except Exception as exc:  # noqa: BLE001 - never a traceback: the file gets RK00
-            report.files.append(_internal(path, exc))
+            results[path], elsewhere = _internal(path, exc), {}
+        for where, found in elsewhere.items():
+            moved.setdefault(where, []).extend(found)
+    for path in [*files, *(p for p in moved if p not in settings_of)]:
+        if path in results:
+            extra = moved.get(path, ())
+            if extra:
+                results[path].diagnostics = sorted(set(results[path].diagnostics) | set(extra))
+            report.files.append(results[path])
+            continue
+        settings = settings_of.get(path) or _settings(config_for(path), path, rules, select, ignore, strict, target)
+        enabled = {r.code for r in settings.rules} | {INTERNAL_ERROR}
+        found = sorted({d for d in moved.get(path, ()) if d.code in enabled})
+        report.files.append(FileResult(path=path, robot_name=None, diagnostics=found, kind=kind_of(path),
+                                       strict=settings.strict, included_by=fragments.get(path, [])))
     return report
+
+
+def _preload(path: str, package_paths: Sequence[str], xacro_args: Mapping[str, str] | None
+             ) -> _Loaded | Exception:
+    """:func:`_load`, with a crash kept for the file's RK00 instead of raised."""
+    try:
+        return _load(path, package_paths, xacro_args)
+    except Exception as exc:  # noqa: BLE001 - reported as the file's internal error
+        return exc
+
+
+def _includes(loaded: _Loaded | Exception) -> tuple[str, ...]:
+    """The files a xacro file's expansion included (also when it failed part way)."""
+    if isinstance(loaded, Exception):
+        return ()
+    robot, _, error = loaded
+    if robot is not None:
+        return tuple((getattr(robot, "metadata", None) or {}).get("xacro_includes") or ())
+    return tuple(getattr(error, "includes", None) or ())
 
 
 def check(path_or_paths: str | os.PathLike[str] | Iterable[str | os.PathLike[str]],

@@ -1,4 +1,5 @@
-"""The rich text format of ``robokin check``: findings grouped by file, then a summary line."""
+"""The rich text format of ``robokin check``: findings grouped by file, a count per rule, then a
+summary line."""
 
 from __future__ import annotations
 
@@ -21,8 +22,9 @@ def _plural(n: int, word: str) -> str:
 
 
 def render_text(report: CheckReport, console: Console) -> None:
-    """Print each file with findings (its robot name, and for xacro a note that positions are in
-    the expansion), one finding a line as ``line:col  severity  CODE  message  [name]``, then the
+    """Print each file with findings (its robot name; for xacro a note that positions are in the
+    expansion, for a fragment the files it was checked through), one finding a line as
+    ``line:col  severity  CODE  message  [name]``, then the count of each rule's findings and the
     totals."""
     for f in report.files:
         if not f.diagnostics:
@@ -30,7 +32,10 @@ def render_text(report: CheckReport, console: Console) -> None:
         head = Text(f.path, style="bold underline")
         if f.robot_name:
             head.append(f"  robot {f.robot_name!r}", style="dim")
-        if f.kind == "xacro":
+        if f.fragment:
+            through = ", ".join(f.included_by or ()) or "the files that include it"
+            head.append(f"  (xacro fragment, checked through {through})", style="dim italic")
+        elif f.kind == "xacro":
             head.append("  (positions in the xacro expansion)", style="dim italic")
         console.print(head)
         width = max(len(f"{d.line}:{d.column}") for d in f.diagnostics)
@@ -46,8 +51,31 @@ def render_text(report: CheckReport, console: Console) -> None:
             line.append(f"  [{d.name}]", style="dim")
             console.print(line)
         console.print()
+    _render_rule_counts(report, console)
     s = report.summary()
     counts = f"{_plural(s['errors'], 'error')}, {_plural(s['warnings'], 'warning')}, {_plural(s['infos'], 'info')}"
     style = "bold red" if s["errors"] else "yellow" if s["warnings"] else "green"
     verdict = "no problems" if not (s["errors"] or s["warnings"] or s["infos"]) else counts
-    console.print(Text(f"Checked {_plural(s['files'], 'file')}: {verdict}", style=style))
+    files = _plural(s["files"], "file")
+    fragments = len(report.fragments)
+    if fragments:
+        files += (f" ({fragments} of them xacro {'fragments' if fragments > 1 else 'fragment'},"
+                  " checked through the files that include them)")
+    console.print(Text(f"Checked {files}: {verdict}", style=style))
+
+
+def _render_rule_counts(report: CheckReport, console: Console) -> None:
+    """``count  severity  CODE  name`` per rule that found something, most severe first."""
+    rows = report.rule_counts()
+    if not rows:
+        return
+    console.print(Text("Findings per rule:", style="bold"))
+    width = max(len(str(n)) for *_, n in rows)
+    for code, name, severity, n in rows:
+        line = Text(f"  {str(n).rjust(width)}  ")
+        line.append(severity.ljust(7), style=_STYLE.get(severity, ""))
+        line.append(" ")
+        line.append(code.ljust(5), style="bold")
+        line.append(f" {name}", style="dim")
+        console.print(line)
+    console.print()

@@ -93,14 +93,16 @@ def warn_problems(path: str, problems: list[Any]) -> None:
 
 
 def console() -> Console:
-    """stdout console; when stdout is not a terminal (and COLUMNS is unset) wide enough that
-    tables are never truncated in a pipe or a file."""
+    """stdout console. When stdout is not a terminal (a pipe, a file, grep) lines are never
+    wrapped, so that each finding or row stays one line, and tables are laid out for 200
+    columns unless COLUMNS says otherwise."""
     import os
 
     from rich.console import Console
 
-    width = None if sys.stdout.isatty() or os.environ.get("COLUMNS") else 200
-    return Console(highlight=False, soft_wrap=False, width=width)
+    tty = sys.stdout.isatty()
+    width = None if tty or os.environ.get("COLUMNS") else 200
+    return Console(highlight=False, soft_wrap=not tty, width=width)
 
 
 def _jsonable(value: Any) -> Any:

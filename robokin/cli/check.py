@@ -58,10 +58,15 @@ def check(
     arg: XacroArgOpt = None,
     config: Annotated[Path | None, typer.Option(
         "--config", help="Use this robokin.toml / pyproject.toml for every path instead of the search upward.")] = None,
+    force_exclude: Annotated[bool | None, typer.Option(
+        "--force-exclude/--no-force-exclude",
+        help="Apply the configuration's exclude to files named on the command line too (pre-commit).",
+        show_default=False)] = None,
 ) -> None:
     """Check robot descriptions: every problem of every file in one pass.
 
-    Exit 0: no errors; 1: errors (or warnings with --strict); 2: usage or configuration error.
+    Exit 0: no errors; 1: errors (or warnings with --strict); 2: usage or configuration error,
+    or a path with nothing to check. `robokin rules --config` documents the configuration keys.
     """
     from ..checks.engine import check_paths
     from ..checks.formats import format_report
@@ -70,7 +75,7 @@ def check(
         [str(p) for p in paths], select=_codes(select), ignore=_codes(ignore), strict=strict,
         target=target.value if target else None,
         package_paths=tuple(str(p) for p in package_path or ()),
-        xacro_args=parse_xacro_args(arg), config=config)
+        xacro_args=parse_xacro_args(arg), config=config, force_exclude=force_exclude)
     for note in report.notes:
         typer.echo(f"robokin: warning: {note}", err=True)
     fmt = _auto_format(format)

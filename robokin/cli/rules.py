@@ -32,11 +32,18 @@ def rules(
     rule: Annotated[str | None, typer.Argument(help="A rule code (IN02) or name; omit to list all.",
                                                show_default=False)] = None,
     format: Annotated[RulesFormat, typer.Option("--format", "-f", help="Output format.")] = RulesFormat.text,
+    config: Annotated[bool, typer.Option(
+        "--config", help="Print every configuration key of robokin check, with an example.")] = False,
 ) -> None:
     """List every check rule (code, name, severity, on by default, summary), or document one."""
     from ..checks.registry import all_rules, get_rule, rule_doc
     from ._common import console, print_json
 
+    if config:
+        from ..checks.config_doc import CONFIG_REFERENCE
+
+        typer.echo(CONFIG_REFERENCE, nl=False)
+        return
     try:
         chosen = [get_rule(rule)] if rule is not None else all_rules()
     except RobokinError as exc:

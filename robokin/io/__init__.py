@@ -39,7 +39,9 @@ def load(path: str | os.PathLike[str], *, package_paths: Sequence[str | os.PathL
         path: ``.urdf`` or ``.xml`` (URDF), ``.xacro`` or ``.urdf.xacro`` (expanded in a sandbox,
             then read as URDF), ``.dh.yaml``, ``.dh.yml``, ``.dh.toml`` or ``.dh.csv`` (DH table).
         package_paths: extra roots searched for ``package://`` and ``$(find PKG)``.
-        xacro_args: ``name -> value`` for xacro's ``$(arg name)``.
+        xacro_args: ``name -> value`` for xacro's ``$(arg name)``. A xacro file's Robot has
+            ``metadata["xacro_includes"]`` (the files it included) and
+            ``metadata["source_positions"]`` (see :func:`robot_from_urdf_string`).
         problems: a list to record value-level problems in instead of raising (URDF and xacro).
         allow_eval: let xacro's ``$(eval ...)`` run (still sandboxed); off by default.
 
@@ -52,11 +54,14 @@ def load(path: str | os.PathLike[str], *, package_paths: Sequence[str | os.PathL
     lower = name.lower()
     check_regular_file(name)
     if lower.endswith(_XACRO):
-        from .xacro_sandbox import expand_xacro
+        from .xacro_sandbox import expand_xacro_document
 
-        text = expand_xacro(name, dict(xacro_args) if xacro_args is not None else None,
-                            [os.fspath(p) for p in package_paths], allow_eval=allow_eval)
-        return robot_from_urdf_string(text, name, problems=problems, source_format="xacro")
+        expansion = expand_xacro_document(name, dict(xacro_args) if xacro_args is not None else None,
+                                          [os.fspath(p) for p in package_paths], allow_eval=allow_eval)
+        robot = robot_from_urdf_string(expansion.text, name, problems=problems, source_format="xacro",
+                                       origins=expansion.origins)
+        robot.metadata["xacro_includes"] = expansion.includes
+        return robot
     if lower.endswith(_DH):
         from .dh import load_dh
 

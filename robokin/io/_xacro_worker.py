@@ -11,9 +11,14 @@ parent answers on stdin::
 
 then, once, its answer::
 
-    {"type": "answer", "ok": true, "text": "<expanded XML>"}
-  | {"type": "answer", "ok": false, "kind": "xacro|forbidden|sandbox|memory|recursion|xml|internal",
-     "message": "one line", "file": "...", "line": n, "column": n}
+    {"type": "answer", "ok": true, "text": "<expanded XML>", "files": [PATH, ...],
+     "origins": [[FILE_INDEX, LINE, COLUMN] | null, ...], "includes": [PATH, ...]}
+  | {"type": "answer", "ok": false, "kind": "xacro|forbidden|sandbox|memory|recursion|xml|include|internal",
+     "message": "one line", "file": "...", "line": n, "column": n, "includes": [PATH, ...]}
+
+``origins`` holds, for every element of the expanded document in document order, the file
+(an index into ``files``), line and column of the start tag it was expanded from (see
+:mod:`._xacro_positions`); ``includes`` the files ``xacro:include`` read.
 
 Layers of the sandbox inside this process (the parent adds time, memory and process limits, an
 empty environment, an empty working folder, no inherited descriptors and ``no_new_privs``):
@@ -71,6 +76,7 @@ def _load_sibling(name: str):  # type: ignore[no-untyped-def]
 
 
 audit = _load_sibling("_xacro_audit")  # the audit hook and the path checks
+positions = _load_sibling("_xacro_positions")  # where each expanded element came from
 
 
 class _Channel:
@@ -293,8 +299,12 @@ def _failure(exc: BaseException, box: _Sandbox | None) -> dict:
 
     stack = [f for f in (xacro.filestack or []) if f]
     answer: dict = {"ok": False, "kind": "xacro", "message": _one_line(str(exc) or repr(exc)),
-                    "file": stack[-1] if stack else None}
+                    "file": stack[-1] if stack else None, "includes": list(xacro.all_includes)}
     for cause in _causes(exc):
+        include = getattr(cause, "robokin_include", None)
+        if isinstance(include, dict):
+            answer.update(kind="include", **include)
+            break
         if box is not None and isinstance(cause, box.guard.ForbiddenExpression):
             answer.update(kind="forbidden", message=_one_line(str(cause)))
             break
@@ -345,14 +355,18 @@ def _run(request: dict, channel: _Channel) -> dict:
     os.environ.update({str(k): str(v) for k, v in request.get("env", {}).items()})
     box = _Sandbox(request, guard, channel)
     _install_xacro_patches(box)
+    stamps = positions.Positions()
+    stamps.install(xacro)
     sys.setrecursionlimit(3000)
     audit.install_audit_hook(box.read_roots, box.approved)  # from here on, for good
     try:
         doc = xacro.process_file(box.path, mappings=dict(request.get("args", {})), verbosity=0)
+        origins = stamps.collect(doc)
         text = doc.toprettyxml(indent="  ")
     except BaseException as exc:  # noqa: BLE001 - everything becomes one structured answer
         return _failure(exc, box)
-    return {"ok": True, "text": text}
+    return {"ok": True, "text": text, "files": stamps.files, "origins": origins,
+            "includes": list(xacro.all_includes)}
 
 
 def main() -> None:

@@ -21,6 +21,7 @@ in ``Robot.other``; see :mod:`robokin.io._urdf_elements` for how the rest is kep
 from __future__ import annotations
 
 import os
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -46,7 +47,8 @@ def read_urdf(path: str | os.PathLike[str], *, problems: list[ParseProblem] | No
 
 def robot_from_urdf_string(text: str | bytes, path: str | None = None, *,
                            problems: list[ParseProblem] | None = None,
-                           source_format: str = "urdf") -> Robot:
+                           source_format: str = "urdf",
+                           origins: Sequence[tuple[str, int, int] | None] | None = None) -> Robot:
     """Parse URDF text into a Robot.
 
     Args:
@@ -55,9 +57,14 @@ def robot_from_urdf_string(text: str | bytes, path: str | None = None, *,
         problems: a list to record value-level problems in (lenient), or None to raise on the first.
         source_format: ``"urdf"``, or ``"xacro"`` for the expansion of a xacro file (then xacro
             markup is not looked for).
+        origins: for a xacro expansion, per element of ``text`` in document order, the
+            ``(file, line, column)`` it was expanded from (see
+            :func:`robokin.io.xacro_sandbox.expand_xacro_document`).
 
     Returns:
-        The Robot, with ``source_text`` the document text and every element's span.
+        The Robot, with ``source_text`` the document text and every element's span; with
+        ``origins``, ``metadata["source_positions"]`` maps an element's ``(line, column)`` in
+        ``text`` to its ``(file, line, column)`` (absent when the counts disagree).
     """
     doc = parse_xml(text, path)
     root = doc.root
@@ -96,6 +103,10 @@ def robot_from_urdf_string(text: str | bytes, path: str | None = None, *,
     if doc.doctype is not None:
         metadata["doctype"] = doc.doctype
         metadata["entities"] = doc.entities
+    if origins is not None:
+        positions = _source_positions(doc, origins)
+        if positions is not None:
+            metadata["source_positions"] = positions
     return Robot(
         name=values.get("name"), version=values.get("version"), links=tuple(links),
         joints=tuple(joints), materials=tuple(materials), other=tuple(other),
@@ -106,6 +117,18 @@ def robot_from_urdf_string(text: str | bytes, path: str | None = None, *,
 
 
 # --- helpers --------------------------------------------------------------------------------
+
+
+def _source_positions(doc: XmlDocument, origins: Sequence[tuple[str, int, int] | None]
+                      ) -> dict[tuple[int, int], tuple[str, int, int]] | None:
+    """(line, column) of each element -> where it was expanded from; None when the document's
+    elements and ``origins`` do not pair up one to one."""
+    from lxml import etree
+
+    elements = list(doc.root.iter(etree.Element))
+    if len(elements) != len(origins):
+        return None
+    return {doc.position(el): origin for el, origin in zip(elements, origins, strict=True) if origin is not None}
 
 
 def _read_capped(name: str) -> bytes:

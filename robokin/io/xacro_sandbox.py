@@ -19,8 +19,11 @@ package in a child process (:mod:`._xacro_worker`, started by :mod:`._worker`) t
 ``$(find PKG)`` is answered here, in the parent, with :mod:`robokin.io.packages` (no ROS needed):
 the worker never reads a ``package.xml`` outside the roots.
 
-Every failure becomes one :class:`robokin.errors.ParseError` with the path and a one-line reason.
-The caller re-parses the returned text with the hardened URDF parser.
+Every failure becomes one :class:`robokin.errors.ParseError` with the path and a one-line reason;
+one that lies in an included file carries ``origin = (file, line, column)`` (line and column
+None when unknown) and ``includes``, the files read before it. The caller re-parses the returned
+text with the hardened URDF parser; :func:`expand_xacro_document` also gives, for every element
+of the expansion, the file, line and column it was expanded from.
 """
 
 from __future__ import annotations
@@ -29,12 +32,13 @@ import os
 import stat
 import time
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import ParseError
 from . import packages as _packages
 
-__all__ = ["expand_xacro", "ANSWER_CAP", "MESSAGES_CAP"]
+__all__ = ["expand_xacro", "expand_xacro_document", "XacroExpansion", "ANSWER_CAP", "MESSAGES_CAP"]
 
 _WORKER = Path(__file__).with_name("_xacro_worker.py")
 #: The most the worker may answer [bytes]: the expanded document (robokin reads at most 32 MiB)
@@ -44,11 +48,37 @@ ANSWER_CAP = 80 << 20
 MESSAGES_CAP = 1 << 20
 
 
+@dataclass(frozen=True)
+class XacroExpansion:
+    """A xacro file's expansion and where its elements came from.
+
+    Attributes:
+        text: the expanded document, as xacro's own command line prints it.
+        origins: per element of ``text`` in document order, ``(file, line, column)`` of the start
+            tag it was expanded from (absolute path, 1-based), or None where unknown.
+        includes: the absolute paths of the files ``xacro:include`` read.
+    """
+
+    text: str
+    origins: tuple[tuple[str, int, int] | None, ...] = ()
+    includes: tuple[str, ...] = ()
+
+
 def expand_xacro(path: str | Path, args: Mapping[str, str] | None = None,
                  package_paths: Sequence[str | Path] = (), allow_eval: bool = False,
                  timeout_s: float = 10.0, memory_mb: int = 1024,
                  env: Mapping[str, str] | None = None) -> str:
-    """Expand the xacro file ``path`` in a sandboxed subprocess and return the URDF XML text.
+    """Expand the xacro file ``path`` in a sandboxed subprocess and return the URDF XML text;
+    the arguments and errors are :func:`expand_xacro_document`'s."""
+    return expand_xacro_document(path, args, package_paths, allow_eval, timeout_s, memory_mb, env).text
+
+
+def expand_xacro_document(path: str | Path, args: Mapping[str, str] | None = None,
+                          package_paths: Sequence[str | Path] = (), allow_eval: bool = False,
+                          timeout_s: float = 10.0, memory_mb: int = 1024,
+                          env: Mapping[str, str] | None = None) -> XacroExpansion:
+    """Expand the xacro file ``path`` in a sandboxed subprocess: the URDF XML text, and where
+    each of its elements came from.
 
     Args:
         path: the ``.xacro`` / ``.urdf.xacro`` file.
@@ -63,7 +93,7 @@ def expand_xacro(path: str | Path, args: Mapping[str, str] | None = None,
         env: the only environment variables ``$(env)`` / ``$(optenv)`` can see (default none).
 
     Returns:
-        The expanded document, as xacro's own command line prints it.
+        The :class:`XacroExpansion`.
 
     Raises:
         ParseError: the file is unreadable, xacro fails, an expression is forbidden, a read
@@ -168,25 +198,49 @@ def _worker_sys_path() -> list[str]:
     return entries
 
 
-def _answer(answer: object, path: str, memory_mb: int) -> str:
-    """The text of a successful answer, or the ParseError the failed one means."""
+def _answer(answer: object, path: str, memory_mb: int) -> XacroExpansion:
+    """The expansion of a successful answer, or the ParseError the failed one means."""
     if not isinstance(answer, dict) or answer.get("type") != "answer":
         raise ParseError("the xacro worker answered something unexpected", path)
     if answer.get("ok") is True and isinstance(answer.get("text"), str):
-        return answer["text"]
+        return XacroExpansion(answer["text"], _origins(answer), _paths(answer.get("includes")))
     kind = answer.get("kind")
     message = str(answer.get("message") or "xacro failed")
     if kind == "memory":
         message = f"xacro expansion exceeded the memory limit ({memory_mb} MiB)"
-    elif kind not in ("forbidden", "sandbox"):
+    elif kind not in ("forbidden", "sandbox", "include"):
         message = f"xacro: {message}"
     file = answer.get("file")
     line = answer.get("line") if isinstance(answer.get("line"), int) else None
     column = answer.get("column") if isinstance(answer.get("column"), int) else None
+    origin = None
     if isinstance(file, str) and os.path.abspath(file) != os.path.abspath(path):
-        message += f" (in {file})"
+        message += f" (in {file}" + (f", line {line})" if line is not None else ")")
+        origin = (os.path.abspath(file), line, column)
         line = column = None  # the position is in the included file, not in ``path``
-    raise ParseError(message, path, line, column)
+    error = ParseError(message, path, line, column)
+    error.origin = origin  # type: ignore[attr-defined]
+    error.includes = _paths(answer.get("includes"))  # type: ignore[attr-defined]
+    raise error
+
+
+def _paths(value: object) -> tuple[str, ...]:
+    if not isinstance(value, list):
+        return ()
+    return tuple(os.path.abspath(v) for v in value if isinstance(v, str))
+
+
+def _origins(answer: dict) -> tuple[tuple[str, int, int] | None, ...]:
+    """The answer's ``origins`` with file indices replaced by paths; malformed entries None."""
+    files, raw = answer.get("files"), answer.get("origins")
+    if not isinstance(files, list) or not isinstance(raw, list):
+        return ()
+    out: list[tuple[str, int, int] | None] = []
+    for item in raw:
+        ok = (isinstance(item, list) and len(item) == 3 and all(isinstance(v, int) for v in item)
+              and 0 <= item[0] < len(files) and isinstance(files[item[0]], str))
+        out.append((files[item[0]], item[1], item[2]) if ok else None)
+    return tuple(out)
 
 
 def _failure_reason(exc: object, timeout_s: float, memory_mb: int) -> str:

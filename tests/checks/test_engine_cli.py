@@ -58,7 +58,7 @@ def test_rules_unknown_code_is_exit_2_with_a_suggestion():
 def test_pre_commit_hook_definition():
     [hook] = yaml.safe_load((ROOT / ".pre-commit-hooks.yaml").read_text())
     assert hook["id"] == "robokin-check"
-    assert hook["entry"] == "robokin check" and hook["language"] == "python"
+    assert hook["entry"] == "robokin check --force-exclude" and hook["language"] == "python"
     files = re.compile(hook["files"])
     for name in ("robots/puma560.urdf", "arm.urdf.xacro", "a.xacro", "t.dh.yaml", "t.dh.yml",
                  "t.dh.toml", "t.dh.csv"):

@@ -122,7 +122,7 @@ def _codes(path: Path, code: str) -> list[str]:
 
 
 _JOINT = ('<link name="a"/><link name="b"/><joint name="j" type="revolute"><parent link="a"/><child link="b"/>'
-          '<axis xyz="{axis}"/><origin xyz="0 0 0" rpy="0 {pitch} 0"/>'
+          '<axis xyz="{axis}"/><origin xyz="0 0 0" rpy="{roll} {pitch} 0"/>'
           '<limit lower="-1" upper="1" effort="1" velocity="1"/></joint>')
 
 
@@ -132,7 +132,7 @@ _JOINT = ('<link name="a"/><link name="b"/><joint name="j" type="revolute"><pare
 ])
 def test_kn02_tolerance_option(tmp_path, tolerance, length, reported):
     path = _case(tmp_path, f"[check.options.KN02]\ntolerance = {tolerance!r}\n",
-                 _JOINT.format(axis=f"0 0 {length}", pitch="0"))
+                 _JOINT.format(axis=f"0 0 {length}", roll="0", pitch="0"))
     assert _codes(path, "KN02") == (["KN02"] if reported else [])
 
 
@@ -141,7 +141,7 @@ def test_kn02_tolerance_option(tmp_path, tolerance, length, reported):
 ])
 def test_kn03_tolerance_option(tmp_path, tolerance, offset, reported):
     path = _case(tmp_path, f"[check.options.KN03]\ntolerance = {tolerance!r}\n",
-                 _JOINT.format(axis="0 0 1", pitch=repr(np.pi / 2 - offset)))
+                 _JOINT.format(axis="0 0 1", roll="0.3", pitch=repr(np.pi / 2 - offset)))  # roll 0.3: not rpy="0 pi/2 0"
     assert _codes(path, "KN03") == (["KN03"] if reported else [])
 
 

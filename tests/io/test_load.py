@@ -62,11 +62,12 @@ def fake_xacro(monkeypatch):
     calls = []
     module = types.ModuleType("robokin.io.xacro_sandbox")
 
-    def expand_xacro(path, args, package_paths, allow_eval=False):
+    def expand_xacro_document(path, args, package_paths, allow_eval=False):
         calls.append((path, args, list(package_paths), allow_eval))
-        return '<robot name="expanded" xmlns:xacro="http://www.ros.org/wiki/xacro"><link name="a"/></robot>'
+        text = '<robot name="expanded" xmlns:xacro="http://www.ros.org/wiki/xacro"><link name="a"/></robot>'
+        return types.SimpleNamespace(text=text, origins=(), includes=())
 
-    module.expand_xacro = expand_xacro
+    module.expand_xacro_document = expand_xacro_document
     monkeypatch.setitem(sys.modules, "robokin.io.xacro_sandbox", module)
     monkeypatch.setattr(robokin.io, "xacro_sandbox", module, raising=False)
     return calls

@@ -25,9 +25,13 @@ class InertiaImplausibleForGeometry(Rule):
     the tensor of a solid with the collision shape's bounds (a mesh through trimesh: the box of
     its scaled bounds; several shapes: the box around them) at the link's mass, and compares the
     diagonal in the inertial frame; axes whose expected moment is under 10% of the largest are
-    skipped (thin directions say little). Meshes are loaded in robokin's limited mesh worker and
-    what they give is cached across runs; a mesh that cannot be loaded is AS04's finding, and
-    IN05 says nothing about its link.
+    skipped (thin directions say little). Links lighter than ``min_mass`` are skipped: IMUs,
+    antennas, camera frames and virtual links of a few grams carry placeholder inertias (1e-6,
+    1e-4 kg m^2) that are 10^3 to 10^5 times their shape's and hardly move an arm's dynamics, and
+    on real repositories they outnumber the heavy links whose moment is a real mistake (on
+    example-robot-data 6.0.0, 169 of 248 findings were on links under 50 g). Meshes are loaded
+    in robokin's limited mesh worker and what they give is cached across runs; a mesh that cannot
+    be loaded is AS04's finding, and IN05 says nothing about its link.
 
     Fails:
         <link name="l"><inertial><mass value="1"/>
@@ -40,25 +44,29 @@ class InertiaImplausibleForGeometry(Rule):
           <collision><geometry><box size="0.1 0.1 0.3"/></geometry></collision></link>
 
     Options: factor (float, 10.0): ratio (either way) from which a moment is implausible;
-    meshes (bool, true): size mesh collision shapes by loading them with trimesh
+    meshes (bool, true): size mesh collision shapes by loading them with trimesh;
+    min_mass (float, 0.05): links lighter than this [kg] are not judged (0: every link)
     """
 
     code = "IN05"
     name = "inertia-implausible-for-geometry"
     severity = "warning"
-    options = {"factor": 10.0, "meshes": True}
+    options = {"factor": 10.0, "meshes": True, "min_mass": 0.05}
 
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
         if ctx.robot is None:
             return
         factor = float(opt(self, ctx, "factor"))
         use_meshes = bool(opt(self, ctx, "meshes"))
+        min_mass = float(opt(self, ctx, "min_mass"))
         mesh_path_of = (lambda m: local_mesh_path(ctx, m.filename)) if use_meshes else None
         for link in ctx.robot.links or ():
             got = inertial_tensor(link)
             if got is None or not link.collisions:
                 continue
             mass, I = got
+            if mass < min_mass:
+                continue
             shapes = []
             for c in link.collisions:
                 if c.geometry is None or len(c.geometry.shapes or ()) != 1:
