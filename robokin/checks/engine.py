@@ -63,6 +63,8 @@ class FileResult:
         strict: warnings count as failures for this file (``--strict`` or its configuration).
         included_by: for a xacro fragment, the checked files that include it (empty for one that
             only defines macros and properties); None for a file checked on its own.
+        expanded: a xacro file that was expanded (its positions are in the expansion); False
+            when the expansion failed (the error's position is in the file itself).
     """
 
     path: str
@@ -71,6 +73,7 @@ class FileResult:
     kind: str = "urdf"
     strict: bool = False
     included_by: list[str] | None = None
+    expanded: bool = False
 
     @property
     def fragment(self) -> bool:
@@ -252,7 +255,7 @@ def _check_file(path: str, settings: _Settings, all_: Sequence[type[Rule]], pack
     if kind == "xacro" and name is not None:
         diags, moved = relocate(diags, path, robot, error, name)
     return FileResult(path=path, robot_name=getattr(robot, "name", None), diagnostics=sorted(diags),
-                      kind=kind, strict=settings.strict), moved
+                      kind=kind, strict=settings.strict, expanded=kind == "xacro" and robot is not None), moved
 
 
 def _suppression_findings(path: str, sups: Sequence[Suppression], settings: _Settings,

@@ -33,9 +33,8 @@ def render_text(report: CheckReport, console: Console) -> None:
         if f.robot_name:
             head.append(f"  robot {f.robot_name!r}", style="dim")
         if f.fragment:
-            through = ", ".join(f.included_by or ()) or "the files that include it"
-            head.append(f"  (xacro fragment, checked through {through})", style="dim italic")
-        elif f.kind == "xacro":
+            head.append(f"  (xacro fragment, {_through(f.included_by or [])})", style="dim italic")
+        elif f.expanded:
             head.append("  (positions in the xacro expansion)", style="dim italic")
         console.print(head)
         width = max(len(f"{d.line}:{d.column}") for d in f.diagnostics)
@@ -59,9 +58,15 @@ def render_text(report: CheckReport, console: Console) -> None:
     files = _plural(s["files"], "file")
     fragments = len(report.fragments)
     if fragments:
-        files += (f" ({fragments} of them xacro {'fragments' if fragments > 1 else 'fragment'},"
-                  " checked through the files that include them)")
+        files += f" ({_plural(fragments, 'xacro fragment')} among them, checked through the files that include them)"
     console.print(Text(f"Checked {files}: {verdict}", style=style))
+
+
+def _through(includers: list[str]) -> str:
+    if not includers:
+        return "only definitions, included by no checked file"
+    more = f" and {len(includers) - 2} more" if len(includers) > 2 else ""
+    return f"checked through {', '.join(includers[:2])}{more}"
 
 
 def _render_rule_counts(report: CheckReport, console: Console) -> None:

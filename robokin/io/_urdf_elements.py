@@ -12,7 +12,9 @@ The reader's rules, applied everywhere:
   ``<child link>``, ``<axis xyz>``, ``<color rgba>``, ``<texture filename>``) have no dataclass of
   their own; anything unusual on them is kept on the parent: an attribute ``a`` of ``<mass>`` as
   ``extra_attrs`` key ``"mass/a"``, a child element ``<c>`` as a RawElement with tag ``"mass/c"``.
-- Every element gets ``span`` with its line, column and :func:`element_path`.
+- Every element gets ``span`` with its line, column and :func:`element_path`, and ``text``: the
+  text inside it (before, between and after its children), whitespace-normalized, so that
+  ``convert`` writes it back (pybullet's racecar.urdf has a word inside a ``<collision>``).
 - A value problem inside a joint's origin, parent, child, axis, limit (bounds, effort, velocity)
   or mimic gets scope ``"kinematics"``: the commands that compute kinematics refuse it.
 - Verbatim elements are lxml's serialization of the element, declaring only the namespaces it
@@ -128,6 +130,12 @@ class Context:
                 extra.append((prefix + key, text))  # outside the grammar: kept as written
         return values, extra
 
+    @staticmethod
+    def text(el: Any) -> str | None:
+        """The text inside ``el`` around its children, whitespace-normalized; None when blank."""
+        words = " ".join(" ".join([el.text or "", *(c.tail or "" for c in el)]).split())
+        return words or None
+
     def mark_scope(self, since: int, scope: str, except_attributes: tuple[str, ...] = ()) -> None:
         """Give the problems recorded after index ``since`` the scope ``scope``."""
         if self.problems is None:
@@ -159,7 +167,7 @@ class Context:
         sp = self.span(el, el_path)
         values, extra_attrs = self.attributes(el, sp, schema)
         extra = tuple(read_raw(self, c, p) for _, c, p in self.children(el, el_path))
-        return cls(span=sp, extra_attrs=tuple(extra_attrs), extra=extra, **values)
+        return cls(span=sp, extra_attrs=tuple(extra_attrs), extra=extra, text=self.text(el), **values)
 
 
 def _canonical(extra_attrs: list[tuple[str, str]], extra: list[RawElement], order: tuple[str, ...]
@@ -216,7 +224,7 @@ def read_material(ctx: Context, el: Any, el_path: str) -> Material:
             extra.append(read_raw(ctx, child, cpath))
         seen.add(tag)
     attrs, kids = _canonical(extra_attrs, extra, ("color", "texture"))
-    return Material(span=sp, extra_attrs=attrs, extra=kids, color=color,
+    return Material(span=sp, extra_attrs=attrs, extra=kids, text=ctx.text(el), color=color,
                     texture=texture, color_span=color_span, **values)
 
 
@@ -229,7 +237,8 @@ def _read_geometry(ctx: Context, el: Any, el_path: str) -> Geometry:
             shapes.append(ctx.simple(child, cpath))
         else:
             extra.append(read_raw(ctx, child, cpath))
-    return Geometry(span=sp, extra_attrs=tuple(extra_attrs), extra=tuple(extra), shapes=tuple(shapes))
+    return Geometry(span=sp, extra_attrs=tuple(extra_attrs), extra=tuple(extra), text=ctx.text(el),
+                    shapes=tuple(shapes))
 
 
 def _read_visual_or_collision(ctx: Context, el: Any, el_path: str, cls: type) -> Any:
@@ -246,7 +255,7 @@ def _read_visual_or_collision(ctx: Context, el: Any, el_path: str, cls: type) ->
             values["geometry"] = _read_geometry(ctx, child, cpath)
         else:
             values["material"] = read_material(ctx, child, cpath)
-    return cls(span=sp, extra_attrs=tuple(extra_attrs), extra=tuple(extra), **values)
+    return cls(span=sp, extra_attrs=tuple(extra_attrs), extra=tuple(extra), text=ctx.text(el), **values)
 
 
 def _read_inertial(ctx: Context, el: Any, el_path: str) -> Inertial:
@@ -262,7 +271,7 @@ def _read_inertial(ctx: Context, el: Any, el_path: str) -> Inertial:
         else:
             values[tag] = ctx.simple(child, cpath)
     attrs, kids = _canonical(extra_attrs, extra, ("mass",))
-    return Inertial(span=sp, extra_attrs=attrs, extra=kids, **values)
+    return Inertial(span=sp, extra_attrs=attrs, extra=kids, text=ctx.text(el), **values)
 
 
 def read_link(ctx: Context, el: Any, el_path: str) -> Link:
@@ -278,8 +287,8 @@ def read_link(ctx: Context, el: Any, el_path: str) -> Link:
             collisions.append(_read_visual_or_collision(ctx, child, cpath, Collision))
         else:
             extra.append(read_raw(ctx, child, cpath))
-    return Link(span=sp, extra_attrs=tuple(extra_attrs), extra=tuple(extra), visuals=tuple(visuals),
-                collisions=tuple(collisions), **values)
+    return Link(span=sp, extra_attrs=tuple(extra_attrs), extra=tuple(extra), text=ctx.text(el),
+                visuals=tuple(visuals), collisions=tuple(collisions), **values)
 
 
 _JOINT_SIMPLE = ("origin", "limit", "dynamics", "calibration", "mimic", "safety_controller")
@@ -308,4 +317,4 @@ def read_joint(ctx: Context, el: Any, el_path: str) -> Joint:
             ctx.mark_scope(since, "kinematics", _DYNAMIC_LIMITS if tag == "limit" else ())
         seen.add(tag)
     attrs, kids = _canonical(extra_attrs, extra, ("parent", "child", "axis"))
-    return Joint(span=sp, extra_attrs=attrs, extra=kids, **values)
+    return Joint(span=sp, extra_attrs=attrs, extra=kids, text=ctx.text(el), **values)

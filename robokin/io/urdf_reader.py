@@ -110,7 +110,7 @@ def robot_from_urdf_string(text: str | bytes, path: str | None = None, *,
     return Robot(
         name=values.get("name"), version=values.get("version"), links=tuple(links),
         joints=tuple(joints), materials=tuple(materials), other=tuple(other),
-        extra_attrs=tuple(extra_attrs), span=span_root, span_root=span_root,
+        extra_attrs=tuple(extra_attrs), text=ctx.text(root), span=span_root, span_root=span_root,
         source=path, source_format=source_format, source_text=doc.text,
         namespaces=tuple(root.nsmap.items()), top_order=tuple(order), metadata=metadata,
     )

@@ -5,7 +5,8 @@ calibration, safety_controller, transmissions, gazebo, unknown elements: all of 
 ``robot_from_urdf_string(urdf_from_robot(robot)) == robot``. Floats are written in the shortest
 form that reads back to the same double (``repr``), integral values without a fraction (``0``,
 ``10``). Top-level elements follow ``Robot.top_order`` (the order they were read in); elements
-it does not name follow: materials, links, joints, then the verbatim ones.
+it does not name follow: materials, links, joints, then the verbatim ones. An element's ``text``
+is written on its own line right after its start tag.
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ __all__ = ["urdf_from_robot", "write_urdf", "format_number"]
 _INDENT = "  "
 _ESCAPES = str.maketrans({"&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;",
                           "\n": "&#10;", "\r": "&#13;", "\t": "&#9;"})
+_TEXT_ESCAPES = str.maketrans({"&": "&amp;", "<": "&lt;", ">": "&gt;"})
 _KNOWN_NAMESPACES = {"http://www.w3.org/XML/1998/namespace": "xml"}
 
 
@@ -69,6 +71,8 @@ class _Writer:
         for raw in r.extra:
             self._raw(raw, 1)
         body = self.lines
+        if r.text:
+            body.insert(0, _INDENT + r.text.translate(_TEXT_ESCAPES))
         attrs = self._attrs([("name", r.name), ("version", r.version)], r.extra_attrs)
         ns = "".join(f' xmlns="{_esc(uri)}"' if p is None else f' xmlns:{p}="{_esc(uri)}"'
                      for p, uri in self.declarations)
@@ -111,7 +115,7 @@ class _Writer:
             self._visual(visual, depth + 1)
         for collision in link.collisions:
             self._visual(collision, depth + 1)
-        self._close("link", link.extra, depth, mark)
+        self._close("link", link.extra, depth, mark, link.text)
 
     def _inertial(self, inertial: Inertial, depth: int) -> None:
         extra_attrs, extra = _split_owned(inertial.extra_attrs, inertial.extra)
@@ -122,7 +126,7 @@ class _Writer:
         self._value("mass", "value", inertial.mass, inertial.mass_span, inertial, depth + 1)
         if inertial.inertia is not None:
             self._simple("inertia", inertial.inertia, depth + 1)
-        self._close("inertial", extra, depth, mark)
+        self._close("inertial", extra, depth, mark, inertial.text)
 
     def _visual(self, item: Visual | Collision, depth: int) -> None:
         tag = "visual" if isinstance(item, Visual) else "collision"
@@ -134,14 +138,14 @@ class _Writer:
             self._geometry(item.geometry, depth + 1)
         if isinstance(item, Visual) and item.material is not None:
             self._material(item.material, depth + 1)
-        self._close(tag, item.extra, depth, mark)
+        self._close(tag, item.extra, depth, mark, item.text)
 
     def _geometry(self, geometry: Geometry, depth: int) -> None:
         self._open("geometry", [], geometry.extra_attrs, depth)
         mark = len(self.lines)
         for shape in geometry.shapes:
             self._simple(type(shape).__name__.lower(), shape, depth + 1)
-        self._close("geometry", geometry.extra, depth, mark)
+        self._close("geometry", geometry.extra, depth, mark, geometry.text)
 
     def _material(self, material: Material, depth: int) -> None:
         extra_attrs, extra = _split_owned(material.extra_attrs, material.extra)
@@ -149,7 +153,7 @@ class _Writer:
         mark = len(self.lines)
         self._value("color", "rgba", material.color, material.color_span, material, depth + 1)
         self._value("texture", "filename", material.texture, None, material, depth + 1)
-        self._close("material", extra, depth, mark)
+        self._close("material", extra, depth, mark, material.text)
 
     def _joint(self, joint: Joint, depth: int) -> None:
         extra_attrs, extra = _split_owned(joint.extra_attrs, joint.extra)
@@ -164,13 +168,13 @@ class _Writer:
             value = getattr(joint, tag)
             if value is not None:
                 self._simple(tag, value, depth + 1)
-        self._close("joint", extra, depth, mark)
+        self._close("joint", extra, depth, mark, joint.text)
 
     def _simple(self, tag: str, item: Any, depth: int) -> None:
         _, schema = _SIMPLE[tag]
         known = [(attr, getattr(item, attr)) for attr in schema]
         self._open(tag, known, item.extra_attrs, depth)
-        self._close(tag, item.extra, depth, len(self.lines))
+        self._close(tag, item.extra, depth, len(self.lines), item.text)
 
     def _value(self, tag: str, attribute: str, value: Any, span: Any, owner: Any, depth: int) -> None:
         """A value element such as ``<mass value>``, with what the owner keeps for it."""
@@ -200,8 +204,12 @@ class _Writer:
               depth: int) -> None:
         self.lines.append(f"{_INDENT * depth}<{tag}{self._attrs(known, extra_attrs)}>")
 
-    def _close(self, tag: str, extra: Iterable[RawElement], depth: int, mark: int) -> None:
-        """Write ``extra`` and the end tag; an element with no content becomes ``<tag .../>``."""
+    def _close(self, tag: str, extra: Iterable[RawElement], depth: int, mark: int,
+               text: str | None = None) -> None:
+        """Write ``text`` (after the start tag), ``extra`` and the end tag; an element with no
+        content becomes ``<tag .../>``."""
+        if text:
+            self.lines.insert(mark, _INDENT * (depth + 1) + text.translate(_TEXT_ESCAPES))
         for raw in extra:
             self._raw(raw, depth + 1)
         if len(self.lines) == mark:

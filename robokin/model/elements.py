@@ -5,7 +5,9 @@ absent in the source, so that writing the model back reproduces what was read: r
 invents a default on read. The effective value (URDF's default where absent) is a property.
 
 Each element carries ``span`` (where it was read; ignored by ``==``), ``extra_attrs`` (attributes
-robokin does not model, kept verbatim) and ``extra`` (unknown child elements, kept verbatim).
+robokin does not model, kept verbatim), ``extra`` (unknown child elements, kept verbatim) and
+``text`` (text written inside the element, which URDF gives no meaning: whitespace-normalized,
+None when there is none).
 """
 
 from __future__ import annotations
@@ -49,6 +51,7 @@ class _Element:
     span: SourceSpan | None = field(default=None, compare=False, repr=False)
     extra_attrs: tuple[tuple[str, str], ...] = ()
     extra: tuple[RawElement, ...] = ()
+    text: str | None = None
 
 
 @dataclass(frozen=True)
