@@ -24,8 +24,9 @@ class Diagnostic:
     """One finding. Sorts by file, then position, then code.
 
     Attributes:
-        path: the file the finding is in (for xacro: the xacro file; line and column point into
-            its expanded document).
+        path: the file the finding is in (for xacro: the xacro file, and line and column point
+            into its expanded document; for an element that came from an included file, that
+            file, and line and column point into it).
         line, column: 1-based; 0 when the finding concerns the whole file.
         code: the rule's stable code, such as ``IN02``.
         name: the rule's kebab name, such as ``inertia-not-positive-definite``.

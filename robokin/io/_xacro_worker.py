@@ -37,7 +37,7 @@ empty environment, an empty working folder, no inherited descriptors and ``no_ne
    evaluated code has no way to name.
 
 This file must stay importable on its own: it loads its siblings (:mod:`._xacro_guard`,
-:mod:`._xacro_audit`) by file path.
+:mod:`._xacro_audit`, :mod:`._xacro_positions`) by file path.
 """
 
 from __future__ import annotations
