@@ -33,7 +33,7 @@ from .config import (
 )
 from .diagnostic import Diagnostic, Severity
 from .discovery import discover, kind_of
-from .fragments import display_names, find_fragments, relocate
+from .fragments import display_names, expansion_facts, find_fragments, relocate
 from .registry import TARGETS, all_rules, load_notes
 from .rule import CheckContext, Finding, Rule
 from .suppressions import Suppression, apply_suppressions, covers_code, parse_suppressions
@@ -333,10 +333,14 @@ def check_paths(paths: Iterable[str | os.PathLike[str]], *, select: Sequence[str
     settings_of = {p: _settings(config_for(p), p, rules, select, ignore, strict, target) for p in files}
     # xacro files first: what they include decides which are fragments
     loaded = {p: _preload(p, pkgs, xacro_args) for p in files if kind_of(p) == "xacro"}
-    fragments = find_fragments(list(loaded), {p: _includes(v) for p, v in loaded.items()})
+    facts = {p: expansion_facts(*((None, v) if isinstance(v, Exception) else (v[0], v[2])))
+             for p, v in loaded.items()}
+    fragments = find_fragments(list(loaded), {p: f[0] for p, f in facts.items()},
+                               {p: f[1] for p, f in facts.items()})
     name = display_names(files)
     results: dict[str, FileResult] = {}
-    moved: dict[str, list[Diagnostic]] = {}
+    moved: dict[str, list[Diagnostic]] = {}  # file -> findings other files' expansions put there
+    sources: dict[str, list[str]] = {}       # file -> the checked files those came from
     for path in files:
         if path in fragments:
             continue
@@ -349,19 +353,26 @@ def check_paths(paths: Iterable[str | os.PathLike[str]], *, select: Sequence[str
             results[path], elsewhere = _internal(path, exc), {}
         for where, found in elsewhere.items():
             moved.setdefault(where, []).extend(found)
-    for path in [*files, *(p for p in moved if p not in settings_of)]:
+            sources.setdefault(where, []).append(path)
+    for path in [*files, *sorted(p for p in moved if p not in settings_of)]:
         if path in results:
-            extra = moved.get(path, ())
-            if extra:
-                results[path].diagnostics = sorted(set(results[path].diagnostics) | set(extra))
+            results[path].diagnostics = sorted(set(results[path].diagnostics) | set(moved.get(path, ())))
             report.files.append(results[path])
-            continue
-        settings = settings_of.get(path) or _settings(config_for(path), path, rules, select, ignore, strict, target)
-        enabled = {r.code for r in settings.rules} | {INTERNAL_ERROR}
-        found = sorted({d for d in moved.get(path, ()) if d.code in enabled})
-        report.files.append(FileResult(path=path, robot_name=None, diagnostics=found, kind=kind_of(path),
-                                       strict=settings.strict, included_by=fragments.get(path, [])))
+        else:
+            settings = settings_of.get(path) or _settings(config_for(path), path, rules, select, ignore,
+                                                          strict, target)
+            report.files.append(_fragment_result(path, moved.get(path, ()), settings,
+                                                 fragments.get(path, sources.get(path, []))))
     return report
+
+
+def _fragment_result(path: str, found: Iterable[Diagnostic], settings: _Settings,
+                     included_by: list[str]) -> FileResult:
+    """A fragment's result: what the files including it found there, once each, less the rules
+    its own configuration turns off."""
+    enabled = {r.code for r in settings.rules} | {INTERNAL_ERROR}
+    return FileResult(path=path, robot_name=None, diagnostics=sorted({d for d in found if d.code in enabled}),
+                      kind=kind_of(path), strict=settings.strict, included_by=included_by)
 
 
 def _preload(path: str, package_paths: Sequence[str], xacro_args: Mapping[str, str] | None
@@ -371,16 +382,6 @@ def _preload(path: str, package_paths: Sequence[str], xacro_args: Mapping[str, s
         return _load(path, package_paths, xacro_args)
     except Exception as exc:  # noqa: BLE001 - reported as the file's internal error
         return exc
-
-
-def _includes(loaded: _Loaded | Exception) -> tuple[str, ...]:
-    """The files a xacro file's expansion included (also when it failed part way)."""
-    if isinstance(loaded, Exception):
-        return ()
-    robot, _, error = loaded
-    if robot is not None:
-        return tuple((getattr(robot, "metadata", None) or {}).get("xacro_includes") or ())
-    return tuple(getattr(error, "includes", None) or ())
 
 
 def check(path_or_paths: str | os.PathLike[str] | Iterable[str | os.PathLike[str]],

@@ -2,7 +2,9 @@
 
 A xacro file is a fragment when another checked file includes it, or when it only defines
 macros, properties and arguments (its top-level elements are ``xacro:macro``, ``xacro:property``,
-``xacro:arg`` and ``xacro:include``, and there is at least one definition). A fragment is not
+``xacro:arg`` and ``xacro:include``, there is at least one definition, and its expansion has no
+link and no joint: a top file that sets properties and includes the robot's body is a robot). A
+fragment is not
 checked on its own: its links hang from links another file defines, its macros expand to nothing
 until they are called. Its findings come from the checks of the files that include it, at its
 own lines: the expansion of every xacro file records where each element came from (file, line,
@@ -20,7 +22,7 @@ from typing import Any
 
 from .diagnostic import Diagnostic
 
-__all__ = ["find_fragments", "defines_only", "relocate", "display_names"]
+__all__ = ["find_fragments", "defines_only", "expansion_facts", "relocate", "display_names"]
 
 _DEFINITIONS = {"macro", "property", "arg"}
 _ALLOWED = _DEFINITIONS | {"include"}
@@ -59,13 +61,25 @@ def defines_only(path: str) -> bool:
     return bool(seen & _DEFINITIONS)
 
 
-def find_fragments(xacro_files: Sequence[str], includes: Mapping[str, Sequence[str]]) -> dict[str, list[str]]:
+def expansion_facts(robot: Any, error: Any) -> tuple[tuple[str, ...], bool | None]:
+    """(the files a xacro file's expansion included, also when it failed part way; whether it
+    has a link or a joint, None when it failed) from what loading it gave."""
+    if robot is None:
+        return tuple(getattr(error, "includes", None) or ()), None
+    includes = tuple((getattr(robot, "metadata", None) or {}).get("xacro_includes") or ())
+    return includes, bool(robot.links or robot.joints)
+
+
+def find_fragments(xacro_files: Sequence[str], includes: Mapping[str, Sequence[str]],
+                   expands_to_parts: Mapping[str, bool | None]) -> dict[str, list[str]]:
     """The fragments among ``xacro_files``: path -> the checked files that include it (empty for a
     file that only defines and that no checked file includes).
 
     Args:
         xacro_files: the checked xacro files, as displayed.
         includes: checked file -> the absolute paths it included (from its expansion).
+        expands_to_parts: checked file -> whether its expansion has a link or a joint (None when
+            it could not be expanded).
     """
     by_real = {os.path.realpath(p): p for p in xacro_files}
     out: dict[str, list[str]] = {}
@@ -75,7 +89,7 @@ def find_fragments(xacro_files: Sequence[str], includes: Mapping[str, Sequence[s
             if inc != me and inc in by_real:
                 out.setdefault(by_real[inc], []).append(includer)
     for path in xacro_files:
-        if path not in out and defines_only(path):
+        if path not in out and not expands_to_parts.get(path) and defines_only(path):
             out[path] = []
     return out
 

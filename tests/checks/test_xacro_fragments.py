@@ -146,3 +146,30 @@ def test_json_paths_and_positions_point_into_the_fragment():
     files = {Path(f["path"]).name: f for f in json.loads(result.stdout)["files"]}
     [d] = files["mast.xacro"]["diagnostics"]
     assert (d["line"], d["column"]) == _marked(ROVER / "parts" / "mast.xacro", "IN02")
+
+
+def test_checking_only_the_top_file_reports_the_parts_findings_in_the_parts():
+    """``robokin check rover.urdf.xacro``: the parts are not among the checked files, yet a
+    finding in one of them is reported there, as included by the top file."""
+    main = ROVER / "rover.urdf.xacro"
+    report = check_paths([main])
+    assert [Path(f.path).name for f in report.files] == ["rover.urdf.xacro", "mast.xacro", "wheel_macro.urdf.xacro"]
+    mast = report.files[1]
+    assert mast.included_by == [str(main)] and [d.code for d in mast.diagnostics] == ["IN02"]
+    assert (mast.diagnostics[0].line, mast.diagnostics[0].column) == _marked(ROVER / "parts" / "mast.xacro", "IN02")
+
+
+def test_a_top_file_of_properties_and_includes_is_a_robot_not_a_fragment(tmp_path):
+    """Only xacro:property and xacro:include at the top, but the included body has links."""
+    (tmp_path / "body.xacro").write_text(
+        '<?xml version="1.0"?>\n<robot xmlns:xacro="http://www.ros.org/wiki/xacro">\n'
+        '  <link name="${prefix}base"/>\n  <link name="${prefix}loose"/>\n</robot>\n')
+    top = tmp_path / "robot.urdf.xacro"
+    top.write_text('<?xml version="1.0"?>\n<robot xmlns:xacro="http://www.ros.org/wiki/xacro" name="r">\n'
+                   '  <xacro:property name="prefix" value="left_"/>\n  <xacro:include filename="body.xacro"/>\n'
+                   '</robot>\n')
+    report = check_paths([top], select=["TP02"])
+    [result, body] = report.files
+    assert not result.fragment and body.included_by == [str(top)]
+    [d] = body.diagnostics  # the second root, at its line in body.xacro
+    assert d.code == "TP02" and "'left_loose'" in d.message and (d.line, d.column) == (4, 3)
