@@ -213,8 +213,8 @@ def _revolute_bound(ch: Chain, shift: dict[int, float]) -> float:
     try:
         from scipy.optimize import minimize
 
-        found = minimize(length, np.zeros(len(P)), args=(1e-6 * (1.0 + best),), jac=True, method="BFGS",
-                         options={"maxiter": 500})
+        found = minimize(length, np.zeros(len(P)), args=(1e-6 * (1.0 + best),), jac=True, method="L-BFGS-B",
+                         options={"maxiter": max(20, min(500, 20_000 // len(P)))})   # a long chain: fewer
         best = min(best, length(np.asarray(found.x, dtype=float))[0])   # the exact norms: a bound
     except (ImportError, ValueError, FloatingPointError):
         pass
