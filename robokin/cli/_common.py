@@ -24,6 +24,9 @@ XacroArgOpt = Annotated[list[str] | None, typer.Option(
 AllowEvalOpt = Annotated[bool, typer.Option(
     "--allow-eval", help="Let xacro's $(eval ...) run (whitelisted, sandboxed; trusted files only).")]
 FileArg = Annotated[Path, typer.Argument(help="URDF, xacro file or DH table.", show_default=False)]
+StrictOpt = Annotated[bool, typer.Option(
+    "--strict", help="Joint values outside their limits, and angles above 2 pi without --deg, are errors "
+                     "instead of warnings.")]
 
 
 class UsageError(RobokinError):
@@ -90,6 +93,31 @@ def warn_problems(path: str, problems: list[Any]) -> None:
             where += f":{sp.line}" + (f":{sp.column}" if sp.column else "")
         times = f" ({counts[message]} times)" if counts[message] > 1 else ""
         typer.echo(f"{where}: warning: {message}{times}", err=True)
+
+
+def report_notes(notes: list[str], *, strict: bool, source: str | None = None) -> None:
+    """Print each note as ``robokin: warning: [SOURCE: ]NOTE`` on stderr; with ``strict`` the first
+    one is the error instead (exit 2), with the number of the others."""
+    prefix = f"{source}: " if source else ""
+    if strict and notes:
+        more = f" (and {len(notes) - 1} more)" if len(notes) > 1 else ""
+        raise UsageError(f"{prefix}{notes[0]}{more}; an error because of --strict")
+    for note in notes:
+        typer.echo(f"robokin: warning: {prefix}{note}", err=True)
+
+
+def fmt_duration(seconds: float) -> str:
+    """A wall time for people: ``0.42 ms``, ``15.7 ms``, ``157 ms``, ``1.57 s``, ``157 s``, never an exponent."""
+    if not math.isfinite(seconds) or seconds < 0:
+        return "-"
+    ms = seconds * 1e3
+    for limit, digits in ((9.995, 2), (99.95, 1), (999.5, 0)):  # the rounded value stays below the next unit
+        if ms < limit:
+            return f"{ms:.{digits}f} ms"
+    for limit, digits in ((9.995, 2), (99.95, 1)):
+        if seconds < limit:
+            return f"{seconds:.{digits}f} s"
+    return f"{seconds:.0f} s"
 
 
 def console() -> Console:

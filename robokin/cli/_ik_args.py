@@ -88,9 +88,14 @@ def target_matrix(pose: list[float] | None, matrix: list[float] | None, xyz: lis
     return T, False
 
 
-def seed_vector(cr, chain_names: tuple[str, ...], values: list[float] | None, deg: bool):  # type: ignore[no-untyped-def]
-    """The full robot seed from --seed: the chain's variables in tree order, or every variable."""
+def seed_vector(cr, chain_names: tuple[str, ...], values: list[float] | None, deg: bool,  # type: ignore[no-untyped-def]
+                strict: bool = False):
+    """The full robot seed from --seed: the chain's variables in tree order, or every variable. A
+    value outside its limits, or an angle above 2 pi without --deg, is a warning (an error with strict)."""
     import numpy as np
+
+    from ..io.joint_values import configuration_notes
+    from ._common import report_notes
 
     if values is None:
         return None
@@ -104,7 +109,11 @@ def seed_vector(cr, chain_names: tuple[str, ...], values: list[float] | None, de
         raise UsageError(f"--seed takes {len(chain_names)} values (the chain: {', '.join(chain_names)})"
                          + (f" or {cr.dof} (every joint variable)" if cr.dof != len(chain_names) else "")
                          + f", got {len(values)}")
+    given = np.zeros(cr.dof, dtype=bool)
     for name, v in zip(names, values):
         i = index[name]
         q[i] = math.radians(v) if deg and cr.angular[i] else v
+        given[i] = True
+    report_notes(configuration_notes(cr, q, deg=deg, given=given, check_defaults=False, what="--seed joint"),
+                 strict=strict)
     return q

@@ -13,6 +13,7 @@ from ._common import (
     AllowEvalOpt,
     FileArg,
     PackagePathOpt,
+    StrictOpt,
     UsageError,
     XacroArgOpt,
     console,
@@ -20,11 +21,10 @@ from ._common import (
     load_robot,
     print_json,
 )
+from ._configuration import DefaultOpt, configuration
 
 if TYPE_CHECKING:
     import numpy as np
-
-    from ..kinematics import CompiledRobot
 
 
 #: above this many links the text output is plain columns instead of a rich table
@@ -34,41 +34,6 @@ PLAIN_ROWS = 500
 class FkFormat(str, Enum):
     text = "text"
     json = "json"
-
-
-def _number(text: str, what: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        hint = " (an unknown option?)" if text.startswith("--") else ""
-        raise UsageError(f"{what} {text!r} is not a number{hint}") from None
-    if value != value or value in (float("inf"), float("-inf")):
-        raise UsageError(f"{what} {text!r} is not a finite number")
-    return value
-
-
-def configuration(cr: CompiledRobot, values: list[str], joints: list[str], deg: bool) -> np.ndarray:
-    """Positional values, then --joint NAME=VALUE overrides; missing are 0; --deg converts angles."""
-    import numpy as np
-
-    if len(values) > cr.dof:
-        raise UsageError(f"{len(values)} joint values given; {cr.name} has {cr.dof} "
-                         f"({', '.join(cr.joint_names)})")
-    q = np.zeros(cr.dof)
-    q[: len(values)] = [_number(v, "joint value") for v in values]
-    index = {n: i for i, n in enumerate(cr.joint_names)}
-    for item in joints:
-        name, sep, value = item.partition("=")
-        if not sep:
-            raise UsageError(f"--joint {item!r}: expected NAME=VALUE")
-        if name not in index:
-            from ..errors import UnknownNameError
-
-            raise UnknownNameError("joint variable", name, cr.joint_names)
-        q[index[name]] = _number(value, f"--joint {name}:")
-    if deg:
-        q = np.where(cr.angular, np.radians(q), q)
-    return q
 
 
 def poses_of(robot, q, links: list[str], base: str | None) -> dict:  # type: ignore[no-untyped-def]
@@ -90,10 +55,14 @@ def pose_dict(T: np.ndarray, deg: bool) -> dict:
 def fk(
     file: FileArg,
     values: Annotated[list[str] | None, typer.Argument(
-        help="Joint values in tree order; missing ones are 0.", show_default=False)] = None,
+        help="Joint values in tree order: all of them (or --default for the rest); none: the zero configuration.",
+        show_default=False)] = None,
     joint: Annotated[list[str] | None, typer.Option("--joint", "-j", help="NAME=VALUE (repeatable).")] = None,
+    default: DefaultOpt = None,
     deg: Annotated[bool, typer.Option("--deg", help=(
-        "Angles in degrees: input joint angles and the text table's rpy (JSON and files stay radians)."))] = False,
+        "Angles in degrees: input joint angles (also in --input) and the text table's rpy (JSON and files stay "
+        "radians)."))] = False,
+    strict: StrictOpt = False,
     link: Annotated[list[str] | None, typer.Option(
         "--link", "-l", help="Link to report (repeatable); default all.")] = None,
     base: Annotated[str | None, typer.Option("--base", help="Express poses in this link's frame.")] = None,
@@ -101,7 +70,7 @@ def fk(
     input: Annotated[Path | None, typer.Option(
         "--input", help="Batch: q.csv or q.npy, one configuration a row.")] = None,
     output: Annotated[Path | None, typer.Option(
-        "--output", "-o", help="Batch output: poses.jsonl or poses.csv.")] = None,
+        "--output", "-o", help="Batch output: poses.jsonl, poses.csv or poses.npy (N, links, 4, 4).")] = None,
     package_path: PackagePathOpt = None,
     arg: XacroArgOpt = None,
     allow_eval: AllowEvalOpt = False,
@@ -120,9 +89,9 @@ def fk(
 
         if values or joint:
             raise UsageError("give joint values either on the command line or with --input, not both")
-        run_batch(robot, input, output, links, base, deg)
+        run_batch(robot, input, output, links, base, deg, default=default, strict=strict)
         return
-    q = configuration(cr, list(values or []), list(joint or []), deg)
+    q = configuration(cr, list(values or []), list(joint or []), deg, default, strict)
     poses = poses_of(robot, q, links, base)
     if format is FkFormat.json:  # JSON is radians and metres whatever --deg says (CONTRACT.md, Units)
         print_json({"robot": robot.name, "base": base or cr.link_names[0],

@@ -17,12 +17,15 @@ from ._common import (
     AllowEvalOpt,
     FileArg,
     PackagePathOpt,
+    StrictOpt,
     UsageError,
     XacroArgOpt,
     console,
+    fmt_duration,
     fmt_num,
     load_robot,
     print_json,
+    report_notes,
 )
 
 if TYPE_CHECKING:
@@ -53,7 +56,14 @@ def ik(
     seed: Annotated[list[str] | None, typer.Option(
         "--seed", help="Start: the chain's joint values in tree order (one quoted string, or repeated).")] = None,
     all_solutions: Annotated[bool, typer.Option("--all", help="Every distinct solution the backend finds.")] = False,
-    deg: Annotated[bool, typer.Option("--deg", help="Angles in degrees (--pose rpy, --seed, text output).")] = False,
+    copies: Annotated[bool, typer.Option("--copies/--no-copies", help=(
+        "With --all: list the 2 pi copies of a solution within the limits too, or (the default) one row per "
+        "posture with its number of copies."))] = False,
+    max_solutions: Annotated[int | None, typer.Option(
+        "--max-solutions", min=1, help="With --all: at most K solutions a target, the nearest the seed.")] = None,
+    deg: Annotated[bool, typer.Option("--deg", help=(
+        "Angles in degrees (--pose rpy, --seed, --input rpy columns, goal files, text output).")) ] = False,
+    strict: StrictOpt = False,
     tol_pos: Annotated[float, typer.Option("--tol-pos", help="Position tolerance (m).")] = 1e-6,
     tol_rot: Annotated[float, typer.Option("--tol-rot", help="Rotation tolerance (rad).")] = 1e-6,
     timeout: Annotated[float | None, typer.Option("--timeout", help="Time budget per target (s).")] = None,
@@ -69,9 +79,13 @@ def ik(
         "--free-step", help="analytic: spacing of the free joint's sweep with --all (rad; deg with --deg) "
                             "(default 0.1 rad).")] = None,
     input: Annotated[Path | None, typer.Option(
-        "--input", help="Batch: poses.csv, .npy or .jsonl, one target a row (16 matrix entries or x y z roll "
-                        "pitch yaw).")] = None,
-    output: Annotated[Path | None, typer.Option("--output", "-o", help="Batch output: q.csv or q.jsonl.")] = None,
+        "--input", help="Batch: poses.csv, .npy or .jsonl, one target a row (16 matrix entries, x y z roll pitch "
+                        "yaw, x y z qx qy qz qw or x y z; a CSV header names its columns).")] = None,
+    output: Annotated[Path | None, typer.Option(
+        "--output", "-o", help="Batch output: q.csv, q.jsonl or q.npy (failed targets: empty cells, NaN).")] = None,
+    allow_failures: Annotated[bool, typer.Option(
+        "--allow-failures", help="Batch: exit 0 even when some targets have no solution (default: exit 1).")
+                              ] = False,
     dask: Annotated[str | None, typer.Option("--dask", help="Batch: run on the Dask scheduler at this address.")
                     ] = None,
     workers: Annotated[int | None, typer.Option("--workers", help="Batch: run on a local Dask cluster of N workers.")
@@ -84,13 +98,16 @@ def ik(
     allow_eval: AllowEvalOpt = False,
 ) -> None:
     """Inverse kinematics: joint values that put --tip at the target, verified by robokin's FK."""
+    from ..ik.solution_set import choose_solutions
+    from ..io.joint_values import angle_notes
     from ._ik_args import distribute_extras, seed_vector, target_matrix
+    from ._ik_batch import Shown
 
     robot = load_robot(file, package_path, arg, allow_eval)
     if goals is not None:
         from ._ik_goals import run_from_cli
 
-        run_from_cli(robot, goals, solver, seed, deg, timeout, random_state, format is IkFormat.json)
+        run_from_cli(robot, goals, solver, seed, deg, timeout, random_state, format is IkFormat.json, strict)
         return
     if tip is None:
         raise UsageError("--tip LINK is required: the link to place")
@@ -100,7 +117,9 @@ def ik(
              "--xyz": _vector(xyz, "--xyz"), "--quat": _vector(quat, "--quat")}
     seed_values = None if seed is None else [v for item in seed for v in _vector(item, "--seed") or []]
     given, seed_values = distribute_extras(given, seed_values, chain.n, list(ctx.args))
-    q_seed = seed_vector(cr, chain.names, seed_values, deg)
+    q_seed = seed_vector(cr, chain.names, seed_values, deg, strict)
+    if given["--pose"] is not None:
+        report_notes(angle_notes(given["--pose"][3:], "--pose roll, pitch, yaw", deg=deg), strict=strict)
     options: dict[str, Any] = dict(tol_pos=tol_pos, tol_rot=tol_rot, random_state=random_state)
     if timeout is not None:
         options["timeout"] = timeout
@@ -120,38 +139,53 @@ def ik(
         from ..analysis.distributed import open_client
         from ._ik_batch import run_batch
 
+        shown = Shown(copies, max_solutions) if all_solutions else None
         with open_client(dask, workers) as client:
-            run_batch(robot, input, output, tip=tip, base=base, solver=solver, seed=q_seed, deg=deg,
-                      all_solutions=all_solutions, client=client, **options)
+            failed = run_batch(robot, input, output, tip=tip, base=base, solver=solver, seed=q_seed, deg=deg,
+                               shown=shown, strict=strict, client=client, **options)
+        if failed and not allow_failures:
+            raise typer.Exit(1)
         return
     if dask is not None or workers is not None:
         raise UsageError("--dask and --workers run a batch: give the targets with --input")
     T, position_only = target_matrix(given["--pose"], given["--matrix"], given["--xyz"], given["--quat"], deg)
     res = robokin.ik(robot, T, tip=tip, base=base, solver=solver, seed=q_seed, all_solutions=all_solutions,
                      position_only=position_only, **options)
+    picked = choose_solutions(res.solutions, cr.angular, copies=copies, max_solutions=max_solutions) \
+        if all_solutions else None
     if format is IkFormat.json:
-        print_json(result_json(robot, res))
+        print_json(result_json(robot, res, picked))
     else:
-        _print_text(res, cr, deg)
+        _print_text(res, cr, deg, picked, copies)
     if not res.success:
         typer.echo(f"robokin ik: no solution: {res.reason}", err=True)
         raise typer.Exit(1)
 
 
-def result_json(robot, res: IKResult) -> dict:  # type: ignore[no-untyped-def]
-    """The contract's JSON object for one target (radians and metres whatever --deg says)."""
+def result_json(robot, res: IKResult, picked: tuple | None = None) -> dict:  # type: ignore[no-untyped-def]
+    """The contract's JSON object for one target (radians and metres whatever --deg says).
+
+    ``picked`` (from :func:`robokin.ik.solution_set.choose_solutions`, with --all) says which
+    solutions to list and how many 2 pi copies each has; the count before folding and the cap is
+    ``solutions_found``."""
     index = {n: i for i, n in enumerate(res.joint_names)}
+    keep, counts = (picked[0], picked[1]) if picked is not None else (range(len(res.solutions)), None)
     solutions = []
-    for k, q in enumerate(res.solutions):
+    for j, k in enumerate(keep):
+        q = res.solutions[k]
         item: dict[str, Any] = {"joints": {n: float(q[index[n]]) for n in res.chain_joints},
                                 "position_error": float(res.solution_errors[k, 0]),
                                 "rotation_error": float(res.solution_errors[k, 1])}
         if res.branches:
             item["branch"] = res.branches[k]
+        if counts is not None:
+            item["copies"] = int(counts[j])
         solutions.append(item)
     out: dict[str, Any] = {"robot": robot.name, "base": res.base, "tip": res.tip, "solver": res.solver,
                            "success": res.success, "solutions": solutions, "iterations": res.iterations,
                            "restarts": res.restarts, "time_s": res.time_s}
+    if picked is not None:
+        out["solutions_found"] = len(res.solutions)
     if not res.success:
         out["reason"] = res.reason
         out["closest"] = {"joints": {n: float(res.q[index[n]]) for n in res.chain_joints},
@@ -159,23 +193,26 @@ def result_json(robot, res: IKResult) -> dict:  # type: ignore[no-untyped-def]
     return out
 
 
-def _print_text(res: IKResult, cr, deg: bool) -> None:  # type: ignore[no-untyped-def]
+def _print_text(res: IKResult, cr, deg: bool, picked: tuple | None = None,  # type: ignore[no-untyped-def]
+                copies: bool = False) -> None:
     from rich.markup import escape
     from rich.table import Table
 
     out = console()
     index = {n: i for i, n in enumerate(res.joint_names)}
-    ms = res.time_s * 1e3
-    story = (f"{res.solver}: {res.iterations} iterations, {res.restarts} restarts, {ms:.3g} ms"
-             if res.solver not in ("analytic",) else f"{res.solver}: {ms:.3g} ms")
+    took = fmt_duration(res.time_s)
+    story = (f"{res.solver}: {res.iterations} iterations, {res.restarts} restarts, {took}"
+             if res.solver not in ("analytic",) else f"{res.solver}: {took}")
     if not res.success:
         out.print(f"[bold red]no solution[/] for {escape(res.tip)} relative to {escape(res.base)} ({escape(story)})")
         out.print(escape(res.reason or ""))
         return
-    rows = res.solutions
-    title = (f"{len(rows)} solution{'s' if len(rows) != 1 else ''}" if len(rows) != 1 else "solution")
+    keep, counts, total = picked if picked is not None else (range(len(res.solutions)), None, len(res.solutions))
+    rows = [res.solutions[k] for k in keep]
+    title = _title(len(rows), total)
     table = Table(title=escape(f"{title}: {res.tip} relative to {res.base} ({story})"), title_justify="left")
-    if len(rows) > 1:
+    if len(rows) > 1 or (counts is not None and len(counts) and counts.max() > 0):
+        show_copies = counts is not None and not copies and counts.max() > 0
         table.add_column("#", justify="right")
         if res.branches:
             table.add_column("branch")
@@ -184,12 +221,19 @@ def _print_text(res: IKResult, cr, deg: bool) -> None:  # type: ignore[no-untype
             table.add_column(escape(f"{n} [{unit}]"), justify="right")
         table.add_column("pos err [m]", justify="right")
         table.add_column("rot err [rad]", justify="right")
-        for k, q in enumerate(rows):
-            cells = [str(k + 1), *([escape(res.branches[k])] if res.branches else [])]
+        if show_copies:
+            table.add_column("2 pi copies", justify="right")
+        for j, (k, q) in enumerate(zip(keep, rows)):
+            cells = [str(j + 1), *([escape(res.branches[k])] if res.branches else [])]
             cells += [fmt_num(_shown(q[index[n]], cr.angular[index[n]], deg), 9) for n in res.chain_joints]
             cells += [f"{res.solution_errors[k, 0]:.2e}", f"{res.solution_errors[k, 1]:.2e}"]
+            if show_copies:
+                cells.append(f"+{counts[j]}" if counts[j] else "-")
             table.add_row(*cells)
         out.print(table)
+        if show_copies:
+            out.print(f"{len(res.solutions)} solutions in all with their 2 pi copies within the limits; --copies "
+                      "lists them")
         return
     table.add_column("joint")
     table.add_column("value", justify="right")
@@ -206,6 +250,13 @@ def _print_text(res: IKResult, cr, deg: bool) -> None:  # type: ignore[no-untype
     out.print(table)
     rot = "" if res.position_only else f", rotation error {res.rotation_error:.2e} rad"
     out.print(f"position error {res.position_error:.2e} m{rot}")
+
+
+def _title(shown: int, total: int) -> str:
+    """``solution``, ``8 solutions``, ``8 of 12 solutions`` (a --max-solutions cap)."""
+    if shown == 1 and total == 1:
+        return "solution"
+    return f"{shown} of {total} solutions" if shown < total else f"{shown} solutions"
 
 
 def _shown(value: float, angular: bool, deg: bool) -> float:

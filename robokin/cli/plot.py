@@ -7,7 +7,8 @@ from typing import Annotated
 
 import typer
 
-from ._common import AllowEvalOpt, FileArg, PackagePathOpt, UsageError, XacroArgOpt, load_robot
+from ._common import AllowEvalOpt, FileArg, PackagePathOpt, StrictOpt, UsageError, XacroArgOpt, load_robot
+from ._configuration import DefaultOpt
 
 
 def parse_view(text: str) -> tuple[float, float]:
@@ -23,11 +24,14 @@ def parse_view(text: str) -> tuple[float, float]:
 def plot(
     file: FileArg,
     values: Annotated[list[str] | None, typer.Argument(
-        help="Joint values in tree order; missing ones are 0.", show_default=False)] = None,
+        help="Joint values in tree order: all of them (or --default for the rest); none: the zero configuration.",
+        show_default=False)] = None,
     output: Annotated[Path, typer.Option("--output", "-o", help="The picture: OUT.png or OUT.svg.",
                                          show_default=False)] = ...,  # type: ignore[assignment]
     joint: Annotated[list[str] | None, typer.Option("--joint", "-j", help="NAME=VALUE (repeatable).")] = None,
+    default: DefaultOpt = None,
     deg: Annotated[bool, typer.Option("--deg", help="Joint angles in degrees.")] = False,
+    strict: StrictOpt = False,
     base: Annotated[str | None, typer.Option("--base", help="Draw in this link's frame.")] = None,
     frames: Annotated[list[str] | None, typer.Option(
         "--frames", help="Link whose frame to draw (repeatable; 'all' for every link). "
@@ -41,7 +45,7 @@ def plot(
     """Draw the kinematic skeleton: links as segments from joint to joint, joint axes as arrows,
     frames of the named links; equal axis scaling, a choosable 3-D view."""
     from ..analysis.plot_skeleton import plot_skeleton
-    from .fk import configuration
+    from ._configuration import configuration
 
     if output.suffix.lower() not in (".png", ".svg"):
         raise UsageError(f"--output {output}: expected a .png or .svg file")
@@ -52,7 +56,7 @@ def plot(
         from ..errors import UnknownNameError
 
         raise UnknownNameError("link", base, cr.link_names)
-    q = configuration(cr, list(values or []), list(joint or []), deg)
+    q = configuration(cr, list(values or []), list(joint or []), deg, default, strict)
     plot_skeleton(robot, q, output, base=base, frames=frames, view=azim_elev, labels=labels, protect=[str(file)])
 
 

@@ -5,7 +5,8 @@ and, where the reader knows it, the line: unknown keys, missing values, a conven
 given (there is no default: where a and alpha sit changes the robot), values that look like
 degrees in a table without an angle unit, inverted limits, duplicate names.
 
-Numbers may be written as expressions of ``pi`` (``-pi/2``, ``2*pi/3``).
+Numbers may be written as expressions of ``pi`` (``-pi/2``, ``2*pi/3``) of at most 100 characters.
+A row without ``type`` is revolute.
 """
 
 from __future__ import annotations
@@ -23,11 +24,16 @@ from ..errors import ParseError
 from ..model import matrix_from_rpy
 from .table import DHConvention, DHJointType, DHRow, DHTable
 
-__all__ = ["DHUnits", "parse_units", "table_from_mapping", "TOP_KEYS", "ROW_KEYS"]
+__all__ = ["DHUnits", "parse_units", "table_from_mapping", "TOP_KEYS", "ROW_KEYS", "REQUIRED_KEYS", "MAX_ROWS"]
 
 TOP_KEYS = ("name", "source", "convention", "units", "base", "tool", "base_link", "tool_link", "joints")
 ROW_KEYS = ("name", "link", "type", "a", "alpha", "d", "theta", "lower", "upper", "velocity", "effort", "mass")
-_REQUIRED = ("type", "a", "alpha", "d", "theta")
+_REQUIRED = ("a", "alpha", "d", "theta")
+REQUIRED_KEYS = _REQUIRED
+#: rows in one table (a DH table describes one serial chain)
+MAX_ROWS = 1000
+#: the longest expression of pi read (``-2*pi/3`` needs 7)
+_MAX_EXPRESSION = 100
 _LENGTHS = {"m": 1.0, "cm": 0.01, "mm": 0.001}
 _ANGLES = {"rad": 1.0, "deg": math.pi / 180}
 _TYPES = {"revolute": DHJointType.REVOLUTE, "r": DHJointType.REVOLUTE,
@@ -67,16 +73,16 @@ def parse_units(value: Any, where: str = "units", path: str | None = None,
                 continue
             kind = "length" if token in _LENGTHS else "angle" if token in _ANGLES else None
             if kind is None:
-                raise ParseError(f"{where}: unknown unit {token!r}; lengths: m, cm, mm; angles: rad, deg",
+                raise ParseError(f"{where}: unknown unit {_shown(token)}; lengths: m, cm, mm; angles: rad, deg",
                                  path, line)
             items[kind] = token
     elif isinstance(value, Mapping):
         for key, unit in value.items():
             if key not in ("length", "angle"):
-                raise ParseError(f"{where}: unknown key {key!r}; expected 'length' and/or 'angle'", path, line)
+                raise ParseError(f"{where}: unknown key {_shown(key)}; expected 'length' and/or 'angle'", path, line)
             table = _LENGTHS if key == "length" else _ANGLES
             if not isinstance(unit, str) or unit.lower() not in table:
-                raise ParseError(f"{where}: {key} unit {unit!r} is not one of {', '.join(table)}", path, line)
+                raise ParseError(f"{where}: {key} unit {_shown(unit)} is not one of {', '.join(table)}", path, line)
             items[key] = unit.lower()
     else:
         raise ParseError(f"{where}: expected a mapping like {{length: m, angle: deg}}", path, line)
@@ -104,17 +110,28 @@ def _number(value: Any) -> float:
     if isinstance(value, bool):
         raise ValueError
     if isinstance(value, (int, float)):
-        x = float(value)
-    elif isinstance(value, str) and value.strip():
+        try:
+            x = float(value)
+        except OverflowError:  # an integer of hundreds of digits
+            raise ValueError from None
+    elif isinstance(value, str) and value.strip() and len(value.strip()) <= _MAX_EXPRESSION:
         try:
             x = _eval(ast.parse(value.strip(), mode="eval").body)
-        except (SyntaxError, ValueError, ZeroDivisionError, RecursionError):
+        except (SyntaxError, ValueError, ZeroDivisionError, RecursionError, OverflowError, MemoryError):
             raise ValueError from None
     else:
         raise ValueError
     if not math.isfinite(x):
         raise ValueError
     return x
+
+
+def _shown(value: Any) -> str:
+    """A value for a message: its repr, at most 40 characters (a table may hold anything)."""
+    if isinstance(value, (dict, list)):
+        return "a mapping" if isinstance(value, dict) else f"a list of {len(value)}"
+    text = repr(value)
+    return text if len(text) <= 40 else text[:37] + "..."
 
 
 class _Context:
@@ -130,8 +147,8 @@ class _Context:
         try:
             return _number(value)
         except ValueError:
-            raise self.fail(f"{key} = {value!r} is not a number (a finite number or an expression "
-                            f"of pi such as -pi/2)", row) from None
+            raise self.fail(f"{key} = {_shown(value)} is not a number (a finite number, or an expression "
+                            f"of pi such as -pi/2 of at most {_MAX_EXPRESSION} characters)", row) from None
 
     def angle(self, value: float, key: str, row: int | None = None, limit: float = 2 * math.pi) -> float:
         if not self.units.angle_given and abs(value) > limit + 1e-9:
@@ -149,14 +166,14 @@ def _pose(ctx: _Context, value: Any, key: str) -> np.ndarray:
         raise ctx.fail(f"{key}: expected a mapping like {{xyz: [0, 0, 0], rpy: [0, 0, 0]}}")
     unknown = sorted(set(value) - {"xyz", "rpy"})
     if unknown:
-        raise ctx.fail(f"{key}: unknown key {unknown[0]!r}; expected xyz and/or rpy")
+        raise ctx.fail(f"{key}: unknown key {_shown(unknown[0])}; expected xyz and/or rpy")
     out = np.eye(4)
     for part in ("xyz", "rpy"):
         vec = value.get(part, [0, 0, 0])
         if isinstance(vec, str):
             vec = vec.split()
         if not isinstance(vec, Sequence) or len(vec) != 3:
-            raise ctx.fail(f"{key}.{part}: expected three numbers, got {vec!r}")
+            raise ctx.fail(f"{key}.{part}: expected three numbers, got {_shown(vec)}")
         nums = [ctx.number(v, f"{key}.{part}") for v in vec]
         if part == "xyz":
             out[:3, 3] = np.array(nums) * ctx.units.to_m
@@ -169,24 +186,25 @@ def _name(ctx: _Context, value: Any, key: str, row: int | None = None) -> str | 
     if value is None:
         return None
     if isinstance(value, bool) or not isinstance(value, (str, int)) or not str(value).strip():
-        raise ctx.fail(f"{key} must be a non-empty text, got {value!r}", row)
+        raise ctx.fail(f"{key} must be a non-empty text, got {_shown(value)}", row)
     return str(value).strip()
 
 
 def _row(ctx: _Context, i: int, data: Any) -> DHRow:
     if not isinstance(data, Mapping):
-        raise ctx.fail(f"expected a mapping of {', '.join(_REQUIRED)}, ...; got {data!r}", i)
+        raise ctx.fail(f"expected a mapping of {', '.join(_REQUIRED)}, ...; got {_shown(data)}", i)
     data = {k: v for k, v in data.items() if v is not None and v != ""}
     unknown = [k for k in data if k not in ROW_KEYS]
     if unknown:
-        raise ctx.fail(f"unknown key {unknown[0]!r}; a row may have {', '.join(ROW_KEYS)}", i)
+        raise ctx.fail(f"unknown key {_shown(unknown[0])}; a row may have {', '.join(ROW_KEYS)}", i)
     missing = [k for k in _REQUIRED if k not in data]
     if missing:
-        hint = " (revolute or prismatic)" if missing[0] == "type" else ""
-        raise ctx.fail(f"missing {missing[0]!r}{hint}; every row needs {', '.join(_REQUIRED)}", i)
-    kind = _TYPES.get(str(data["type"]).strip().lower())
+        raise ctx.fail(f"missing {missing[0]!r}; every row needs {', '.join(_REQUIRED)} (and a type, revolute "
+                       "when absent)", i)
+    given_type = data.get("type", "revolute")
+    kind = _TYPES.get(given_type.strip().lower()) if isinstance(given_type, str) else None
     if kind is None:
-        raise ctx.fail(f"type {data['type']!r} is not revolute or prismatic (DH rows have one "
+        raise ctx.fail(f"type {_shown(given_type)} is not revolute or prismatic (DH rows have one "
                        f"revolute or prismatic variable)", i)
     revolute = kind is DHJointType.REVOLUTE
     num = {k: ctx.number(data[k], k, i) for k in ROW_KEYS[3:] if k in data}
@@ -255,7 +273,7 @@ def table_from_mapping(data: Any, *, path: str | None = None, convention: DHConv
         raise ctx.fail("a DH table must be a mapping with 'convention' and 'joints'")
     unknown = [k for k in data if k not in TOP_KEYS]
     if unknown:
-        raise ctx.fail(f"unknown key {unknown[0]!r}; a DH table may have {', '.join(TOP_KEYS)}")
+        raise ctx.fail(f"unknown key {_shown(unknown[0])}; a DH table may have {', '.join(TOP_KEYS)}")
     file_units = parse_units(data.get("units"), "units", path) if data.get("units") is not None else None
     arg_units = parse_units(units, "--units", path) if units is not None else None
     if file_units and arg_units and (file_units.length, file_units.angle) != (arg_units.length, arg_units.angle):
@@ -266,6 +284,8 @@ def table_from_mapping(data: Any, *, path: str | None = None, convention: DHConv
     rows_data = data.get("joints")
     if not isinstance(rows_data, Sequence) or isinstance(rows_data, str) or not rows_data:
         raise ctx.fail("'joints' must be a non-empty list of rows")
+    if len(rows_data) > MAX_ROWS:
+        raise ctx.fail(f"{len(rows_data):,} rows; a DH table has at most {MAX_ROWS:,}")
     rows = tuple(_row(ctx, i, r) for i, r in enumerate(rows_data, 1))
     table = DHTable(convention=conv, rows=rows, base=_pose(ctx, data.get("base"), "base"),
                     tool=_pose(ctx, data.get("tool"), "tool"), name=_name(ctx, data.get("name"), "name"),

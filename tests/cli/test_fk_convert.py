@@ -36,7 +36,8 @@ def test_fk_json_contract_and_self_consistency(run):
 
 def test_fk_deg_joint_override_link_and_base(run):
     robot = robokin.load(ROBOTS / "puma560.urdf")
-    r = run("fk", ROBOTS / "puma560.urdf", "30", "-45", "--joint", "joint5=90", "--deg", "--link", "link6",
+    r = run("fk", ROBOTS / "puma560.urdf", "30", "-45", "--joint", "joint5=90", "--deg", "--default", "zero",
+            "--link", "link6",
             "--base", "link1", "--format", "json")
     data = r.json()
     q = np.radians([30, -45, 0, 0, 90, 0])
@@ -56,7 +57,8 @@ def test_fk_deg_leaves_prismatic_values_in_metres(run):
     robot = robokin.load(ROBOTS / "gripper_arm.urdf")
     names = robot.joint_names
     prismatic = [n for n in names if robot.joint(n).type == "prismatic"][0]
-    data = run("fk", ROBOTS / "gripper_arm.urdf", "--joint", f"{prismatic}=0.05", "--deg", "--format", "json").json()
+    data = run("fk", ROBOTS / "gripper_arm.urdf", "--joint", f"{prismatic}=0.05", "--deg", "--default", "zero",
+                "--format", "json").json()
     q = np.zeros(robot.dof)
     q[names.index(prismatic)] = 0.05
     tip = robot.link_names[-1]
@@ -65,7 +67,7 @@ def test_fk_deg_leaves_prismatic_values_in_metres(run):
 
 def test_fk_text_single_link_prints_the_matrix(run):
     robot = robokin.load(PANDA)
-    r = run("fk", PANDA, "0.5", "--link", "panda_link8")
+    r = run("fk", PANDA, "0.5", "--default", "zero", "--link", "panda_link8")
     T = robot.fk([0.5, 0, 0, 0, 0, 0, 0], link="panda_link8")
     rows = [line for line in r.stdout.splitlines() if line.strip().startswith("[")]
     got = np.array([[float(v) for v in row.strip(" []").split()] for row in rows])

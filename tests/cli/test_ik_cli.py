@@ -141,7 +141,7 @@ def test_batch_files_in_and_out(run, panda, tmp_path) -> None:  # type: ignore[n
     csv_in.write_text("x,y,z,roll,pitch,yaw\n" + "\n".join(",".join(repr(float(v)) for v in r) for r in rows) + "\n")
     out_csv = tmp_path / "q.csv"
     result = run("ik", PANDA, "--tip", "panda_link8", "--input", csv_in, "--output", out_csv, "--max-attempts", "50")
-    assert result.exit_code == 0, result.stderr
+    assert result.exit_code == 1, result.stderr  # a target without a solution: the answer is "no"
     assert "29 of 30 targets solved" in result.stderr
     lines = out_csv.read_text().splitlines()
     header = lines[0].split(",")
@@ -149,15 +149,19 @@ def test_batch_files_in_and_out(run, panda, tmp_path) -> None:  # type: ignore[n
     body = [line.split(",") for line in lines[1:]]
     assert [int(b[0]) for b in body] == list(range(30))
     for b in body:
-        row, ok, q = int(b[0]), b[2] == "1", np.array(b[3:10], dtype=float)
+        row, ok = int(b[0]), b[2] == "1"
         assert ok == (row != 7)
         if ok:
-            np.testing.assert_allclose(panda.fk(q, link="panda_link8"), T[row], atol=1e-6)
+            np.testing.assert_allclose(panda.fk(np.array(b[3:10], dtype=float), link="panda_link8"), T[row], atol=1e-6)
+        else:
+            assert b[3:10] == [""] * 7  # a failed target's joint cells are empty
+    assert run("ik", PANDA, "--tip", "panda_link8", "--input", csv_in, "--output", out_csv, "--max-attempts", "50",
+               "--allow-failures").exit_code == 0
     npy = tmp_path / "poses.npy"
     np.save(npy, T)
     jsonl = tmp_path / "q.jsonl"
     assert run("ik", PANDA, "--tip", "panda_link8", "--input", npy, "--output", jsonl, "--max-attempts", "50"
-               ).exit_code == 0
+               ).exit_code == 1
     items = [json.loads(line) for line in jsonl.read_text().splitlines()]
     assert [i["success"] for i in items] == [r != 7 for r in range(30)] and "reason" in items[7]
     q0 = np.array(list(items[0]["joints"].values()))
@@ -173,7 +177,7 @@ def test_batch_bad_input_names_the_file_and_line(run, tmp_path) -> None:  # type
     ragged = tmp_path / "ragged.csv"
     ragged.write_text("0.1,0.2,0.3,0,0,0\n0.1,0.2,0.3\n")
     result = run("ik", PANDA, "--tip", "panda_link8", "--input", ragged)
-    assert result.exit_code == 2 and "different numbers of values" in result.stderr
+    assert result.exit_code == 2 and f"{ragged}:2: 3 values; the first target has 6" in result.stderr
 
 
 def test_solvers_json(run) -> None:  # type: ignore[no-untyped-def]

@@ -20,7 +20,7 @@ def test_arg_prefix_renames_every_link_and_joint(run):
 def test_arg_reach_scale_moves_the_tool(run):
     # SCARA at q = 0: tool0 at x = l1 + l2 = 0.35 s + 0.25 s; z = 0.43 + 0.06 - 0.1 - 0.02 - quill
     for scale in (1.0, 2.0):
-        data = run("fk", SCARA, "0", "0", "0.05", "--link", "tool0", "--format", "json",
+        data = run("fk", SCARA, "0", "0", "0.05", "--default", "zero", "--link", "tool0", "--format", "json",
                    "--arg", f"reach_scale:={scale}").json()
         x, y, z = data["poses"]["tool0"]["xyz"]
         assert x == pytest.approx(0.6 * scale, abs=1e-12) and y == pytest.approx(0, abs=1e-12)

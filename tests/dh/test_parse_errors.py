@@ -19,7 +19,6 @@ def _yaml(rows: list[str], head: str = "convention: standard\n") -> str:
 @pytest.mark.parametrize(("rows", "head", "words"), [
     ([GOOD_ROW, "{type: revolute, a: 0, alpha: 0, d: 0, theta: 0, colour: red}"], None, ["row 2", "'colour'"]),
     ([GOOD_ROW, GOOD_ROW, "{type: revolute, a: 0, alpha: 0, theta: 0}"], None, ["row 3", "missing 'd'"]),
-    (["{a: 0, alpha: 0, d: 0, theta: 0}"], None, ["row 1", "'type'"]),
     (["{type: revolute, a: 0, alpha: 90, d: 0, theta: 0}"], None, ["row 1", "alpha", "degrees"]),
     ([GOOD_ROW, "{type: revolute, a: 0, alpha: 0, d: 0, theta: 0, lower: -160, upper: 160}"], None,
      ["row 2", "lower", "degrees"]),

@@ -28,7 +28,7 @@ except ImportError:  # pragma: no cover - the reader is part of robokin
     _TOP_KEYS = ("name", "source", "convention", "units", "base", "tool", "base_link", "tool_link", "joints")
     _ROW_KEYS = ("name", "link", "type", "a", "alpha", "d", "theta", "lower", "upper", "velocity", "effort", "mass")
 _NUMERIC = ("a", "alpha", "d", "theta", "lower", "upper", "velocity", "effort", "mass")
-_REQUIRED = ("type", "a", "alpha", "d", "theta")
+_REQUIRED = ("a", "alpha", "d", "theta")  # and a type, revolute when absent
 _TYPES = {"revolute": "revolute", "r": "revolute", "prismatic": "prismatic", "p": "prismatic"}
 _CONVENTIONS = ("standard", "distal", "classic", "classical", "dh", "modified", "proximal", "craig", "mdh")
 _LENGTHS, _ANGLES = ("m", "cm", "mm"), ("rad", "deg")
@@ -64,62 +64,36 @@ def _form(path: str) -> str | None:
     return None
 
 
-def _parse(text: str, form: str) -> RawTable:
-    if form == "yaml":
-        import yaml
-
-        try:
-            data = yaml.safe_load(text)
-            node = yaml.compose(text, Loader=yaml.SafeLoader)
-        except Exception:  # noqa: BLE001 - unreadable YAML is the reader's error (DH05)
-            return RawTable(None, form)
-        table = RawTable(data, form)
-        if isinstance(node, yaml.MappingNode):
-            for key, value in node.value:
-                if isinstance(getattr(key, "value", None), str):
-                    table.key_lines[key.value] = key.start_mark.line + 1
-                    if key.value == "joints" and isinstance(value, yaml.SequenceNode):
-                        table.row_lines = [item.start_mark.line + 1 for item in value.value]
-        return table
-    if form == "toml":
-        import tomllib
-
-        try:
-            data = tomllib.loads(text)
-        except Exception:  # noqa: BLE001
-            return RawTable(None, form)
-        lines = text.splitlines()
-        table = RawTable(data, form)
-        heads = [i for i, line in enumerate(lines, 1) if re.match(r"\s*\[\[\s*joints\s*\]\]", line)]
-        rows = data.get("joints")
-        if isinstance(rows, list) and len(heads) == len(rows):
-            table.row_lines = heads
-        for i, line in enumerate(lines, 1):
-            m = re.match(r"\s*([A-Za-z_]+)\s*=", line)
-            if m and m.group(1) in _TOP_KEYS and m.group(1) not in table.key_lines:
-                table.key_lines[m.group(1)] = i
-        return table
+def _parse_csv(text: str) -> RawTable:
     numbered = [(i, line) for i, line in enumerate(text.splitlines(), 1)
                 if line.strip() and not line.lstrip().startswith("#")]
     if not numbered:
-        return RawTable(None, form)
-    records = list(csv.reader(io.StringIO("\n".join(line for _, line in numbered)), skipinitialspace=True))
+        return RawTable(None, "csv")
+    try:
+        records = list(csv.reader(io.StringIO("\n".join(line for _, line in numbered)), skipinitialspace=True))
+    except csv.Error:  # a field over csv's limit: the reader's error (DH05)
+        return RawTable(None, "csv")
     header = [h.strip() for h in records[0]]
     rows = [{k: v.strip() for k, v in zip(header, rec)} for rec in records[1:]]
-    return RawTable({"joints": rows}, form, [line for line, _ in numbered[1:]])
+    return RawTable({"joints": rows}, "csv", [line for line, _ in numbered[1:]])
 
 
 @functools.lru_cache(maxsize=64)
 def _raw_cached(path: str, _mtime_ns: int, _size: int) -> RawTable | None:
+    from ...errors import ParseError
+    from ...io.bounded import read_bounded_text
+    from ...io.dh import MAX_BYTES, read_dh_document
+
     form = _form(path)
     if form is None:
         return None
     try:
-        with open(path, encoding="utf-8") as fh:
-            text = fh.read(8 * 1024 * 1024)
-    except (OSError, UnicodeDecodeError):
-        return None
-    return _parse(text, form)
+        if form == "csv":
+            return _parse_csv(read_bounded_text(path, MAX_BYTES, what="DH table"))
+        doc = read_dh_document(path)  # parsed once, shared with the reader
+    except ParseError:  # unreadable: the reader's error (DH05)
+        return RawTable(None, form)
+    return RawTable(doc.data, form, list(doc.row_lines), dict(doc.key_lines))
 
 
 def raw_table(ctx: Any) -> RawTable | None:
@@ -149,7 +123,10 @@ def _number(value: Any) -> float | None:
     if isinstance(value, bool):
         return None
     if isinstance(value, (int, float)):
-        return float(value) if math.isfinite(value) else None
+        try:
+            return float(value) if math.isfinite(value) else None
+        except OverflowError:  # an integer of hundreds of digits
+            return None
     if isinstance(value, str) and value.strip() and _PI_EXPR.match(value):
         try:
             from ...dh.parse import _number as reader_number  # the reader's own grammar
@@ -231,7 +208,7 @@ def _find(t: RawTable, path: str) -> list[DHIssue]:
     for i, row in enumerate(rows):
         if not isinstance(row, Mapping):
             continue
-        revolute = _TYPES.get(str(row.get("type", "")).strip().lower()) == "revolute"
+        revolute = _TYPES.get(str(row.get("type", "revolute")).strip().lower()) == "revolute"
         bounds = (("alpha", 2 * math.pi), ("theta", 2 * math.pi), ("lower", 4 * math.pi), ("upper", 4 * math.pi))
         for k, limit in bounds:
             x = _number(row.get(k))
@@ -263,11 +240,9 @@ def _row_issues(i: int, row: Any, line: int | None) -> list[DHIssue]:
     for k in row:
         if k not in _ROW_KEYS:
             out.append(DHIssue("DH04", f"row {n}: unknown key {k!r}; a row may have {', '.join(_ROW_KEYS)}", line))
-    raw_type = row.get("type")
-    kind = _TYPES.get(str(raw_type).strip().lower()) if raw_type is not None else None
-    if raw_type is None:
-        out.append(DHIssue("DH03", f"row {n}: no type (revolute or prismatic)", line))
-    elif kind is None:
+    raw_type = row.get("type", "revolute")  # the reader's default
+    kind = _TYPES.get(raw_type.strip().lower()) if isinstance(raw_type, str) else None
+    if kind is None:
         out.append(DHIssue("DH03", f"row {n}: type {raw_type!r} is not revolute or prismatic; a DH row has exactly "
                            "one revolute or prismatic variable", line))
     variables = [k for k in ("theta", "d") if _is_variable(row.get(k))]
@@ -284,7 +259,7 @@ def _row_issues(i: int, row: Any, line: int | None) -> list[DHIssue]:
         k = variables[0]
         out.append(DHIssue("DH03", f"row {n}: {k} = {row[k]!r} is not a number; write the constant offset "
                            f"(the joint variable is added to {'theta' if kind == 'revolute' else 'd'})", line))
-    for k in _REQUIRED[1:]:
+    for k in _REQUIRED:
         if k not in row:
             out.append(DHIssue("DH03", f"row {n}: missing {k!r}; every row needs {', '.join(_REQUIRED)}", line))
     for k in _NUMERIC:
