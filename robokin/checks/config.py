@@ -32,7 +32,6 @@ from __future__ import annotations
 
 import fnmatch
 import os
-import tomllib
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -294,14 +293,22 @@ def _from_table(table: dict[str, Any], path: Path, prefix: str) -> CheckConfig:
     return CheckConfig(**kw)
 
 
+#: size of a configuration file (robokin.toml, pyproject.toml)
+MAX_CONFIG_BYTES = 1 << 20
+
+
 def _read_toml(path: Path) -> dict[str, Any]:
+    """The file's TOML: a regular file of at most 1 MiB, nesting and dotted keys bounded
+    (:mod:`robokin.io.safe_toml`); a ConfigError naming the file otherwise."""
+    from ..errors import ParseError
+    from ..io.bounded import read_bounded_text
+    from ..io.safe_toml import load_toml
+
     try:
-        with path.open("rb") as fh:
-            return tomllib.load(fh)
-    except tomllib.TOMLDecodeError as exc:
-        raise ConfigError(f"{path}: not valid TOML: {exc}") from None
-    except OSError as exc:
-        raise ConfigError(f"{path}: cannot read: {exc.strerror or exc}") from None
+        return load_toml(read_bounded_text(path, MAX_CONFIG_BYTES, what="configuration file"), str(path),
+                         what="configuration file")
+    except ParseError as exc:
+        raise ConfigError(str(exc)) from None
 
 
 def _table(path: Path) -> tuple[dict[str, Any], str] | None:

@@ -95,7 +95,8 @@ def batch_notes(cr: CompiledRobot, Q: np.ndarray, *, deg: bool, row_name: Callab
 
     Returns:
         e.g. ``joint 'j1': 37 of 1000 values are outside its limits [-2.9, 2.9] rad (first: row 4,
-        3.5 rad)``, and for angles above 2 pi without ``deg`` a note that suggests ``--deg``.
+        3.5 rad)``, and for angles above 2 pi without ``deg``: ``... are above 2 pi, which looks like
+        degrees; pass --deg (first: ...)``.
     """
     name_of = row_name or (lambda r: f"row {r + 1}")
     Q = np.asarray(Q, dtype=float).reshape(-1, cr.dof)
@@ -108,14 +109,13 @@ def batch_notes(cr: CompiledRobot, Q: np.ndarray, *, deg: bool, row_name: Callab
     for i in np.flatnonzero(outside.any(axis=0) | big.any(axis=0)):
         name, angular = cr.joint_names[i], bool(cr.angular[i])
         for mask, why in ((outside[:, i], f"outside its limits {_limits_text(cr.lower[i], cr.upper[i], angular, deg)}"),
-                          (big[:, i], "angles above 2 pi: they look like degrees; " + hint)):
+                          (big[:, i], "above 2 pi, which looks like degrees; " + hint)):
             count = int(mask.sum())
             if not count:
                 continue
             r = int(np.argmax(mask))
-            values = "value is" if count == 1 else "values are"
-            notes.append(f"joint {name!r}: {count} of {N} {values} {why} (first: {name_of(r)}, "
-                         f"{_shown(float(Q[r, i]), angular, deg):.6g} {_unit(angular, deg)})")
+            notes.append(f"joint {name!r}: {count} of {N} values {'is' if count == 1 else 'are'} {why} (first: "
+                         f"{name_of(r)}, {_shown(float(Q[r, i]), angular, deg):.6g} {_unit(angular, deg)})")
     return notes
 
 

@@ -288,7 +288,7 @@ def _check_finite(links: list[CompiledLink], motions: list[Motion]) -> None:
                              "(composed along a chain of mimic joints) is not a finite number")
     reach = [0.0] * len(links)   # an upper bound of |p_link| at any configuration, along the tree
     for i, link in enumerate(links[1:], 1):
-        step = float(np.abs(link.T_parent_joint[:3, 3]).sum())
+        step = sum(abs(float(v)) for v in link.T_parent_joint[:3, 3])  # Python floats: inf, no warning
         reach[i] = reach[link.parent] + step
         if not (math.isfinite(reach[i]) and np.all(np.isfinite(link.T_parent_joint))):
             joint = link.joint.name if link.joint is not None else link.name

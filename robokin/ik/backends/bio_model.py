@@ -260,14 +260,15 @@ class GoalModel:
                         mask[columns[columns >= 0]] = True
                 spatial.append((slice(row, row + size), mask))
             row += size
+        if not spatial:
+            return []
+        # how many such goals move each variable: a goal's own variables are those only it moves,
+        # and some other goal moves a variable when the count exceeds the goal's own mask (linear)
+        users = np.sum([mask for _, mask in spatial], axis=0)
         out = []
-        for k, (rows, mask) in enumerate(spatial):
-            others = np.zeros(self.n, dtype=bool)
-            for j, (_, m) in enumerate(spatial):
-                if j != k:
-                    others |= m
-            own = mask & ~others
-            if own.any() and others.any():
+        for rows, mask in spatial:
+            own = mask & (users == 1)
+            if own.any() and np.any(users > mask):
                 out.append((rows, own))
         return out
 
