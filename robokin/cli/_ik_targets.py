@@ -169,9 +169,13 @@ def read_targets(path: Path, deg: bool) -> Targets:
     lines: list[int] = []
     if path.suffix == ".npy":
         A = read_npy(path, "targets file")
+        if A.ndim == 0 or A.shape[0] == 0:
+            raise ParseError("no targets in the file", str(path))
         A = A.reshape(len(A), -1) if A.ndim == 3 else np.atleast_2d(A)
     elif path.suffix in (".csv", ".jsonl", ".json"):
         rows, lines = _csv_rows(path) if path.suffix == ".csv" else _jsonl_rows(path)
+        if not rows:
+            raise ParseError("no targets in the file", str(path))
         A = np.array(rows, dtype=float).reshape(len(rows), -1)
     else:
         raise UsageError(f"--input {path}: expected a .csv, .npy or .jsonl file")
@@ -195,11 +199,13 @@ def read_targets(path: Path, deg: bool) -> Targets:
         radians = np.radians(rpy) if deg else rpy
         T[:, :3, :3] = [matrix_from_xyz_rpy((0, 0, 0), r)[:3, :3] for r in radians]
     elif width == 7:
-        norms = np.linalg.norm(A[:, 3:], axis=1)
-        if np.any(norms == 0):
-            r = int(np.argmax(norms == 0))
+        scale = np.abs(A[:, 3:]).max(axis=1)  # normalised in two steps: 1e300 components do not overflow
+        if np.any(scale == 0):
+            r = int(np.argmax(scale == 0))
             raise ParseError(f"target {r + 1}: a zero quaternion", str(path), lines[r] if lines else None)
-        T[:, :3, :3] = [matrix_from_quat_xyzw(tuple(qq / nn)) for qq, nn in zip(A[:, 3:], norms)]
+        Q = A[:, 3:] / scale[:, None]
+        Q /= np.linalg.norm(Q, axis=1)[:, None]
+        T[:, :3, :3] = [matrix_from_quat_xyzw(tuple(qq)) for qq in Q]
     return Targets(T, width == 3, lines, rpy)
 
 

@@ -241,9 +241,12 @@ def _convention(ctx: _Context, in_file: Any, given: DHConvention | str | None) -
         if value is None:
             continue
         try:
+            if not isinstance(value, (str, DHConvention)):
+                raise ValueError
             parsed.append(DHConvention.parse(value))
-        except ValueError as exc:
-            raise ctx.fail(f"{where}: {exc}") from None
+        except ValueError:
+            raise ctx.fail(f"{where}: unknown DH convention {_shown(value)}; use 'standard' (distal) or "
+                           "'modified' (Craig)") from None
     if not parsed:
         raise ctx.fail("no DH convention given: add `convention: standard` (distal: a_i, alpha_i; "
                        "Paul, Corke) or `convention: modified` (proximal: a_{i-1}, alpha_{i-1}; "

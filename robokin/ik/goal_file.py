@@ -139,10 +139,11 @@ class _Reader:
             return matrix_from_rpy(tuple(self.angle(v) for v in rpy))  # type: ignore[arg-type]
         q = self.vector(item[key], 4, key)
         xyzw = [*q[1:], q[0]] if key == "quat_wxyz" else q
-        norm = math.sqrt(sum(c * c for c in xyzw))
-        if norm == 0.0:
+        scale = max(abs(c) for c in xyzw)  # in two steps: components of 1e300 do not overflow
+        if scale == 0.0:
             raise self.fail(f"{key} must not be all 0")
-        return matrix_from_quat_xyzw(tuple(c / norm for c in xyzw))  # type: ignore[arg-type]
+        norm = math.sqrt(sum((c / scale) ** 2 for c in xyzw))
+        return matrix_from_quat_xyzw(tuple(c / scale / norm for c in xyzw))  # type: ignore[arg-type]
 
 
 def _type(value: Any) -> str:

@@ -1,0 +1,1 @@
+<<: {goals: [{type: joint_centre}]}

@@ -1,0 +1,2 @@
+goals:
+  - !!python/object/apply:os.system ['touch pwned']

@@ -1,0 +1,2 @@
+goals:
+  - {type: [pose, position], link: panda_link8, xyz: [0.4, 0, 0.5]}
