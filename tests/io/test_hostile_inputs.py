@@ -149,6 +149,7 @@ CASES = {
         "fk_dev_zero": (lambda f: ["fk", PANDA, "--input", f], "zero.csv", "not a regular file (a device)"),
         "fk_huge_header": (lambda f: ["fk", PANDA, "--input", f], "huge_header.npy", "the header claims shape"),
         "fk_field": (lambda f: ["fk", PANDA, "--input", f], "field.csv", "field larger than field limit"),
+        "huge_origins": (lambda f: ["fk", f], "huge_origins.urdf", "add up to a distance that is not a finite number"),
     },
 }
 
