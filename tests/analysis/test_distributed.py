@@ -147,7 +147,7 @@ def test_batch_ik_on_the_cluster_writes_the_local_answers(run, cluster_client, t
     args = ("ik", ROBOTS / "puma560.urdf", "--tip", "link6", "--input", poses, "--max-attempts", "50")
     local = run(*args, "--output", tmp_path / "local.jsonl")
     remote = run(*args, "--output", tmp_path / "remote.jsonl", "--dask", cluster_client.scheduler.address)
-    assert local.exit_code == remote.exit_code == 0, remote.stderr
+    assert local.exit_code == remote.exit_code == 1, remote.stderr  # one target without a solution
     lines = (tmp_path / "local.jsonl").read_text().splitlines()
     assert len(lines) == 20 and (tmp_path / "remote.jsonl").read_text().splitlines() == lines
     assert '"success": false' in lines[3] and sum('"success": true' in line for line in lines) >= 18
