@@ -2,14 +2,16 @@
 
 The Killing form w_i . w_j and the Klein form w_i . v_j + w_j . v_i of two joint twists are unchanged
 by rigid motions; for consecutive joints they do not depend on the joint values either. They give
-the relative signs of consecutive joints, the axis geometry two related chains must share, and
-the configurations of one chain whose axes are arranged as the other's at its zero.
+the relative signs of consecutive joints and the configurations of one chain whose axes are arranged
+as the other's at its zero. (The geometry two related chains must share is compared on their
+DH-like parameters, :mod:`._diff_params`.)
 """
 
 from __future__ import annotations
 
+import heapq
 import math
-from itertools import product
+from collections.abc import Iterator
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -17,10 +19,12 @@ import numpy as np
 if TYPE_CHECKING:
     from ._diff_fit import ChainFK
 
-__all__ = ["sample_bounds", "sign_choices", "axis_geometry", "zero_correspondences"]
+__all__ = ["sample_bounds", "sign_choices", "zero_correspondences"]
 
 _INFORMATIVE = 1e-7
 _MAX_SIGN_CHOICES = 64
+_ALL_PAIRS = 10
+_PAIR_WINDOW = 3
 
 
 def sample_bounds(chain: ChainFK) -> tuple[np.ndarray, np.ndarray]:
@@ -37,8 +41,8 @@ def _pair_invariant(J: np.ndarray, i: int, j: int, length: float) -> np.ndarray:
     return np.array([w_i @ w_j, (w_i @ v_j + w_j @ v_i) / length, (v_i @ v_j) if both_prismatic else 0.0])
 
 
-def sign_choices(A: ChainFK, B: ChainFK, length: float) -> list[np.ndarray]:
-    """Sign vectors consistent with the consecutive-joint invariants, fewest flips first."""
+def _relative_signs(A: ChainFK, B: ChainFK, length: float) -> list[int | None]:
+    """s_i s_{i+1} for each consecutive pair where the invariants tell it, else None."""
     n = len(A.angular)
     JA, JB = A.jacobian(np.zeros(n)), B.jacobian(np.zeros(n))
     relative: list[int | None] = []
@@ -48,45 +52,60 @@ def sign_choices(A: ChainFK, B: ChainFK, length: float) -> list[np.ndarray]:
             relative.append(1 if gA @ gB > 0 else -1)
         else:
             relative.append(None)
-    free = [i for i, r in enumerate(relative) if r is None]
-    out = []
-    for first, *bits in product((1, -1), *[(1, -1)] * len(free)):
-        s = [first]
-        choice = dict(zip(free, bits))
-        for i, r in enumerate(relative):
-            s.append(s[-1] * (r if r is not None else choice[i]))
-        out.append(np.array(s, dtype=float))
-    out.sort(key=lambda s: int(np.sum(s < 0)))
-    return out[:_MAX_SIGN_CHOICES]
+    return relative
 
 
-def _line(J: np.ndarray, i: int) -> tuple[np.ndarray, np.ndarray, bool]:
-    v, w = J[:3, i], J[3:, i]
-    nw = float(np.linalg.norm(w))
-    if nw > 1e-12:
-        return w / nw, np.cross(w, v) / nw ** 2, True
-    return v / max(float(np.linalg.norm(v)), 1e-300), np.zeros(3), False
+def sign_choices(A: ChainFK, B: ChainFK, length: float, fixed: dict[int, int] | None = None,
+                 limit: int = _MAX_SIGN_CHOICES) -> Iterator[np.ndarray]:
+    """Sign vectors consistent with the consecutive-joint invariants and with the signs ``fixed``
+    (joint index -> +-1), fewest flips first, at most ``limit`` of them, made one at a time.
 
-
-def axis_geometry(chain: ChainFK) -> np.ndarray:
-    """Angle [rad, in [0, pi/2]] and distance [m] between the axes of joints i and i+1, shape (n-1, 2).
-
-    Both are unchanged by rigid motions, axis signs and every joint's value (see the module
-    docstring), so two chains related as modelled have the same table. A prismatic joint's axis is
-    a direction only: its distance is 0.
+    Where the invariants leave a pair's relative sign free the chain splits into segments, each
+    free to take either orientation: a choice is the set of segments turned away from their cheaper
+    orientation, and the sets are taken in order of the flips they add (a heap over the sorted
+    costs), so that the 2^k choices of k free pairs are never built.
     """
-    n = len(chain.angular)
-    J = chain.jacobian(np.zeros(n))
-    out = np.zeros((max(n - 1, 0), 2))
-    for i in range(n - 1):
-        (w1, p1, r1), (w2, p2, r2) = _line(J, i), _line(J, i + 1)
-        out[i, 0] = math.acos(min(1.0, abs(float(w1 @ w2))))
-        if r1 and r2:
-            normal = np.cross(w1, w2)
-            nn = float(np.linalg.norm(normal))
-            gap = p2 - p1
-            out[i, 1] = abs(float(gap @ normal)) / nn if nn > 1e-9 else float(np.linalg.norm(np.cross(gap, w1)))
-    return out
+    n = len(A.angular)
+    if n == 0:
+        return
+    fixed = fixed or {}
+    segments: list[list[int]] = [[0]]
+    pattern = [1]
+    for i, r in enumerate(_relative_signs(A, B, length)):
+        if r is None:
+            segments.append([i + 1])
+            pattern.append(1)
+        else:
+            segments[-1].append(i + 1)
+            pattern.append(pattern[-1] * r)
+    base = np.array(pattern, dtype=float)     # each segment with its first joint at +1
+    cheap, extra, free = np.ones(n), [], []
+    for seg in segments:
+        neg = int(np.sum(base[seg] < 0))
+        wanted = {fixed[i] * int(base[i]) for i in seg if i in fixed}
+        if len(wanted) > 1:
+            return   # the fixed signs contradict the invariants: no relation exists
+        orient = wanted.pop() if wanted else (1 if neg <= len(seg) - neg else -1)
+        cheap[seg] = orient * base[seg]
+        if not any(i in fixed for i in seg):
+            extra.append(abs(len(seg) - 2 * neg))
+            free.append(seg)
+    order = sorted(range(len(free)), key=lambda j: extra[j])
+    costs = [extra[j] for j in order]
+    heap: list[tuple[int, tuple[int, ...]]] = [(0, ())]
+    for _ in range(limit):
+        if not heap:
+            return
+        cost, chosen = heapq.heappop(heap)
+        s = cheap.copy()
+        for j in chosen:
+            s[free[order[j]]] *= -1
+        yield s
+        last = chosen[-1] if chosen else -1
+        if last + 1 < len(costs):   # every subset once: extend by the next, or move the last on
+            heapq.heappush(heap, (cost + costs[last + 1], (*chosen, last + 1)))
+            if chosen:
+                heapq.heappush(heap, (cost - costs[last] + costs[last + 1], (*chosen[:-1], last + 1)))
 
 
 def _pair_invariants(J: np.ndarray, pairs: np.ndarray, parallel: np.ndarray, length: float) -> np.ndarray:
@@ -113,9 +132,13 @@ def zero_correspondences(A: ChainFK, J_B0: np.ndarray, signs: np.ndarray, length
     """Configurations q* of A whose joint axes are arranged as B's at p = 0 (given the signs), i.e.
     the candidates for p = 0 <-> q = q*, best first. Damped Gauss-Newton on the pair invariants from
     many starts at once (one batched Jacobian call per iteration); q*_1 and q*_n do not move any
-    axis relative to the others, so they stay 0."""
+    axis relative to the others, so they stay 0. Every pair of joints is matched on chains of up to
+    ``_ALL_PAIRS`` joints, pairs at most ``_PAIR_WINDOW`` apart on longer ones (the pairs grow as n,
+    not n^2: a necessary condition still, and each candidate is verified by the fit)."""
     n = len(A.angular)
-    pairs = np.array([(i, j) for i in range(n) for j in range(i + 1, n)], dtype=np.int64).reshape(-1, 2)
+    window = n if n <= _ALL_PAIRS else _PAIR_WINDOW
+    pairs = np.array([(i, j) for i in range(n) for j in range(i + 1, min(n, i + window + 1))],
+                     dtype=np.int64).reshape(-1, 2)
     if n < 3:
         return [np.zeros(n)]
     w = J_B0[3:]

@@ -22,21 +22,26 @@ error is below the tolerance wins; the result is then verified on fresh configur
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
-from ._diff_axes import axis_geometry, sample_bounds, sign_choices, zero_correspondences
+from ._diff_axes import sample_bounds, sign_choices, zero_correspondences
 
 __all__ = ["ChainFK", "Fit", "fit_chains", "matrix_from_rotvec", "rotation_angles"]
 
 _SNAP_STEP = math.pi / 12       # offsets within _SNAP_TOL of a multiple of 15 deg are snapped onto it
 _SNAP_TOL = 1e-8
-_STARTS = 6                     # offset starts per sign choice (0 first, then seeded random)
-_BUDGET = 24                    # least-squares runs at most (each sign choice gets one from zero offsets)
+_BUDGET = 24                    # least-squares runs at most
+_SEARCHES = 16                  # sign choices searched for zero correspondences at most
+_SEARCHES_LONG = 4              # on chains of more than _SHORT joints (a search costs about n^2)
+_STARTS_LONG = 8                # starts of each such search (24 on shorter chains)
+_SHORT = 10
 _MAX_NFEV = 40                  # residual evaluations per run, per parameter
+_MAX_ITERATIONS = 100           # and at most
 
 
 @dataclass(frozen=True)
@@ -69,8 +74,7 @@ class Fit:
             configurations after the relation [m], [rad].
         raw_position_error, raw_rotation_error: the same with no relation applied (p = q, X = Y = I).
         explained: the errors are within the tolerance.
-        geometry: consecutive joints whose axes meet differently, (i, angle A, angle B, distance A,
-            distance B) for joints i and i+1 [rad], [m]: no relation can exist then.
+        geometry: the axes are placed differently (the caller's finding): no relation was sought.
     """
 
     signs: np.ndarray
@@ -82,7 +86,7 @@ class Fit:
     raw_position_error: float
     raw_rotation_error: float
     explained: bool
-    geometry: tuple[tuple[int, float, float, float, float], ...] = ()
+    geometry: bool = False
 
 
 def matrix_from_rotvec(r: np.ndarray) -> np.ndarray:
@@ -172,13 +176,41 @@ class _Problem:
     def poses_B(self, o_mid: np.ndarray) -> np.ndarray:
         return self.B.fk(self.q * self.signs + self.offsets(o_mid))
 
-    def residual(self, x: np.ndarray, X0: np.ndarray, Y0: np.ndarray) -> np.ndarray:
+    def _predicted(self, x: np.ndarray, X0: np.ndarray, Y0: np.ndarray) -> np.ndarray:
         k = len(self.mid)
-        X, Y = X0 @ _se3(x[k:k + 6]), _se3(x[k + 6:k + 12]) @ Y0
-        pred = _compose(X, self.T_A, Y)
-        T_B = self.poses_B(x[:k])
-        return np.concatenate([((pred[:, :3, 3] - T_B[:, :3, 3]) / self.length).ravel(),
-                               (pred[:, :3, :3] - T_B[:, :3, :3]).ravel()])
+        return _compose(X0 @ _se3(x[k:k + 6]), self.T_A, _se3(x[k + 6:k + 12]) @ Y0)
+
+    def _stack(self, p: np.ndarray, R: np.ndarray) -> np.ndarray:
+        """Positions (N, 3, ...) / length and rotations (N, 3, 3, ...) as residual rows."""
+        rest = p.shape[2:]
+        return np.concatenate([(p / self.length).reshape(-1, *rest), R.reshape(-1, *rest)])
+
+    def residual(self, x: np.ndarray, X0: np.ndarray, Y0: np.ndarray) -> np.ndarray:
+        pred = self._predicted(x, X0, Y0)
+        T_B = self.poses_B(x[:len(self.mid)])
+        return self._stack(pred[:, :3, 3] - T_B[:, :3, 3], pred[:, :3, :3] - T_B[:, :3, :3])
+
+    def jacobian(self, x: np.ndarray, X0: np.ndarray, Y0: np.ndarray, offsets: bool) -> np.ndarray:
+        """d residual / d x: the offsets' columns from B's geometric Jacobian (dp = J_v do,
+        dR = [J_w do]x R), the 12 transform parameters' by central differences of X T_A Y alone."""
+        k = len(self.mid)
+        columns = []
+        if offsets and k:
+            p = self.q * self.signs + self.offsets(x[:k])
+            T_B, J = self.B.fk(p), self.B.jacobian(p)
+            w = J[:, 3:][:, :, self.mid]                                   # (N, 3, k)
+            dR = np.cross(np.moveaxis(w, 1, 2)[:, :, None, :], np.moveaxis(T_B[:, :3, :3], 1, 2)[:, None, :, :])
+            dR = np.moveaxis(dR, (1, 2, 3), (3, 2, 1))                     # (N, 3 rows, 3 columns, k)
+            columns.append(-self._stack(J[:, :3][:, :, self.mid], dR))
+        h = 1e-6
+        for i in range(k, k + 12):
+            up, down = x.copy(), x.copy()
+            up[i] += h
+            down[i] -= h
+            P, M = self._predicted(up, X0, Y0), self._predicted(down, X0, Y0)
+            dP = (P - M) / (2 * h)
+            columns.append(self._stack(dP[:, :3, 3], dP[:, :3, :3])[:, None])
+        return np.concatenate(columns, axis=1)
 
     def solve(self, o_mid: np.ndarray, fit_offsets: bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
         """(offsets of the middle joints, X, Y, max |residual|) from a start."""
@@ -190,14 +222,21 @@ class _Problem:
         if fit_offsets and k:
             x0 = np.concatenate([o_mid, np.zeros(12)])
             fun = lambda x: self.residual(x, X0, Y0)  # noqa: E731
+            jac = lambda x: self.jacobian(x, X0, Y0, True)  # noqa: E731
         else:
             x0 = np.zeros(12)
             fun = lambda x: self.residual(np.concatenate([o_mid, x]), X0, Y0)  # noqa: E731
-        res = least_squares(fun, x0, method="lm", xtol=1e-15, ftol=1e-15, gtol=1e-15,
-                            max_nfev=_MAX_NFEV * (len(x0) + 1))
+            jac = lambda x: self.jacobian(np.concatenate([o_mid, x]), X0, Y0, False)  # noqa: E731
+        res = least_squares(fun, x0, jac=jac, method="lm", xtol=1e-15, ftol=1e-15, gtol=1e-15,
+                            max_nfev=min(_MAX_NFEV * (len(x0) + 1), _MAX_ITERATIONS))
         x = res.x if fit_offsets and k else np.concatenate([o_mid, res.x])
         X, Y = X0 @ _se3(x[k:k + 6]), _se3(x[k + 6:k + 12]) @ Y0
         return x[:k], X, Y, float(np.abs(res.fun).max(initial=0.0))
+
+
+def _lazy(function, *args, **kwargs):  # type: ignore[no-untyped-def]
+    """The items of function(*args) computed only when the first is asked for."""
+    yield from function(*args, **kwargs)
 
 
 def _wrap(o: np.ndarray, angular: np.ndarray) -> np.ndarray:
@@ -219,7 +258,8 @@ def _near_identity(T: np.ndarray) -> bool:
 
 
 def fit_chains(A: ChainFK, B: ChainFK, *, tol: float = 1e-9, samples: int = 64, random_state: int = 0,
-               length: float = 1.0) -> Fit:
+               length: float = 1.0, geometry_differs: bool = False, fixed_signs: dict[int, int] | None = None,
+               fit: bool = True, guess: tuple[np.ndarray, np.ndarray] | None = None) -> Fit:
     """The relation between chains A and B with the same number of variables (see the module docstring).
 
     Args:
@@ -227,6 +267,11 @@ def fit_chains(A: ChainFK, B: ChainFK, *, tol: float = 1e-9, samples: int = 64, 
         samples: configurations the result is verified on.
         random_state: seeds the sample configurations and the offset starts.
         length: a characteristic length of the chains [m], scaling position residuals.
+        geometry_differs: the caller found the axes placed differently: FK is compared, no relation sought.
+        fixed_signs: joint index -> the sign the axes already tell (see :func:`sign_choices`).
+        fit: False to compare FK only (chains too long to fit): then only ``guess`` is tried, as it is.
+        guess: (signs, offsets) (n,) each, read from the axes (:func:`._diff_table.guess_relation`):
+            tried first, from its offsets (the first and last put into the transforms).
     """
     rng = np.random.default_rng(random_state)
     n = len(A.angular)
@@ -239,12 +284,15 @@ def fit_chains(A: ChainFK, B: ChainFK, *, tol: float = 1e-9, samples: int = 64, 
         X = B.fk(np.zeros((1, 0)))[0] @ np.linalg.inv(T_A_check[0])
         pos, rot = _errors(_compose(X, T_A_check[:1], np.eye(4)), B.fk(np.zeros((1, 0))))
         return Fit(np.zeros(0), np.zeros(0), X, np.eye(4), pos, rot, *raw, pos <= tol and rot <= tol)
-    geo_a, geo_b = axis_geometry(A), axis_geometry(B)
-    gap = np.abs(geo_a - geo_b)
-    differ = np.flatnonzero((gap[:, 0] > 1e-7) | (gap[:, 1] > 1e-7 * length))
-    geometry = tuple((int(i), *map(float, (geo_a[i, 0], geo_b[i, 0], geo_a[i, 1], geo_b[i, 1]))) for i in differ)
-    if geometry:   # no relation exists
-        return Fit(np.ones(n), np.zeros(n), np.eye(4), np.eye(4), *raw, *raw, False, geometry)
+    if geometry_differs:   # no relation exists
+        return Fit(np.ones(n), np.zeros(n), np.eye(4), np.eye(4), *raw, *raw, False, True)
+    if not fit:
+        if guess is not None:
+            signs, offsets = guess[0], _snap(_wrap(guess[1], B.angular), B.angular)
+            pos, rot = _errors(T_A_check, B.fk(q_check * signs + offsets))
+            if pos <= tol and rot <= tol:
+                return Fit(signs, offsets, np.eye(4), np.eye(4), pos, rot, *raw, True)
+        return Fit(np.ones(n), np.zeros(n), np.eye(4), np.eye(4), *raw, *raw, False)
     count = max(8, 2 * n + 4)
     base = _sample(A, count, rng)
     near = base + rng.uniform(-0.3, 0.3, base.shape) * np.where(A.angular, 1.0, 0.1)
@@ -255,17 +303,34 @@ def fit_chains(A: ChainFK, B: ChainFK, *, tol: float = 1e-9, samples: int = 64, 
     starts_rng = np.random.default_rng(random_state + 1)
     k = max(n - 2, 0)
     J_B0 = B.jacobian(np.zeros(n))
-    for signs in sign_choices(A, B, length):
+    runs = searches = 0
+    max_searches, starts = (_SEARCHES, 24) if n <= _SHORT else (_SEARCHES_LONG, _STARTS_LONG)
+    choices = sign_choices(A, B, length, fixed_signs)
+    if guess is not None:
+        choices = itertools.chain([guess[0]], (c for c in choices if not np.array_equal(c, guess[0])))
+    for signs in choices:
         flips = int(np.sum(signs < 0))
-        if best is not None and flips >= best[0][0]:
-            break   # an explanation with as few differences is known
+        if (best is not None and flips >= best[0][0]) or runs >= _BUDGET or searches >= max_searches:
+            break   # an explanation with as few differences is known, or the budget is spent
+        if best is not None and flips + 1 >= best[0][0]:
+            # only these flips alone would be simpler: no offsets, no transforms
+            pos, rot = _errors(T_A_check, B.fk(q_check * signs))
+            if pos <= tol and rot <= tol:
+                best = ((flips, flips), max(pos, rot), signs, np.zeros(n), np.eye(4), np.eye(4))
+            continue
+        searches += 1
         problem = _Problem(A, B, q_fit, T_A_fit, signs, length)
-        for q_star in zero_correspondences(A, J_B0, signs, length, starts_rng):
+        first = [-guess[0] * guess[1]] if guess is not None and np.array_equal(signs, guess[0]) else []
+        for q_star in itertools.chain(first, _lazy(zero_correspondences, A, J_B0, signs, length, starts_rng,
+                                                   starts=starts)):
+            if runs >= _BUDGET:
+                break
             o_mid = -(signs * q_star)[problem.mid]
             guess = _snap(_wrap(problem.offsets(o_mid), B.angular), B.angular)
             if best is not None and (flips + int(np.sum(np.abs(guess) > 1e-6)), flips) >= best[0]:
                 continue   # cannot be simpler than what is known
             o_mid, X, Y, err = problem.solve(o_mid)
+            runs += 1
             if err > 1e-10:
                 continue
             offsets = _snap(_wrap(problem.offsets(o_mid), B.angular), B.angular)

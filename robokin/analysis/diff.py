@@ -26,48 +26,17 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..errors import ModelError, UnknownNameError
-from .diff_findings import clean_matrix, joint_line, relation_findings
-from .diff_types import TOLERANCE, DiffReport, Finding, JointMatch
+from ..errors import UnknownNameError
+from ._diff_params import chain_lines, variable_line
+from ._diff_table import compare_parameters, guess_relation, one_motion_each, parameter_findings
+from ._diff_tips import default_tips
+from .diff_findings import clean_matrix, relation_findings
+from .diff_types import MAX_FIT_JOINTS, TOLERANCE, DiffReport, Finding, JointMatch, ParameterRow
 
 if TYPE_CHECKING:
     from ..model import Robot
 
-__all__ = ["Finding", "JointMatch", "DiffReport", "diff", "TOLERANCE", "clean_matrix"]
-
-
-
-def _leaf_tip(robot: Robot, base: str | None) -> str:
-    """The leaf below ``base`` whose chain has the most variables (then the deepest, then the first)."""
-    cr = robot.compiled
-    parents = {link.parent for link in cr.links}
-    start = cr.link_index[base] if base is not None else 0
-    best: tuple[int, int, int] | None = None
-    for index, link in enumerate(cr.links):
-        if index in parents or start not in cr.ancestors(index):
-            continue
-        key = (cr.chain(base, link.name).n, len(cr.ancestors(index)), -index)
-        if best is None or key > best:
-            best = key
-    return cr.links[-best[2]].name if best is not None else cr.links[start].name
-
-
-def _default_tips(a: Robot, b: Robot, base_a: str | None, base_b: str | None, by_order: bool) -> tuple[str, str]:
-    if not by_order:
-        common = [name for name in a.compiled.link_names if b.compiled.link_index.get(name) is not None]
-        best, best_key = None, (0, 0)
-        for name in common:
-            try:
-                ca, cb = a.compiled.chain(base_a, name), b.compiled.chain(base_b, name)
-            except ModelError:
-                continue
-            shared = len(set(ca.names) & set(cb.names))
-            key = (shared, -abs(ca.n - cb.n))
-            if shared and key > best_key:
-                best, best_key = name, key
-        if best is not None:
-            return best, best
-    return _leaf_tip(a, base_a), _leaf_tip(b, base_b)
+__all__ = ["Finding", "JointMatch", "ParameterRow", "DiffReport", "diff", "TOLERANCE", "clean_matrix", "MAX_FIT_JOINTS"]
 
 
 def _joint_of_variable(robot: Robot, name: str):  # type: ignore[no-untyped-def]
@@ -152,7 +121,7 @@ def diff(a: Robot, b: Robot, *, base: str | None = None, tip: str | None = None,
     if tip_b is None and tip is not None and tip in crb.link_index:
         tip_b = tip
     if tip is None or tip_b is None:
-        dta, dtb = _default_tips(a, b, base, base_b, by_order)
+        dta, dtb = default_tips(cra, crb, base, base_b, by_order)
         tip, tip_b = tip or dta, tip_b or dtb
     ca, cb = cra.chain(base, tip), crb.chain(base_b, tip_b)
     findings = _structure(a, b, ca, cb, by_order)
@@ -174,30 +143,36 @@ def diff(a: Robot, b: Robot, *, base: str | None = None, tip: str | None = None,
                                     counts=kinematic, data={"joint_a": ca.names[i], "joint_b": cb.names[j],
                                                             "a": kinds_a[i], "b": kinds_b[j]}))
     comparable = len(pairs) == ca.n == cb.n and not type_clash
+    lines_a, lines_b = chain_lines(ca), chain_lines(cb)
+    length = max(0.1, _reach(ca), _reach(cb))
+    order_b = np.array([j for _, j in pairs], dtype=np.int64) if comparable else None
+    table = compare_parameters(lines_a, lines_b, order_b, tol, length)
+    rows = table.rows if table is not None else ()
     if not comparable:
         if not type_clash and not (by_order and ca.n != cb.n):
-            findings.append(Finding("fk", "FK cannot be compared: the chains do not have the same joint variables",
-                                    data={"chain_a": list(ca.names), "chain_b": list(cb.names)}))
+            hint = ("; if the joints are named differently, match them by their order along the chains with "
+                    "--by-order" if not by_order and ca.n == cb.n else "")
+            findings.append(Finding("fk", "FK cannot be compared: the chains do not have the same joint variables"
+                                    + hint, data={"chain_a": list(ca.names), "chain_b": list(cb.names)}))
         return DiffReport(same=False, findings=tuple(findings), joints=(), X=None, Y=None,
                           position_error=math.inf, rotation_error=math.inf, raw_position_error=math.inf,
-                          raw_rotation_error=math.inf, **names)
-    order_b = np.array([j for _, j in pairs], dtype=np.int64)
+                          raw_rotation_error=math.inf, parameters=rows, **names)
     A = _chain_fk(a, ca, base)
-    B_full = _chain_fk(b, cb, base_b)
-    B = _reordered(B_full, order_b)
-    length = max(0.1, _reach(ca), _reach(cb))
-    fit = fit_chains(A, B, tol=tol, samples=samples, random_state=random_state, length=length)
+    B = _reordered(_chain_fk(b, cb, base_b), order_b)
+    long_chain = ca.n > MAX_FIT_JOINTS
+    fit = fit_chains(A, B, tol=tol, samples=samples, random_state=random_state, length=length,
+                     geometry_differs=table is not None and table.geometry_differs,
+                     fixed_signs=table.fixed_signs if table is not None else None, fit=not long_chain,
+                     guess=_guess(lines_a, lines_b, order_b, tol, length))
     joints = tuple(JointMatch(ca.names[i], cb.names[j], kinds_a[i], kinds_b[j], int(fit.signs[k]),
                               float(fit.offsets[k]), float(ca.lower[i]), float(ca.upper[i]), float(cb.lower[j]),
                               float(cb.upper[j]))
                    for k, (i, j) in enumerate(pairs))
-    zero = np.zeros(ca.n)
-    first = joint_line(B.jacobian(zero)[:, 0]) if ca.n else None
-    if first is not None:
-        first = (first[0], first[1] + B.fk(zero[None, :])[0, :3, 3], first[2])
-    last = joint_line(A.jacobian(zero)[:, -1], A.fk(zero[None, :])[0, :3, :3]) if ca.n else None
-    lines = (first, last)
-    findings += relation_findings(fit, joints, ca, tol, lines)
+    ends = ((variable_line(lines_b, int(order_b[0])), variable_line(lines_a, ca.n - 1, in_tip=True))
+            if ca.n else (None, None))
+    findings += relation_findings(fit, joints, ca, tol, ends, long_chain=long_chain)
+    if not fit.explained:
+        findings += parameter_findings(rows)
     raw_same = fit.raw_position_error <= tol and fit.raw_rotation_error <= tol
     same = (raw_same or (fit.explained and allow_base_offset)) and not any(f.counts for f in findings
                                                                               if f.kind not in _TRANSFORMS)
@@ -205,10 +180,24 @@ def diff(a: Robot, b: Robot, *, base: str | None = None, tip: str | None = None,
         same = False
     return DiffReport(same=same, findings=tuple(findings), joints=joints, X=fit.X, Y=fit.Y,
                       position_error=fit.position_error, rotation_error=fit.rotation_error,
-                      raw_position_error=fit.raw_position_error, raw_rotation_error=fit.raw_rotation_error, **names)
+                      raw_position_error=fit.raw_position_error, raw_rotation_error=fit.raw_rotation_error,
+                      parameters=rows, **names)
 
 
 _TRANSFORMS = ("base_transform", "tool_transform")
+
+
+def _guess(lines_a, lines_b, order_b: np.ndarray, tol: float, length: float):  # type: ignore[no-untyped-def]
+    """(signs, offsets) per chain variable of A read from the axes, where each drives one motion."""
+    if not one_motion_each(lines_a, lines_b, order_b):
+        return None
+    guess = guess_relation(lines_a, lines_b, tol, length)
+    if guess is None:
+        return None
+    signs, offsets = np.ones(len(order_b)), np.zeros(len(order_b))
+    signs[lines_a.variables], offsets[lines_a.variables] = guess
+    offsets[~lines_a.revolute[np.argsort(lines_a.variables)]] = 0.0   # a prismatic zero shows in d, not theta
+    return signs, offsets
 
 
 def _kind(robot: Robot, variable: str) -> str:

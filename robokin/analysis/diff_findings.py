@@ -10,12 +10,12 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from .diff_types import Finding, JointMatch
+from .diff_types import MAX_FIT_JOINTS, Finding, JointMatch
 
 if TYPE_CHECKING:
     from ._diff_fit import Fit
 
-__all__ = ["relation_findings", "joint_line", "clean_matrix"]
+__all__ = ["relation_findings", "clean_matrix"]
 
 _LIMIT_TOL = 1e-9
 
@@ -75,19 +75,25 @@ def _limits_finding(m: JointMatch, angular: bool) -> Finding | None:
                          "a_as_b": [lo, hi]})
 
 
-def relation_findings(fit: Fit, joints: tuple[JointMatch, ...], ca, tol: float, lines: tuple) -> list[Finding]:  # type: ignore[no-untyped-def]
+def relation_findings(fit: Fit, joints: tuple[JointMatch, ...], ca, tol: float, lines: tuple,  # type: ignore[no-untyped-def]
+                      long_chain: bool = False) -> list[Finding]:
+    """The findings of a fit: transforms, signs, offsets and limits, or why FK differs.
+
+    ``lines``: (B's first joint's line in B's base frame, A's last joint's line in A's tip frame),
+    each (unit direction, point, revolute) or None. ``long_chain``: no relation was sought.
+    """
     out: list[Finding] = []
     if not fit.explained:
-        why = ("the axes of consecutive joints are placed differently" if fit.geometry else
-               f"still {fit.position_error:.3g} m, {fit.rotation_error:.3g} rad after the best fit")
+        if fit.geometry:
+            why = "the joint axes are placed differently (the parameters below)"
+        elif long_chain:
+            why = (f"the chains have {len(joints)} joint variables; no base or tool transform, axis signs and "
+                   f"zero offsets are sought beyond {MAX_FIT_JOINTS}; the parameters below")
+        else:
+            why = (f"still {fit.position_error:.3g} m, {fit.rotation_error:.3g} rad after the best fit of a base and "
+                   "tool transform, axis signs and zero offsets")
         out.append(Finding("fk", f"FK differs: {fit.raw_position_error:.3g} m, {fit.raw_rotation_error:.3g} rad at "
-                           f"most; no base or tool transform, axis signs and zero offsets explain it ({why}): the "
-                           "geometry differs", data={"position": fit.position_error, "rotation": fit.rotation_error}))
-        for i, angle_a, angle_b, dist_a, dist_b in fit.geometry:
-            ja, jb = joints[i].b, joints[i + 1].b
-            out.append(Finding("geometry", f"joints {ja} and {jb}: axes at {math.degrees(angle_a):.6g} deg, "
-                               f"{dist_a:.6g} m apart in A; {math.degrees(angle_b):.6g} deg, {dist_b:.6g} m in B",
-                               data={"joints_b": [ja, jb], "angle": [angle_a, angle_b], "distance": [dist_a, dist_b]}))
+                           f"most: {why}", data={"position": fit.position_error, "rotation": fit.rotation_error}))
         return out
     for kind, T, line, k, label in (("base_transform", fit.X, lines[0], 0, "base transform T_baseB_baseA"),
                                     ("tool_transform", fit.Y, lines[1], -1, "tool transform T_tipA_tipB")):
@@ -133,20 +139,6 @@ def _line_angle(T: np.ndarray, line: tuple[np.ndarray, np.ndarray, bool] | None,
     if np.linalg.norm(rotation_vectors(R)) > tol or np.linalg.norm(t - theta * w) > tol:
         return None
     return theta
-
-
-def joint_line(J_column: np.ndarray, R: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, bool] | None:
-    """(unit direction, a point, revolute) of a joint from its Jacobian column [v; w] at the tip origin
-    (the point relative to the tip origin), both rotated by R^T when R is given (into the tip frame)."""
-    v, w = J_column[:3], J_column[3:]
-    if R is not None:
-        v, w = R.T @ v, R.T @ w
-    nw, nv = float(np.linalg.norm(w)), float(np.linalg.norm(v))
-    if nw > 1e-12:
-        return w / nw, np.cross(w, v) / nw ** 2, True
-    if nv > 1e-12:
-        return v / nv, np.zeros(3), False
-    return None
 
 
 def _equivalent(T: np.ndarray, line: tuple[np.ndarray, np.ndarray, bool] | None, joint: str, tol: float,

@@ -7,10 +7,12 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["Finding", "JointMatch", "DiffReport", "TOLERANCE"]
+__all__ = ["Finding", "JointMatch", "ParameterRow", "DiffReport", "TOLERANCE", "MAX_FIT_JOINTS"]
 
 #: FK agreement [m] and [rad] for "the same"
 TOLERANCE = 1e-9
+#: chains with more joint variables are compared by FK and their parameters, without fitting a relation
+MAX_FIT_JOINTS = 24
 
 
 @dataclass(frozen=True)
@@ -53,6 +55,27 @@ class JointMatch:
 
 
 @dataclass(frozen=True)
+class ParameterRow:
+    """One line of the DH-like parameter table (:mod:`robokin.analysis._diff_params`) in A and B.
+
+    Attributes:
+        index: 0 for the base's z axis, 1..E for the chain's motions, E + 1 for the tip's z axis.
+        label: "base", the joint's name (``A=B`` where they differ) or "tool".
+        joint_a, joint_b: the URDF joints (None for base and tool).
+        a, b: parameter -> value: d [m], theta [rad], and (not for the tool) a [m], alpha [rad].
+        differs: the parameters that differ whatever the axis directions, in the order d, theta, a, alpha.
+    """
+
+    index: int
+    label: str
+    joint_a: str | None
+    joint_b: str | None
+    a: dict[str, float]
+    b: dict[str, float]
+    differs: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
 class DiffReport:
     """The comparison of A and B on the chains base_a -> tip_a and base_b -> tip_b.
 
@@ -63,6 +86,8 @@ class DiffReport:
         X: T_baseB_baseA (4, 4); Y: T_tipA_tipB (4, 4); None when the chains could not be compared.
         position_error, rotation_error: largest FK mismatch after the reported relation [m], [rad].
         raw_position_error, raw_rotation_error: the mismatch comparing FK directly (p = q).
+        parameters: the DH-like parameters of both chains at zero, row by row (empty when the
+            chains do not have as many motions).
     """
 
     robot_a: str
@@ -82,3 +107,4 @@ class DiffReport:
     raw_rotation_error: float
     allow_base_offset: bool = False
     tolerance: float = TOLERANCE
+    parameters: tuple[ParameterRow, ...] = ()
