@@ -103,17 +103,22 @@ def chain_lines(chain: Chain) -> ChainLines:
     return ChainLines(axes, points, chain.kind == 0, chain.var.copy(), chain.mult.copy(), tuple(chain.joints), T)
 
 
+def _cross(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """u x v of two 3-vectors (np.cross costs ~100x more on single vectors)."""
+    return np.array([u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]])
+
+
 def _closest(c1: np.ndarray, w1: np.ndarray, c2: np.ndarray, w2: np.ndarray, cross: np.ndarray,
              s2: float) -> tuple[np.ndarray, np.ndarray]:
     """The feet of the common normal of two non-parallel lines (point, unit direction)."""
     gap = c2 - c1
-    t1 = float(np.cross(gap, w2) @ cross) / s2
-    t2 = float(np.cross(gap, w1) @ cross) / s2
+    t1 = float(_cross(gap, w2) @ cross) / s2
+    t2 = float(_cross(gap, w1) @ cross) / s2
     return c1 + t1 * w1, c2 + t2 * w2
 
 
 def _angle_about(u: np.ndarray, v: np.ndarray, axis: np.ndarray) -> float:
-    return math.atan2(float(np.cross(u, v) @ axis), float(u @ v))
+    return math.atan2(float(_cross(u, v) @ axis), float(u @ v))
 
 
 def dh_parameters(lines: ChainLines) -> DHParameters:
@@ -128,7 +133,7 @@ def dh_parameters(lines: ChainLines) -> DHParameters:
     for k in range(E + 1):
         z1, z2 = zs[k], zs[k + 1]
         c2 = p_tip if k == E else (lines.points[k] if lines.revolute[k] else carry)
-        cross = np.cross(z1, z2)
+        cross = _cross(z1, z2)
         s = float(np.linalg.norm(cross))
         if s > PARALLEL:
             foot1, foot2 = _closest(through, z1, c2, z2, cross, s * s)
@@ -148,7 +153,8 @@ def dh_parameters(lines: ChainLines) -> DHParameters:
         carry, x_prev, through = foot2, x, foot2
     d[E + 1] = float((p_tip - carry) @ zs[E + 1])
     theta[E + 1] = _angle_about(x_prev, R_tip[:, 0], zs[E + 1])
-    return DHParameters(d, theta, a, alpha)
+    theta, alpha = (np.where(v < -math.pi + 1e-12, math.pi, v) for v in (theta, alpha))   # (-pi, pi]
+    return DHParameters(*(np.where(np.abs(v) < 1e-12, 0.0, v) for v in (d, theta, a, alpha)))
 
 
 def _fold_angle(angle: np.ndarray) -> np.ndarray:
@@ -188,7 +194,7 @@ def invariant(lines: ChainLines) -> DHParameters:
     a, alpha = np.zeros(E + 1), np.zeros(E + 1)
     rev = lines.revolute
     alpha[1:E] = 1.0
-    sines = [float(np.linalg.norm(np.cross(lines.axes[e], lines.axes[e + 1]))) for e in range(E - 1)]
+    sines = [float(np.linalg.norm(_cross(lines.axes[e], lines.axes[e + 1]))) for e in range(E - 1)]
     placed = False   # the point where normal k-1 meets line k does not depend on the base
     for k in range(1, E + 1):   # line k is motion k-1; normal k joins lines k and k+1 (sines[k-1])
         if k >= 2:

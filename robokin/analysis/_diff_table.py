@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._diff_params import ChainLines, DHParameters, dh_parameters, folded, invariant
+from ._diff_params import PARALLEL, ChainLines, DHParameters, dh_parameters, folded, invariant
 from .diff_types import Finding, ParameterRow
 
 __all__ = ["Comparison", "compare_parameters", "parameter_findings", "guess_relation", "one_motion_each", "NAMES"]
@@ -31,13 +31,15 @@ class Comparison:
     """The table of both chains and what it tells.
 
     Attributes:
-        rows: one per line (base, each motion, tool).
+        rows: one per line (base, each motion, tool). params_a, params_b: the signed parameters.
         geometry_differs: an entry that no relation changes differs: the axes are placed differently.
         fixed_signs: chain variable (A's order) -> +-1, the sign of the relation q_B = s q_A + o that
             the offsets along a middle axis tell (d_B = s d_A), where every motion is one variable's.
     """
 
     rows: tuple[ParameterRow, ...]
+    params_a: DHParameters
+    params_b: DHParameters
     geometry_differs: bool = False
     fixed_signs: dict[int, int] = field(default_factory=dict)
 
@@ -108,7 +110,7 @@ def compare_parameters(lines_a: ChainLines, lines_b: ChainLines, order_b: np.nda
         label, ja, jb = _label(k, E + 1, lines_a, lines_b)
         rows.append(ParameterRow(k, label, ja, jb, entries_a, entries_b, tuple(differs)))
     signs = {} if geometry else _fixed_signs(lines_a, lines_b, pa, pb, mask, order_b, length)
-    return Comparison(tuple(rows), geometry, signs)
+    return Comparison(tuple(rows), pa, pb, geometry, signs)
 
 
 def _value(name: str, v: float) -> str:
@@ -139,8 +141,9 @@ def _row_cost(k: int, s: int, s_next: int, sigma_prev: int, sigma: int, pa: DHPa
     cost = 0
     if abs(s * pa.d[k] - pb.d[k]) > tol_len:
         cost += 2
-    offset = _wrap(pb.theta[k] - s * (pa.theta[k] + (math.pi if sigma_prev != sigma else 0.0)))
-    if abs(offset) > tol:
+    # B's zero angle is A's (turned by the flips) plus delta about z_B: q_B = s q_A - delta
+    delta = _wrap(pb.theta[k] - s * (pa.theta[k] + (math.pi if sigma_prev != sigma else 0.0)))
+    if abs(delta) > tol:
         cost += 1
     if k <= E:
         if abs(sigma * pa.a[k] - pb.a[k]) > tol_len:
@@ -148,13 +151,13 @@ def _row_cost(k: int, s: int, s_next: int, sigma_prev: int, sigma: int, pa: DHPa
         alpha = _wrap(sigma * (pa.alpha[k] + (math.pi if s != s_next else 0.0)))
         if abs(_wrap(alpha - pb.alpha[k])) > tol:
             cost += 2
-    return cost, offset
+    return cost, -delta
 
 
-def guess_relation(lines_a: ChainLines, lines_b: ChainLines, tol: float, length: float
-                   ) -> tuple[np.ndarray, np.ndarray] | None:
-    """The axis signs s (E,) and zero angles o (E,) per motion that turn A's signed parameters into
-    B's with the fewest mismatches, or None when the chains have different numbers of motions.
+def guess_relation(lines_a: ChainLines, pa: DHParameters, pb: DHParameters, tol: float, length: float
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """The axis signs s (E,) and zero offsets o (E,) per motion (q_B = s q_A + o) that turn A's signed
+    parameters ``pa`` into B's ``pb`` with the fewest mismatches.
 
     Multiplying axis k by s_k multiplies d_k by s_k, a normal x_k = z_k x z_{k+1} by s_k s_{k+1}
     (a normal between parallel axes keeps its direction, one between coincident axes is carried
@@ -164,14 +167,11 @@ def guess_relation(lines_a: ChainLines, lines_b: ChainLines, tol: float, length:
     O(E); the base's and the tip's z axes keep their signs.
     """
     E = len(lines_a.axes)
-    if E != len(lines_b.axes):
-        return None
-    pa, pb = dh_parameters(lines_a), dh_parameters(lines_b)
     tol_len = max(tol, 1e-9) * max(1.0, length)
     tol = max(tol, 1e-9)
     zs = [np.array([0.0, 0.0, 1.0]), *lines_a.axes, lines_a.T_tip[:3, 2]]
-    parallel = [float(np.linalg.norm(np.cross(zs[k], zs[k + 1]))) <= 1e-9 for k in range(E + 1)]
-    coincident = [parallel[k] and abs(pa.a[k]) <= 1e-9 for k in range(E + 1)]
+    parallel = [float(np.linalg.norm(np.cross(zs[k], zs[k + 1]))) <= PARALLEL for k in range(E + 1)]
+    coincident = [parallel[k] and abs(pa.a[k]) <= PARALLEL for k in range(E + 1)]
     # best[(s_k, sigma_{k-1})] = (cost, signs so far, offsets so far)
     best: dict[tuple[int, int], tuple[int, list[int], list[float]]] = {(1, 1): (0, [1], [])}
     for k in range(E + 1):

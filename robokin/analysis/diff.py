@@ -163,14 +163,15 @@ def diff(a: Robot, b: Robot, *, base: str | None = None, tip: str | None = None,
     fit = fit_chains(A, B, tol=tol, samples=samples, random_state=random_state, length=length,
                      geometry_differs=table is not None and table.geometry_differs,
                      fixed_signs=table.fixed_signs if table is not None else None, fit=not long_chain,
-                     guess=_guess(lines_a, lines_b, order_b, tol, length))
+                     guess=_guess(lines_a, lines_b, table, order_b, tol, length))
     joints = tuple(JointMatch(ca.names[i], cb.names[j], kinds_a[i], kinds_b[j], int(fit.signs[k]),
                               float(fit.offsets[k]), float(ca.lower[i]), float(ca.upper[i]), float(cb.lower[j]),
                               float(cb.upper[j]))
                    for k, (i, j) in enumerate(pairs))
     ends = ((variable_line(lines_b, int(order_b[0])), variable_line(lines_a, ca.n - 1, in_tip=True))
             if ca.n else (None, None))
-    findings += relation_findings(fit, joints, ca, tol, ends, long_chain=long_chain)
+    findings += relation_findings(fit, joints, ca, tol, ends, long_chain=long_chain,
+                                  parameters_differ=any(r.differs for r in rows))
     if not fit.explained:
         findings += parameter_findings(rows)
     raw_same = fit.raw_position_error <= tol and fit.raw_rotation_error <= tol
@@ -187,13 +188,11 @@ def diff(a: Robot, b: Robot, *, base: str | None = None, tip: str | None = None,
 _TRANSFORMS = ("base_transform", "tool_transform")
 
 
-def _guess(lines_a, lines_b, order_b: np.ndarray, tol: float, length: float):  # type: ignore[no-untyped-def]
+def _guess(lines_a, lines_b, table, order_b: np.ndarray, tol: float, length: float):  # type: ignore[no-untyped-def]
     """(signs, offsets) per chain variable of A read from the axes, where each drives one motion."""
-    if not one_motion_each(lines_a, lines_b, order_b):
+    if table is None or not one_motion_each(lines_a, lines_b, order_b):
         return None
-    guess = guess_relation(lines_a, lines_b, tol, length)
-    if guess is None:
-        return None
+    guess = guess_relation(lines_a, table.params_a, table.params_b, tol, length)
     signs, offsets = np.ones(len(order_b)), np.zeros(len(order_b))
     signs[lines_a.variables], offsets[lines_a.variables] = guess
     offsets[~lines_a.revolute[np.argsort(lines_a.variables)]] = 0.0   # a prismatic zero shows in d, not theta

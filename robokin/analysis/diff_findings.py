@@ -76,19 +76,22 @@ def _limits_finding(m: JointMatch, angular: bool) -> Finding | None:
 
 
 def relation_findings(fit: Fit, joints: tuple[JointMatch, ...], ca, tol: float, lines: tuple,  # type: ignore[no-untyped-def]
-                      long_chain: bool = False) -> list[Finding]:
+                      long_chain: bool = False, parameters_differ: bool = True) -> list[Finding]:
     """The findings of a fit: transforms, signs, offsets and limits, or why FK differs.
 
     ``lines``: (B's first joint's line in B's base frame, A's last joint's line in A's tip frame),
-    each (unit direction, point, revolute) or None. ``long_chain``: no relation was sought.
+    each (unit direction, point, revolute) or None. ``long_chain``: no relation was sought;
+    ``parameters_differ``: the DH-like parameters differ whatever the axis directions.
     """
     out: list[Finding] = []
     if not fit.explained:
         if fit.geometry:
             why = "the joint axes are placed differently (the parameters below)"
         elif long_chain:
-            why = (f"the chains have {len(joints)} joint variables; no base or tool transform, axis signs and "
-                   f"zero offsets are sought beyond {MAX_FIT_JOINTS}; the parameters below")
+            why = (f"the chains have {len(joints)} joint variables, and beyond {MAX_FIT_JOINTS} no base or tool "
+                   "transform, axis signs and zero offsets are fitted; "
+                   + ("the parameters below differ" if parameters_differ else "their DH-like parameters agree "
+                      "whatever the axis directions, so axis directions or zero angles differ"))
         else:
             why = (f"still {fit.position_error:.3g} m, {fit.rotation_error:.3g} rad after the best fit of a base and "
                    "tool transform, axis signs and zero offsets")

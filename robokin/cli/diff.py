@@ -35,10 +35,14 @@ def diff(
                                                               "name.")] = False,
     allow_base_offset: Annotated[bool, typer.Option(
         "--allow-base-offset", help="Constant base and tool transforms do not count as a difference.")] = False,
-    samples: Annotated[int, typer.Option("--samples", min=1, help="Random configurations compared.")] = 64,
+    samples: Annotated[int, typer.Option("--samples", min=1, max=100_000, help="Random configurations compared.")
+                       ] = 64,
     random_state: Annotated[int, typer.Option("--random-state", min=0, help="Seeds the configurations.")] = 0,
     notes: Annotated[bool, typer.Option("--notes/--no-notes", help="Also list links and fixed joints present in one "
                                                                    "file only.")] = False,
+    parameters: Annotated[bool | None, typer.Option(
+        "--parameters/--no-parameters", help="Print the DH-like parameters of both chains (default: when they "
+                                             "explain why FK differs).", show_default=False)] = None,
     format: Annotated[DiffFormat, typer.Option("--format", "-f")] = DiffFormat.text,
     package_path: PackagePathOpt = None,
     arg: XacroArgOpt = None,
@@ -55,7 +59,7 @@ def diff(
     if format is DiffFormat.json:
         print_json(report_json(report, str(a), str(b)))
     else:
-        _print_text(report, str(a), str(b), notes)
+        _print_text(report, str(a), str(b), notes, parameters)
     if not report.same:
         raise typer.Exit(1)
 
@@ -82,10 +86,28 @@ def report_json(report: DiffReport, path_a: str, path_b: str) -> dict[str, Any]:
                     "limits_a": limits(m.lower_a, m.upper_a), "limits_b": limits(m.lower_b, m.upper_b)}
                    for m in report.joints],
         "findings": [{"kind": f.kind, "counts": f.counts, "message": f.message, **f.data} for f in report.findings],
+        "parameters": [{"row": r.index, "label": r.label, "joint_a": r.joint_a, "joint_b": r.joint_b, "a": r.a,
+                        "b": r.b, "differs": list(r.differs)} for r in report.parameters],
     }
 
 
-def _print_text(report: DiffReport, path_a: str, path_b: str, notes: bool) -> None:
+def _parameter_table(report: DiffReport) -> list[str]:
+    """The rows of the DH-like parameter table as text: A | B per parameter, * where they differ."""
+    def cell(row: Any, name: str) -> str:
+        if name not in row.a:
+            return ""
+        angle = name in ("theta", "alpha")
+        va, vb = ((math.degrees(v) if angle else v) if abs(v) > 1e-9 else 0.0 for v in (row.a[name], row.b[name]))
+        return f"{va:.6g} | {vb:.6g}" + (" *" if name in row.differs else "")
+
+    names = ("d", "theta", "a", "alpha")
+    cells = [[row.label] + [cell(row, n) for n in names] for row in report.parameters]
+    head = ["", "d [m]", "theta [deg]", "a [m]", "alpha [deg]"]
+    widths = [max(len(r[i]) for r in [head, *cells]) for i in range(len(head))]
+    return ["  " + "  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip() for r in [head, *cells]]
+
+
+def _print_text(report: DiffReport, path_a: str, path_b: str, notes: bool, parameters: bool | None = None) -> None:
     from rich.markup import escape
 
     out = console()
@@ -104,14 +126,24 @@ def _print_text(report: DiffReport, path_a: str, path_b: str, notes: bool) -> No
         out.print("  [dim]note[/]    " + escape(f.message))
     if hidden and not notes:
         out.print(escape(f"  ({len(hidden)} links or fixed joints are in one file only; --notes lists them)"))
+    # by default where they explain why FK differs, or show (by position) chains whose names do not match
+    unexplained = any(f.kind == "parameter" for f in report.findings) or not report.joints
+    if report.parameters and (parameters or (parameters is None and unexplained)):
+        out.print(escape("DH-like parameters at zero, A | B (signs follow each file's axis directions; * differs "
+                         "whatever the directions):"))
+        for line in _parameter_table(report):
+            out.print(escape(line))
     raw = f"{report.raw_position_error:.3g} m, {report.raw_rotation_error:.3g} rad"
     if report.same:
         after = ("" if report.raw_position_error <= report.tolerance and report.raw_rotation_error <= report.tolerance
                  else f" after the base and tool transforms (FK directly: {raw})")
         out.print(f"[bold green]the same[/]: FK agrees to {report.tolerance:g}{escape(after)}")
     elif math.isfinite(report.raw_position_error):
-        out.print(f"[bold red]different[/]: FK directly differs by up to {escape(raw)}; after the relation above: "
-                  f"{report.position_error:.3g} m, {report.rotation_error:.3g} rad")
+        related = (report.position_error, report.rotation_error) != (report.raw_position_error,
+                                                                      report.raw_rotation_error)
+        after = (f"; after the relation above: {report.position_error:.3g} m, {report.rotation_error:.3g} rad"
+                 if related else "")
+        out.print(f"[bold red]different[/]: FK directly differs by up to {escape(raw)}{after}")
     else:
         out.print("[bold red]different[/]: the chains cannot be compared")
 

@@ -186,14 +186,14 @@ def test_a_zero_offset_on_a_middle_joint_is_found_with_its_value(tmp_path: Path)
     assert not _kinds(report, "axis_sign", "base_transform", "tool_transform")
 
 
-def test_different_link_lengths_are_named_by_the_pair_of_axes(tmp_path: Path) -> None:
+def test_different_link_lengths_are_named_by_the_distance_between_the_axes(tmp_path: Path) -> None:
     text = (ROBOTS / "ur5.dh.yaml").read_text().replace("a: -0.39225", "a: -0.4")
     (tmp_path / "b.dh.yaml").write_text(text)
     report = diff(robokin.load(ROBOTS / "ur5.dh.yaml"), robokin.load(tmp_path / "b.dh.yaml"))
     assert not report.same
-    (geo,) = _kinds(report, "geometry")
-    assert geo.data["joints_b"] == ["elbow_joint", "wrist_1_joint"]
-    assert geo.data["distance"] == pytest.approx([0.39225, 0.4], abs=1e-12)
+    (geo,) = _kinds(report, "parameter")
+    assert (geo.data["parameter"], geo.data["row"], geo.data["joint_b"]) == ("a", 3, "elbow_joint")
+    assert [geo.data["a"], geo.data["b"]] == pytest.approx([0.39225, 0.4], abs=1e-12)
     assert _kinds(report, "fk")
 
 
@@ -206,3 +206,29 @@ def test_renamed_joints_match_by_order_only(tmp_path: Path) -> None:
     by_order = diff(a, b, tip="flange", by_order=True)
     assert by_order.same, [f.message for f in by_order.findings if f.counts]
     assert [m.b for m in by_order.joints] == ["r_" + m.a for m in by_order.joints]
+
+
+@settings(max_examples=6, deadline=None)
+@given(signs=st.lists(st.sampled_from([1, -1]), min_size=6, max_size=6),
+       offsets=st.lists(st.sampled_from([0.0, 0.0, 0.4, -1.1, math.pi / 2]), min_size=4, max_size=4),
+       shift=st.lists(st.floats(-1, 1), min_size=6, max_size=6))
+def test_ur5_flips_offsets_and_base_are_explained_with_its_parallel_axes(signs, offsets, shift) -> None:  # type: ignore[no-untyped-def]
+    """The UR5's three parallel axes carry their offsets along the axes to the next one: what the
+    parameter table calls invariant must stay so under flips, moved zeros and a base shift, or the
+    fit would be skipped and FK called different."""
+    import tempfile
+
+    names = ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint",
+             "wrist_3_joint"]
+    flip = tuple(n for n, s in zip(names, signs) if s < 0)
+    with tempfile.TemporaryDirectory() as tmp:
+        b = robokin.load(_edit(ROBOTS / "ur5.urdf", Path(tmp) / "b.urdf", flip=flip,
+                               offsets=dict(zip(names[1:5], offsets)), base=(shift[:3], shift[3:])))
+    a = robokin.load(ROBOTS / "ur5.urdf")
+    report = diff(a, b, tip="tool0")
+    assert not _kinds(report, "fk", "parameter"), [f.message for f in report.findings]
+    q = np.random.default_rng(5).uniform(-2.5, 2.5, (20, 6))
+    s = np.array([m.sign for m in report.joints])
+    o = np.array([m.offset for m in report.joints])
+    T_B = b.fk(q * s + o, link="tool0", base="world")
+    assert np.abs(T_B - report.X @ a.fk(q, link="tool0") @ report.Y).max() < 1e-9
