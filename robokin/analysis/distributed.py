@@ -27,7 +27,44 @@ from typing import Any
 
 from ..errors import MissingDependencyError, RobokinError
 
-__all__ = ["require_distributed", "open_client", "map_ordered", "portable", "worker_threads"]
+__all__ = ["require_distributed", "open_client", "map_ordered", "portable", "worker_threads", "max_workers",
+           "WORKER_MEMORY"]
+
+#: what a local worker process costs at least [bytes] (measured: 4 workers took 626 MB)
+WORKER_MEMORY = 256 * 2**20
+
+
+def _available_memory() -> int | None:
+    """MemAvailable of /proc/meminfo [bytes], or the free physical pages; None when unknown."""
+    import os
+
+    try:
+        with open("/proc/meminfo", encoding="ascii") as fh:
+            for line in fh:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except (OSError, ValueError, IndexError):
+        pass
+    try:
+        return int(os.sysconf("SC_AVPHYS_PAGES")) * int(os.sysconf("SC_PAGE_SIZE"))
+    except (OSError, ValueError, AttributeError):
+        return None
+
+
+def max_workers() -> int:
+    """The most local workers this machine holds: four per CPU this process may run on, and no
+    more than the available memory gives :data:`WORKER_MEMORY` each (at least 1)."""
+    import os
+
+    try:
+        cpus = len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        cpus = os.cpu_count() or 1
+    limit = 4 * cpus
+    memory = _available_memory()
+    if memory is not None:
+        limit = min(limit, memory // WORKER_MEMORY)
+    return max(1, int(limit))
 
 
 def require_distributed(feature: str = "running on a Dask cluster") -> Any:
@@ -64,6 +101,9 @@ def open_client(address: str | None = None, workers: int | None = None, *,
     if workers is not None:
         if workers < 1:
             raise RobokinError(f"--workers must be at least 1, not {workers}")
+        if workers > max_workers():
+            raise RobokinError(f"--workers {workers:,} is more than this machine holds: at most {max_workers()} "
+                               f"(four per CPU, {WORKER_MEMORY // 2**20} MiB of available memory each)")
         import logging
 
         import dask

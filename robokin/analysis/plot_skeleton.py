@@ -121,8 +121,11 @@ def plot_skeleton(robot: Robot, q: Any, path: str | os.PathLike[str], *, base: s
     sk = skeleton(robot, q, base=base, frames=frames)
     fig = new_figure(7.0, 6.5)
     ax = fig.add_subplot(projection="3d")
-    for _, _, a, b in sk.segments:
-        ax.plot(*zip(a, b), color="0.25", linewidth=3.0, solid_capstyle="round")
+    if sk.segments:   # one collection: a line per segment costs milliseconds each on a long chain
+        from mpl_toolkits.mplot3d.art3d import Line3DCollection
+
+        lines = np.array([(a, b) for _, _, a, b in sk.segments])
+        ax.add_collection3d(Line3DCollection(lines, colors="0.25", linewidths=3.0, capstyle="round"))
     origins = np.array([T[:3, 3] for T in sk.poses.values()])
     ax.scatter(*origins.T, color="0.1", s=14, depthshade=False)
     arrow = 0.12 * sk.size
@@ -138,8 +141,6 @@ def plot_skeleton(robot: Robot, q: Any, path: str | os.PathLike[str], *, base: s
         T = sk.poses[name]
         for i in range(3):
             ax.quiver(*T[:3, 3], *(T[:3, i] * triad), color=_AXIS_COLORS[i], linewidth=1.2, arrow_length_ratio=0.2)
-        if labels:
-            ax.text(*(T[:3, 3] + 0.02 * sk.size), name, fontsize=7)
     centre = (origins.max(axis=0) + origins.min(axis=0)) / 2
     half = 0.55 * sk.size + triad
     ax.set_xlim(centre[0] - half, centre[0] + half)
@@ -155,5 +156,9 @@ def plot_skeleton(robot: Robot, q: Any, path: str | os.PathLike[str], *, base: s
         ax.legend(loc="upper left", fontsize="small")
     base_name = base or robot.compiled.link_names[0]
     ax.set_title(f"{robot.name}: skeleton in {base_name} (frames: x red, y green, z blue)", fontsize="medium")
+    if labels and sk.frames:
+        from ._plot_labels import place_labels
+
+        place_labels(fig, ax, [(name, sk.poses[name][:3, 3]) for name in sk.frames])
     save_figure(fig, path, protect=protect)
     return fig

@@ -13,7 +13,7 @@ a fixed set of orientations by batch IK (:mod:`.workspace_dexterous`).
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -28,6 +28,8 @@ from .workspace_sampling import (
     WorkspaceSpec,
     chain_variables,
     chunk_count,
+    chunk_size_for,
+    path_motions,
     pilot,
     reach_bound,
     run_chunks,
@@ -37,7 +39,8 @@ from .workspace_sampling import (
 if TYPE_CHECKING:
     from ..model import Robot
 
-__all__ = ["Workspace", "workspace", "default_voxel", "CHUNK_SIZE", "CHUNKS_PER_TASK"]
+__all__ = ["Workspace", "workspace", "default_voxel", "default_samples", "CHUNK_SIZE", "CHUNKS_PER_TASK",
+           "MAX_SAMPLES", "MAX_ORIENTATIONS", "MAX_IK_ATTEMPTS"]
 
 #: samples per chunk: one batched FK call; its arrays (a few MB) are all the samples ever held
 CHUNK_SIZE = 65_536
@@ -45,6 +48,15 @@ CHUNK_SIZE = 65_536
 CHUNKS_PER_TASK = 4
 #: voxel centres per IK task of the reachability map
 VOXELS_PER_IK_TASK = 256
+#: IK targets (voxels x orientations) per task at most: what one task holds is bounded
+TARGETS_PER_IK_TASK = 65_536
+#: the default sample count, and the work it may cost: samples x motions of the chain
+DEFAULT_SAMPLES = 1_000_000
+DEFAULT_WORK = 30_000_000
+#: the largest counts asked for (10^10 samples: about 20 minutes for a 6-joint arm on two cores)
+MAX_SAMPLES = 10**10
+MAX_ORIENTATIONS = 10_000
+MAX_IK_ATTEMPTS = 10_000
 
 #: progress(phase, done, total): phase "samples" (done samples) or "orientations" (done voxels)
 Progress = Callable[[str, int, int], None]
@@ -150,12 +162,19 @@ class Workspace:
         save_npz(self, path, protect=protect)
 
 
-def _tasks(total_chunks: int) -> list[tuple[int, ...]]:
-    return [tuple(range(i, min(i + CHUNKS_PER_TASK, total_chunks)))
-            for i in range(0, total_chunks, CHUNKS_PER_TASK)]
+def _tasks(total_chunks: int) -> Iterator[tuple[int, ...]]:
+    """The chunk indices of each task, made as they are submitted (10^10 samples are 38,147 tasks)."""
+    for i in range(0, total_chunks, CHUNKS_PER_TASK):
+        yield tuple(range(i, min(i + CHUNKS_PER_TASK, total_chunks)))
 
 
-def workspace(robot: Robot, tip: str, *, base: str | None = None, samples: int = 1_000_000,
+def default_samples(motions: int) -> int:
+    """10^6 samples, or fewer on a chain so long that they would cost more than
+    :data:`DEFAULT_WORK` motion evaluations (at least 1,000)."""
+    return int(min(DEFAULT_SAMPLES, max(1_000, DEFAULT_WORK // max(1, motions))))
+
+
+def workspace(robot: Robot, tip: str, *, base: str | None = None, samples: int | None = None,
               voxel: float | None = None, random_state: int = 0,
               limits: Mapping[str, tuple[float, float]] | None = None,
               manipulability_share: float = 0.125, dexterous: bool = False, orientations: int = 50,
@@ -167,7 +186,8 @@ def workspace(robot: Robot, tip: str, *, base: str | None = None, samples: int =
         robot: the robot.
         tip: the link whose origin is tracked.
         base: the frame positions are expressed in (None: the root link).
-        samples: configurations to sample, uniform within the limits.
+        samples: configurations to sample, uniform within the limits, at most :data:`MAX_SAMPLES`
+            (None: :func:`default_samples`, 10^6 but on chains of more than 30 motions).
         voxel: voxel edge [m]; None for :func:`default_voxel` of the bound of the reach.
         random_state: the seed (chunk i draws from ``default_rng([random_state, i])``).
         limits: sampling ranges that replace the joint limits, name -> (lower, upper) [rad, m];
@@ -188,8 +208,18 @@ def workspace(robot: Robot, tip: str, *, base: str | None = None, samples: int =
             limits, bad counts or sizes.
     """
     cr = robot.compiled
+    notes = []
+    if samples is None:
+        motions = path_motions(cr, tip, base)
+        samples = default_samples(motions)
+        if samples < DEFAULT_SAMPLES:
+            notes.append(f"{samples:,} samples, not {DEFAULT_SAMPLES:,}: the chain has {motions:,} joints "
+                         f"(--samples sets the number)")
     if samples < 1:
         raise RobokinError(f"--samples must be at least 1, not {samples}")
+    if samples > MAX_SAMPLES:
+        raise RobokinError(f"--samples {samples:.3g} is more than robokin samples: at most {MAX_SAMPLES:.0e} "
+                           "(about 20 minutes for a 6-joint arm on two cores)")
     if random_state < 0:
         raise RobokinError(f"--random-state must be a non-negative integer, not {random_state}")
     if not 0.0 <= manipulability_share <= 1.0:
@@ -198,6 +228,10 @@ def workspace(robot: Robot, tip: str, *, base: str | None = None, samples: int =
     if dexterous:
         if orientations < 1:
             raise RobokinError(f"--orientations must be at least 1, not {orientations}")
+        for flag, value, most in (("--orientations", orientations, MAX_ORIENTATIONS),
+                                  ("--ik-attempts", ik_attempts, MAX_IK_ATTEMPTS)):
+            if value > most:
+                raise RobokinError(f"{flag} {value:,} is more than the map can use: at most {most:,}")
         if ik is None and solver != "auto":
             from ..ik.registry import get_backend
 
@@ -215,17 +249,16 @@ def workspace(robot: Robot, tip: str, *, base: str | None = None, samples: int =
         voxel = default_voxel(bound, grid_dim)
     grid = grid_for(bound, voxel, shape.flat, shape.layer)
     spec = WorkspaceSpec(tip, base, cr.dof, variables, tuple(lower.tolist()), tuple(upper.tolist()), samples,
-                         CHUNK_SIZE, random_state, grid, manipulability_share)
+                         chunk_size_for(cr.dof, CHUNK_SIZE), random_state, grid, manipulability_share)
 
     total = Accumulator(grid)
     shared = (robot, spec)
-    for part in map_ordered(run_chunks, _tasks(chunk_count(samples, CHUNK_SIZE)), client=client, shared=shared):
+    for part in map_ordered(run_chunks, _tasks(chunk_count(samples, spec.chunk_size)), client=client, shared=shared):
         total.merge(part)
         if progress is not None:
             progress("samples", total.samples, samples)
 
     occupied = total.counts > 0
-    notes = []
     dim = min(grid.dimension, shape.position_rank)
     if dim < grid.dimension:
         reachable = Measure(dim, 0.0, 0.0, int(occupied.sum()), 0, 0.0, grid.cell)
@@ -258,7 +291,8 @@ def _dexterous(robot: Robot, spec: WorkspaceSpec, occupied: np.ndarray, orientat
     grid = spec.grid
     keys = np.flatnonzero(occupied)
     centres = grid.centres(keys)
-    block = max(1, min(VOXELS_PER_IK_TASK, -(-len(keys) // (4 * worker_threads(client)))))
+    block = max(1, min(VOXELS_PER_IK_TASK, TARGETS_PER_IK_TASK // len(orientations),
+                       -(-len(keys) // (4 * worker_threads(client)))))
     tasks = [centres[i:i + block] for i in range(0, len(keys), block)]
     shared = (robot, spec.tip, spec.base, ik, orientations)
     reached = np.zeros(len(keys), dtype=np.int64)

@@ -29,13 +29,17 @@ if TYPE_CHECKING:
     from ..kinematics import CompiledRobot
     from ..model import Robot
 
-__all__ = ["WorkspaceSpec", "chain_variables", "sampling_ranges", "reach_bound", "chunk_count",
-           "chunk_configurations", "run_chunks", "Pilot", "pilot"]
+__all__ = ["WorkspaceSpec", "chain_variables", "sampling_ranges", "reach_bound", "chunk_count", "chunk_size_for",
+           "chunk_configurations", "run_chunks", "Pilot", "pilot", "path_motions"]
 
 #: the stream of the pilot sample (flatness, ranks); chunk streams are [random_state, i], i < 2**63
 _PILOT_STREAM = 2**64 - 1
 _PILOT_SAMPLES = 4096
 _RANK_SAMPLES = 64
+#: the largest configuration array a chunk or the pilot holds [floats]: (samples, dof) of doubles
+_Q_FLOATS = 2**22
+#: Jacobian columns per chunk for the manipulability mean: samples x chain variables
+_MANIPULABILITY_COLUMNS = 2**18
 
 
 @dataclass(frozen=True)
@@ -146,6 +150,20 @@ def chunk_count(samples: int, chunk_size: int) -> int:
     return -(-samples // chunk_size)
 
 
+def chunk_size_for(dof: int, chunk_size: int) -> int:
+    """``chunk_size``, or less for robots so large that a chunk's configurations, (n, dof) doubles,
+    would pass 32 MiB: a power of two, at least 16 (deterministic: the spec carries it)."""
+    size = chunk_size
+    while size > 16 and size * dof > _Q_FLOATS:
+        size //= 2
+    return size
+
+
+def path_motions(cr: CompiledRobot, tip: str, base: str | None) -> int:
+    """The number of elementary motions between base and tip: the cost of one FK [motions]."""
+    return sum(len(cr.links[i].motions) for i in path_links(cr, tip, base))
+
+
 def chunk_configurations(spec: WorkspaceSpec, index: int) -> np.ndarray:
     """The configurations of chunk ``index``, shape (n, dof) [rad, m]; unsampled variables 0.
 
@@ -187,20 +205,28 @@ def run_chunks(robot: Robot, spec: WorkspaceSpec, chunks: Sequence[int]) -> Part
     Returns:
         The voxels these chunks touched, with their counts and manipulability sums.
     """
-    from ..kinematics import manipulability
+    from ._long_chain import yoshikawa
 
     acc = _scratch_accumulator(spec.grid)
+    per_chunk = max(1, _MANIPULABILITY_COLUMNS // max(1, len(spec.variables)))
     for index in chunks:
         Q = chunk_configurations(spec, index)
         # always the compiled kernel: the fastest, and the same arithmetic in every process (the
         # default picks by what the process has loaded, and a cluster's grid must equal the local one)
         T = robot.fk(Q, link=spec.tip, base=spec.base, compiled=True)
         keys = acc.add_points(T[:, 0, 3], T[:, 1, 3], T[:, 2, 3])
-        m = int(round(len(Q) * spec.manipulability_share))
+        m = min(int(round(len(Q) * spec.manipulability_share)), per_chunk)
         if m:
-            w = manipulability(robot, Q[:m], spec.tip, base=spec.base)
-            acc.add_manipulability(keys[:m], np.atleast_1d(w))
+            acc.add_manipulability(keys[:m], yoshikawa(robot, Q[:m], spec.tip, spec.base))
     return acc.take_partial()
+
+
+def _singular_values(J: np.ndarray) -> np.ndarray:
+    """Singular values of (N, 3, n) matrices, shape (N, min(3, n)): those of the triangle R of
+    J^T = Q R when n > 3, which costs O(n) where the SVD of a 3 x n matrix can cost far more."""
+    if J.shape[-1] > 3:
+        J = np.swapaxes(np.linalg.qr(np.swapaxes(J, 1, 2), mode="r"), 1, 2)
+    return np.linalg.svd(J, compute_uv=False)
 
 
 @dataclass(frozen=True)
@@ -230,21 +256,26 @@ def pilot(robot: Robot, tip: str, base: str | None, variables: Sequence[int], lo
           upper: np.ndarray, random_state: int, reach: float) -> Pilot:
     """Sample a few thousand configurations (their own stream of ``random_state``) to find flat
     axes and the ranks of the position and rotation Jacobians."""
+    from ._long_chain import jacobians
+
     cr = robot.compiled
     rng = np.random.default_rng([random_state, _PILOT_STREAM])
-    Q = np.zeros((_PILOT_SAMPLES, cr.dof))
-    Q[:, list(variables)] = rng.uniform(lower, upper, size=(_PILOT_SAMPLES, len(variables)))
+    # 4096 samples, fewer on chains of more than 512 motions (each costs a whole FK)
+    motions = max(1, path_motions(cr, tip, base))
+    count = chunk_size_for(cr.dof, max(_RANK_SAMPLES, min(_PILOT_SAMPLES, 2**21 // motions)))
+    Q = np.zeros((count, cr.dof))
+    Q[:, list(variables)] = rng.uniform(lower, upper, size=(count, len(variables)))
     T = robot.fk(Q, link=tip, base=base, compiled=True)
     p = T[:, :3, 3]
     scale = max(1.0, reach)
     extent = p.max(axis=0) - p.min(axis=0)
     flat = tuple(bool(e <= 1e-9 * scale) for e in extent)
     layer = tuple(float(c) for c in p.mean(axis=0))
-    J = robot.jacobian(Q[:_RANK_SAMPLES], link=tip, base=base)
+    J = jacobians(robot, Q[:_RANK_SAMPLES], tip, base)
     tol = 1e-9 * scale
-    s_v = np.linalg.svd(J[:, :3, :], compute_uv=False)
+    s_v = _singular_values(J[:, :3, :])
     position_rank = int((s_v > tol).sum(axis=-1).max()) if s_v.size else 0
-    s_w = np.linalg.svd(J[:, 3:, :], compute_uv=False)
+    s_w = _singular_values(J[:, 3:, :])
     rotation_rank = int((s_w > 1e-9).sum(axis=-1).max()) if s_w.size else 0
     axis = None
     if rotation_rank == 1:  # every rotation axis parallel, so the axis never turns: the span's direction

@@ -76,7 +76,9 @@ def workspace(
     file: FileArg,
     tip: Annotated[str, typer.Option("--tip", help="The link whose workspace is sampled.", show_default=False)],
     base: Annotated[str | None, typer.Option("--base", help="Express positions in this link's frame.")] = None,
-    samples: Annotated[str, typer.Option("--samples", "-n", help="Configurations to sample (1e7 works).")] = "1000000",
+    samples: Annotated[str | None, typer.Option(
+        "--samples", "-n", help="Configurations to sample, at most 1e10 (default 1e6; fewer on chains of more than 30 "
+                                "joints).", show_default=False)] = None,
     voxel: Annotated[float | None, typer.Option(
         "--voxel", help="Voxel edge (m); default: the reach over 20 (over 50 for a planar arm).")] = None,
     plot: Annotated[Path | None, typer.Option("--plot", help="Write a picture: OUT.png or OUT.svg.")] = None,
@@ -109,7 +111,7 @@ def workspace(
     from ..analysis.distributed import open_client
     from ..analysis.workspace import workspace as run
 
-    n = parse_count(samples, "--samples")
+    n = parse_count(samples, "--samples") if samples is not None else None
     for out_path, suffixes, flag in ((plot, (".png", ".svg"), "--plot"), (output, (".npz",), "--output")):
         if out_path is not None and out_path.suffix.lower() not in suffixes:
             raise UsageError(f"{flag} {out_path}: expected a {' or '.join(suffixes)} file")
