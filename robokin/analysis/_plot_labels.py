@@ -4,8 +4,8 @@ Each label's point is projected to the screen at the final view; labels are plac
 from the top of the picture down, at the first of a ring of candidate offsets (right, left, above,
 below, the diagonals; nearer rings first) whose text box meets no label already placed nor any
 labelled point, and joined to their point by a thin leader when they sit away from it. Where every
-candidate collides, the one that overlaps least is taken. Text boxes are estimated from the font
-size (0.6 em per character, 1.2 em high), which is close for the default sans-serif font.
+candidate collides, the one that overlaps least is taken. Text boxes are measured by the
+renderer that draws them, with a margin.
 """
 
 from __future__ import annotations
@@ -21,15 +21,16 @@ __all__ = ["place_labels"]
 _RINGS = (6.0, 16.0, 30.0, 48.0, 70.0, 96.0)               # offset radii [pt]
 _ANGLES = (0.0, 180.0, 30.0, -30.0, 150.0, -150.0, 90.0, -90.0, 60.0, -60.0, 120.0, -120.0)   # [deg]
 _DOT = 3.0                                                 # half size of a labelled point [pt]
+_GAP = 2.0                                                 # kept between two labels' text [pt]
 
 
 def _box(x: float, y: float, w: float, h: float, angle: float) -> tuple[float, float, float, float]:
     """(x0, y0, x1, y1) of a text box whose anchor side faces the point at offset (x, y)."""
     c = math.cos(math.radians(angle))
     if c > 0.3:
-        x0 = x
+        x0 = x - _GAP
     elif c < -0.3:
-        x0 = x - w
+        x0 = x - w + _GAP
     else:
         x0 = x - w / 2
     y0 = y - h / 2
@@ -45,11 +46,14 @@ def _overlap(a: tuple[float, float, float, float], b: tuple[float, float, float,
 def place_labels(fig: Any, ax: Any, items: Sequence[tuple[str, np.ndarray]], fontsize: float = 7.0) -> list[Any]:
     """Annotate ``ax`` (a 3-D axes whose view and limits are final) with (text, point (3,) [data])
     pairs; returns the annotations."""
+    from matplotlib.font_manager import FontProperties
     from mpl_toolkits.mplot3d import proj3d
 
-    fig.canvas.draw()   # the layout (constrained) and the projection of the final picture
+    fig.draw_without_rendering()   # the layout (constrained) and the projection of the final picture
     M = ax.get_proj()
     per_point = 72.0 / fig.dpi
+    renderer = fig.canvas.get_renderer()
+    font = FontProperties(size=fontsize)
     anchors = []
     for text, p in items:
         x2, y2, _ = proj3d.proj_transform(float(p[0]), float(p[1]), float(p[2]), M)
@@ -58,7 +62,8 @@ def place_labels(fig: Any, ax: Any, items: Sequence[tuple[str, np.ndarray]], fon
     taken = [(sx - _DOT, sy - _DOT, sx + _DOT, sy + _DOT) for _, _, sx, sy in anchors]
     out = []
     for text, xy, sx, sy in sorted(anchors, key=lambda a: (-a[3], a[2])):
-        w, h = 0.6 * fontsize * len(text), 1.2 * fontsize
+        w, h, _ = renderer.get_text_width_height_descent(text, font, ismath=False)
+        w, h = w * per_point + 2 * _GAP, h * per_point + 2 * _GAP    # [pt], with a gap all round
         best = None
         for radius in _RINGS:
             for angle in _ANGLES:

@@ -18,8 +18,9 @@ if TYPE_CHECKING:
 
 __all__ = ["AnalyticBackend", "DEFAULT_FREE_STEP", "free_values", "branch_labels"]
 
-#: spacing of the free joint's sweep [rad] unless ``free_step`` is given
+#: spacing of the free joint's sweep [rad] unless ``free_step`` is given, and the finest allowed
 DEFAULT_FREE_STEP = 0.1
+MIN_FREE_STEP = 1e-4
 _SIDES = (("left", "right"), ("up", "down"), ("no flip", "flip"))
 
 
@@ -35,10 +36,13 @@ def branch_labels(family: Family) -> np.ndarray:
     return np.array(out, dtype=object)
 
 
-def free_values(lower: float, upper: float, step: float) -> np.ndarray:
-    """The sweep of a free joint [rad]: lower, lower + step, ... up to upper ([-pi, pi) where unbounded)."""
+def free_values(lower: float, upper: float, step: float, period: float = 2 * math.pi) -> np.ndarray:
+    """The sweep of a free joint [rad]: lower, lower + step, ... up to upper ([-pi, pi) where unbounded),
+    and over one turn (``period``) at most: the kernels count the 2 pi copies within the limits."""
     if not (math.isfinite(lower) and math.isfinite(upper)):
         lower, upper = -math.pi, math.pi - 1e-12
+    if math.isfinite(period) and period > 0 and upper - lower >= period:
+        upper = lower + period * (1.0 - 1e-12)
     count = int(math.floor((upper - lower) / step + 1e-9)) + 1
     return lower + step * np.arange(count)
 
@@ -64,6 +68,9 @@ def _free_step(problem: IKProblem) -> float:
         value = math.nan
     if not (math.isfinite(value) and value > 0):
         raise ModelError(f"free_step must be a positive angle [rad], not {step!r}")
+    if value < MIN_FREE_STEP:
+        raise ModelError(f"free_step {value:g} rad is finer than the sweep allows: at least {MIN_FREE_STEP:g} rad "
+                         f"({math.ceil(2 * math.pi / MIN_FREE_STEP):,} values a turn)")
     return value
 
 
@@ -103,7 +110,7 @@ class AnalyticBackend(Backend):
         sweep = _NO_SWEEP
         if family.free >= 0:
             v = ch.var[family.free]
-            sweep = free_values(problem.lower[v], problem.upper[v], _free_step(problem))
+            sweep = free_values(problem.lower[v], problem.upper[v], _free_step(problem), float(prep.period[v]))
         first = sweep if problem.all_solutions else _NO_SWEEP
         base_x, base_code, base_count = _pass1(K, geometry, seeds, first, tol, family, N, n)
         if family.free >= 0 and not problem.all_solutions:
