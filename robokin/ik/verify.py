@@ -86,6 +86,8 @@ def verify(problem: IKProblem, x: np.ndarray, target_index: np.ndarray
     ok = np.empty(M, dtype=np.bool_)
     pos, rot = np.empty(M), np.empty(M)
     c = np.ascontiguousarray
+    if M > _SERIAL_UP_TO:   # many candidates (every copy of every solution): worth the compiled code
+        problem.kernels.escalate()
     kernel = "check_parallel" if M > _SERIAL_UP_TO else "check_serial"
     problem.kernels.call(
         "robokin.ik._verify_kernel", kernel, c(x, dtype=float), c(target_index, dtype=np.int64),

@@ -25,15 +25,15 @@ def test_a_narrow_range_is_swept_as_before() -> None:
     assert len(free_values(-math.inf, math.inf, 0.1)) == 63
 
 
-def _planar4(tmp_path: Path, limit: float) -> Path:
-    parts = ['<robot name="p4">', '<link name="l0"/>']
-    for i in range(4):
+def _planar4(tmp_path: Path, limit: float, joints: int = 4) -> Path:
+    parts = [f'<robot name="p{joints}">', '<link name="l0"/>']
+    for i in range(joints):
         parts.append(f'<link name="l{i + 1}"/><joint name="j{i}" type="revolute"><parent link="l{i}"/>'
                      f'<child link="l{i + 1}"/><origin xyz="{0.0 if i == 0 else 0.3} 0 0"/><axis xyz="0 0 1"/>'
                      f'<limit lower="{-limit}" upper="{limit}" effort="1" velocity="1"/></joint>')
-    parts.append('<link name="tool"/><joint name="t" type="fixed"><parent link="l4"/><child link="tool"/>'
+    parts.append(f'<link name="tool"/><joint name="t" type="fixed"><parent link="l{joints}"/><child link="tool"/>'
                  '<origin xyz="0.2 0 0"/></joint></robot>')
-    path = tmp_path / "p4.urdf"
+    path = tmp_path / f"p{joints}.urdf"
     path.write_text("\n".join(parts))
     return path
 
@@ -50,3 +50,27 @@ def test_a_finer_step_than_the_sweep_allows_is_one_line(tmp_path: Path) -> None:
                   "analytic", "--all", "--free-step", "1e-9")
     assert res.holds()
     assert res.code == 2 and res.stderr.count("\n") == 1 and "free_step" in res.stderr, res.stderr
+
+
+@pytest.mark.parametrize("limit", [1e3, 1e6])
+def test_huge_limits_list_at_most_max_copies_nearest_the_seed(tmp_path: Path, limit: float) -> None:
+    """+-1000 rad on three joints admit 10^8 copies of each solution (on four, a 35 TiB MemoryError),
+    and +-1e6 rad overflowed the count into 'no solution': the copies listed are capped, nearest the
+    seed."""
+    import numpy as np
+
+    import robokin
+    from robokin.ik.backends.analytic._kernel import MAX_COPIES
+
+    robot = robokin.load(_planar4(tmp_path, limit, joints=3))   # planar 3R: a closed form, no free joint
+    T = robot.fk([0.3, -0.4, 0.5], link="tool")
+    seed = np.array([100.0, -50.0, 3.0])
+    res = robokin.ik(robot, T, tip="tool", solver="analytic", all_solutions=True, seed=seed)
+    assert res.success
+    assert 0 < len(res.solutions) <= 2 * MAX_COPIES   # two elbow branches, no free joint here
+    assert np.all(np.abs(res.solutions) <= limit)
+    np.testing.assert_allclose(robot.fk(res.solutions, link="tool"), np.broadcast_to(T, (len(res.solutions), 4, 4)),
+                               atol=1e-9)
+    # the first joint's copies surround the seed's 100 rad, not the lower limit
+    assert np.all(np.abs(res.solutions[:, 0] - 100.0) < 2 * math.pi * MAX_COPIES)
+    assert np.min(np.abs(res.solutions[:, 0] - 100.0)) < math.pi

@@ -37,6 +37,9 @@ CHECK_MARGIN = 1e-6
 #: slack on the limits, as in the shared verification [rad]
 LIMIT_SLACK = 1e-10
 MAX_BASE = 8
+#: the 2 pi copies listed per solution at most (limits of +-1000 rad would give 10^12): the ones
+#: nearest the seed, joint by joint (see _window); a UR5 with +-2 pi limits has 32
+MAX_COPIES = 256
 
 
 @njit(**_OPTS)
@@ -77,13 +80,30 @@ def _copies(x, lo, hi, period, seed):
     k_near = round((seed - x) / period)
     if not (math.isfinite(lo) or math.isfinite(hi)):
         return 1, 0.0
-    k_lo = math.ceil((lo - LIMIT_SLACK - x) / period) if math.isfinite(lo) else -1e300
-    k_hi = math.floor((hi + LIMIT_SLACK - x) / period) if math.isfinite(hi) else 1e300
+    # np.ceil and np.floor stay floats: limits of 1e300 rad make k too large for an integer
+    k_lo = np.ceil((lo - LIMIT_SLACK - x) / period) if math.isfinite(lo) else -1e300
+    k_hi = np.floor((hi + LIMIT_SLACK - x) / period) if math.isfinite(hi) else 1e300
     if k_lo > k_hi:
         return 0, (k_lo if abs(k_lo - k_near) < abs(k_hi - k_near) else k_hi)
     k = min(max(k_near, k_lo), k_hi)
-    count = 1 if not (math.isfinite(lo) and math.isfinite(hi)) else int(k_hi - k_lo) + 1
+    count = 1 if not (math.isfinite(lo) and math.isfinite(hi)) else int(min(k_hi - k_lo, MAX_COPIES)) + 1
     return count, k
+
+
+@njit(**_OPTS)
+def _window(x, lo, hi, period, budget):
+    """(first, count): the copies x + k period within [lo, hi] that are listed, at most ``budget``
+    of them: all of them from the lowest, or, where there are more, the ``budget`` nearest x (the
+    copy nearest the seed). x is an admissible copy; 1 where a limit is infinite."""
+    if not (math.isfinite(lo) and math.isfinite(hi)):
+        return x, 1
+    k_lo = np.ceil((lo - LIMIT_SLACK - x) / period)
+    k_hi = np.floor((hi + LIMIT_SLACK - x) / period)
+    total = k_hi - k_lo + 1.0
+    if total <= budget:
+        return x + k_lo * period, int(total)
+    start = max(k_lo, min(-(budget // 2), k_hi - budget + 1))
+    return x + start * period, int(budget)
 
 
 @njit(**_OPTS)
@@ -182,12 +202,16 @@ def _one_target(i, family, case, rev, free, exact, h, c, Tz, var, mult, off, low
                 count = 1 if (ep <= tol_pos and er <= tol_rot) else 0
             for e in range(E):
                 x[var[e]] = (vfull[e] - off[e]) / mult[e]
+            budget = MAX_COPIES
             for v in range(n):
                 cv, kv = _copies(x[v], lower[v], upper[v], period[v], seed_x[i, v])
+                x[v] += kv * period[v]  # the copy nearest the seed (for the raw candidates and the dedup)
                 if not all_solutions:
                     cv = min(cv, 1)
+                elif cv > 0:   # the copies pass 2 writes (the same _window, the same budget)
+                    cv = _window(x[v], lower[v], upper[v], period[v], budget)[1]
+                    budget = max(1, budget // cv)
                 count *= cv
-                x[v] += kv * period[v]  # the copy nearest the seed (for the raw candidates and the dedup)
             if checked:
                 for q in range(nb):  # a repeated root: the same configuration twice
                     same = True
@@ -261,16 +285,10 @@ def _write_target(i, lower, upper, period, base_x, base_code, base_count, out_x,
             out_code[i, r] = base_code[i, q] & 7
             r += 1
             continue
-        for v in range(n):  # the lowest in-limit copy and the number of copies of each joint
-            x = base_x[i, q, v]
-            lo, hi, P = lower[v], upper[v], period[v]
-            if math.isfinite(lo) and math.isfinite(hi):
-                k_lo = math.ceil((lo - LIMIT_SLACK - x) / P)
-                first[v] = x + k_lo * P
-                counts[v] = int(math.floor((hi + LIMIT_SLACK - x) / P) - k_lo) + 1
-            else:
-                first[v] = x
-                counts[v] = 1
+        budget = MAX_COPIES
+        for v in range(n):  # the first listed copy and the number of listed copies of each joint
+            first[v], counts[v] = _window(base_x[i, q, v], lower[v], upper[v], period[v], budget)
+            budget = max(1, budget // counts[v])
             digit[v] = 0
         for _ in range(cnt):
             for v in range(n):

@@ -125,6 +125,8 @@ class AnalyticBackend(Backend):
                 base_x[missing], base_code[missing], base_count[missing] = (
                     _widen(bx, width, np.nan), _widen(bc, width, -1), _widen(bn, width, -1))
         rows = K.rows_of(base_count)
+        if int(rows.sum()) > _INTERPRETED_ROWS:   # many solutions to write and verify: compiled
+            problem.kernels.escalate()
         width = max(int(rows.max()) if N else 0, 1)
         out_x = np.full((N, width, n), np.nan)
         out_code = np.full((N, width), 8, dtype=np.int64)
@@ -135,6 +137,8 @@ class AnalyticBackend(Backend):
 
 
 _NO_SWEEP = np.zeros(0)
+#: output rows beyond which pass 2 and the verification run compiled even for one target
+_INTERPRETED_ROWS = 512
 
 
 class _Kernels:
