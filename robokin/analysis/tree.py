@@ -3,6 +3,10 @@
 ``tree_dict`` is the JSON of ``robokin tree --format json`` (see CONTRACT.md); ``urdfdom_tree``
 reproduces urdfdom's ``check_urdf`` output byte for byte (it orders siblings by joint name,
 since urdfdom builds the tree from a std::map of joints).
+
+Names come from the file: every text form escapes their control characters
+(:func:`robokin.text.printable`), so that a name is one line and cannot drive a terminal or start
+a CI workflow command; ``dot`` and ``mermaid`` also escape what their own syntax gives meaning to.
 """
 
 from __future__ import annotations
@@ -13,6 +17,7 @@ from typing import Any
 from ..errors import ModelError
 from ..kinematics.transforms import rpy_from_matrix
 from ..model import Joint, Robot, variable_names_of
+from ..text import printable as _p
 
 __all__ = ["tree_dict", "info_dict", "urdfdom_tree", "dot_tree", "mermaid_tree", "require_root",
            "serial_chains", "tree_depth", "text_tree", "TEXT_INDENT_LEVELS"]
@@ -107,17 +112,18 @@ def urdfdom_tree(robot: Robot) -> str:
     children: dict[str, list[str]] = {}
     for j in by_name:
         children.setdefault(j.parent or "", []).append(j.child or "")
-    lines = [f"robot name is: {robot.name}", "---------- Successfully Parsed XML ---------------",
-             f"root Link: {root} has {len(children.get(root, []))} child(ren)"]
+    lines = [f"robot name is: {_p(robot.name)}", "---------- Successfully Parsed XML ---------------",
+             f"root Link: {_p(root)} has {len(children.get(root, []))} child(ren)"]
     stack: list[tuple[str, int, int]] = [(c, 2, i + 1) for i, c in reversed(list(enumerate(children.get(root, []))))]
     while stack:
         link, level, number = stack.pop()
-        lines.append("  " * level + f"child({number}):  {link}")
+        lines.append("  " * level + f"child({number}):  {_p(link)}")
         stack += [(c, level + 2, i + 1) for i, c in reversed(list(enumerate(children.get(link, []))))]
     return "\n".join(lines) + "\n"
 
 def _quote(s: str | None) -> str:
-    return '"' + (s or "").replace("\\", "\\\\").replace('"', '\\"') + '"'
+    """A DOT string: control characters escaped, then backslashes and quotes."""
+    return '"' + _p(s or "").replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 def dot_tree(robot: Robot) -> str:
     """Graphviz: links as boxes, joints as labelled edges."""
@@ -128,14 +134,27 @@ def dot_tree(robot: Robot) -> str:
         lines.append(f"  {_quote(j.parent)} -> {_quote(j.child)} [label={_quote(f'{j.name} ({j.type})')}];")
     return "\n".join(lines) + "\n}\n"
 
+#: what mermaid gives meaning to inside a quoted label, as its entity codes (``#`` first, so that
+#: a name cannot spell an entity itself; a backtick would open a markdown string)
+_MERMAID_ENTITIES = {"#": "#35;", '"': "#quot;", "<": "#lt;", ">": "#gt;", "&": "#amp;", "`": "#96;"}
+_MERMAID_TABLE = str.maketrans(_MERMAID_ENTITIES)
+
+
+def _mermaid_label(s: str | None) -> str:
+    """A mermaid label's text: control characters (newlines too) escaped, then ``#"<>&` ``."""
+    return _p(s or "").translate(_MERMAID_TABLE)
+
+
 def mermaid_tree(robot: Robot) -> str:
-    """Mermaid flowchart: node ids are l0, l1, ... so that any link name is safe as a label."""
+    """Mermaid flowchart: node ids are l0, l1, ... and every label is quoted and escaped
+    (:func:`_mermaid_label`), so that a name cannot add a statement (a newline and ``click``) or
+    HTML to the chart."""
     require_root(robot)
     ids = {name: f"l{i}" for i, name in enumerate(robot.link_names)}
-    esc = lambda s: (s or "").replace('"', "#quot;")  # noqa: E731
+    esc = _mermaid_label
     lines = ["graph TD"] + [f'  {ids[n]}["{esc(n)}"]' for n in robot.link_names]
     for j in robot.tree_joints:
-        lines.append(f'  {ids[j.parent or ""]} -->|"{esc(j.name)} ({j.type})"| {ids[j.child or ""]}')
+        lines.append(f'  {ids[j.parent or ""]} -->|"{esc(j.name)} ({esc(j.type)})"| {ids[j.child or ""]}')
     return "\n".join(lines) + "\n"
 
 def tree_depth(robot: Robot) -> int:
@@ -161,14 +180,14 @@ def text_tree(robot: Robot, indent_levels: int = TEXT_INDENT_LEVELS) -> str:
     kids: dict[str, list[Joint]] = {}
     for j in robot.tree_joints:
         kids.setdefault(j.parent or "", []).append(j)
-    lines = [f"{robot.name or '?'}  {robot.dof} dof   {root}"]
+    lines = [f"{_p(robot.name or '?')}  {robot.dof} dof   {_p(root)}"]
     # (joint, depth, guides of the ancestors, is the last child)
     stack: list[tuple[Joint, int, str, bool]] = [
         (j, 1, "", i == len(kids.get(root, [])) - 1) for i, j in enumerate(kids.get(root, []))][::-1]
     while stack:
         joint, depth, guides, last = stack.pop()
         mark = "└── " if last else "├── "
-        label = f"{joint.name or '?'} {joint_summary(joint)} -> {joint.child or '?'}"
+        label = f"{_p(joint.name or '?')} {joint_summary(joint)} -> {_p(joint.child or '?')}"
         if depth <= indent_levels:
             lines.append(f"{guides}{mark}{label}")
             below = guides + ("    " if last else "│   ") if depth < indent_levels else guides + "    "
@@ -182,8 +201,8 @@ def text_tree(robot: Robot, indent_levels: int = TEXT_INDENT_LEVELS) -> str:
 
 
 def joint_summary(joint: Joint) -> str:
-    """One line: ``revolute  axis [0 0 1]  [-2.79, 2.79] rad``."""
-    parts = [joint.type or "?"]
+    """One line: ``revolute  axis [0 0 1]  [-2.79, 2.79] rad`` (names escaped)."""
+    parts = [_p(joint.type or "?")]
     if joint.type in ("revolute", "continuous", "prismatic", "planar"):
         parts.append("axis [" + " ".join(f"{v:g}" for v in joint.effective_axis) + "]")
     lim = joint.limit
@@ -195,5 +214,5 @@ def joint_summary(joint: Joint) -> str:
     if joint.mimic is not None:
         m = joint.mimic
         offset = f" {'-' if m.effective_offset < 0 else '+'} {abs(m.effective_offset):g}" if m.effective_offset else ""
-        parts.append(f"= {m.effective_multiplier:g} * {m.joint}{offset}")
+        parts.append(f"= {m.effective_multiplier:g} * {_p(m.joint)}{offset}")
     return "  ".join(parts)

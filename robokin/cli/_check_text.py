@@ -7,6 +7,8 @@ from typing import TYPE_CHECKING
 
 from rich.text import Text
 
+from ..text import printable
+
 if TYPE_CHECKING:
     from rich.console import Console
 
@@ -25,13 +27,13 @@ def render_text(report: CheckReport, console: Console) -> None:
     """Print each file with findings (its robot name; for xacro a note that positions are in the
     expansion, for a fragment the files it was checked through), one finding a line as
     ``line:col  severity  CODE  message  [name]``, then the count of each rule's findings and the
-    totals."""
+    totals. Paths, names and messages have their control characters escaped."""
     for f in report.files:
         if not f.diagnostics:
             continue
-        head = Text(f.path, style="bold underline")
+        head = Text(printable(f.path), style="bold underline")
         if f.robot_name:
-            head.append(f"  robot {f.robot_name!r}", style="dim")
+            head.append(f"  robot '{printable(f.robot_name)}'", style="dim")
         if f.fragment:
             head.append(f"  (xacro fragment, {_through(f.included_by or [])})", style="dim italic")
         elif f.expanded:
@@ -46,8 +48,8 @@ def render_text(report: CheckReport, console: Console) -> None:
             line.append(" ")
             line.append(d.code.ljust(5), style="bold")
             line.append(" ")
-            line.append(d.message)
-            line.append(f"  [{d.name}]", style="dim")
+            line.append(printable(d.message))
+            line.append(f"  [{printable(d.name)}]", style="dim")
             console.print(line)
         console.print()
     _render_rule_counts(report, console)

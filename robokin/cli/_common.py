@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 import typer
 
 from ..errors import RobokinError
+from ..text import printable
 
 if TYPE_CHECKING:
     from rich.console import Console
@@ -27,6 +28,10 @@ FileArg = Annotated[Path, typer.Argument(help="URDF, xacro file or DH table.", s
 StrictOpt = Annotated[bool, typer.Option(
     "--strict", help="Joint values outside their limits, and angles above 2 pi without --deg, are errors "
                      "instead of warnings.")]
+#: Every command that writes a file takes it; app.py applies it (robokin.io.atomic.following_symlinks)
+FollowSymlinksOpt = Annotated[bool, typer.Option(
+    "--follow-symlinks", help="Write through an output path that is a symbolic link or passes through one "
+                              "below the current folder (refused without it).")]
 
 
 class UsageError(RobokinError):
@@ -92,7 +97,15 @@ def warn_problems(path: str, problems: list[Any]) -> None:
         if sp is not None and sp.line:
             where += f":{sp.line}" + (f":{sp.column}" if sp.column else "")
         times = f" ({counts[message]} times)" if counts[message] > 1 else ""
-        typer.echo(f"{where}: warning: {message}{times}", err=True)
+        typer.echo(printable(f"{where}: warning: {message}{times}"), err=True)
+
+
+def shown(text: object) -> str:
+    """A name or path from the input for rich markup: control characters escaped
+    (:func:`robokin.text.printable`), then rich's markup characters."""
+    from rich.markup import escape
+
+    return escape(printable(text))
 
 
 def report_notes(notes: list[str], *, strict: bool, source: str | None = None) -> None:

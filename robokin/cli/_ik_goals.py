@@ -50,8 +50,9 @@ def run_goals(robot: Robot, path: Path, *, solver: str, seed: Any, options: dict
     if as_json:
         print_json(goals_json(robot, res))
         return bool(res.success)
-    from rich.markup import escape
     from rich.table import Table
+
+    from ._common import shown as escape  # rich markup and control characters
 
     out = console()
     head = "[bold green]solved[/]" if res.success else "[bold red]not solved[/]"

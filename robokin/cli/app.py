@@ -15,6 +15,7 @@ from typing import Any
 import typer
 
 from ..errors import RobokinError
+from ..text import printable
 
 app = typer.Typer(
     name="robokin",
@@ -35,14 +36,22 @@ COMMAND_MODULES = [
 
 def _user_errors(func: Callable[..., Any]) -> Callable[..., Any]:
     """A command whose RobokinError becomes ``robokin: error: ...`` on stderr and exit 2, however
-    the app is invoked (console script, ``python -m robokin`` or typer's CliRunner)."""
+    the app is invoked (console script, ``python -m robokin`` or typer's CliRunner). The message
+    has its control characters escaped: it is one line whatever the names in it hold. A command
+    that writes files declares ``follow_symlinks`` (``--follow-symlinks``); its writes follow
+    symbolic links only when it is given."""
 
     @functools.wraps(func)
     def wrapper(*args: Any, **kwargs: Any) -> Any:
         try:
-            return func(*args, **kwargs)
+            if "follow_symlinks" not in kwargs:
+                return func(*args, **kwargs)
+            from ..io.atomic import following_symlinks
+
+            with following_symlinks(bool(kwargs["follow_symlinks"])):  # the command's --follow-symlinks
+                return func(*args, **kwargs)
         except RobokinError as exc:
-            typer.echo(f"robokin: error: {exc}", err=True)
+            typer.echo(f"robokin: error: {printable(exc)}", err=True)
             raise typer.Exit(2) from None
 
     return wrapper
@@ -90,10 +99,10 @@ def main(argv: list[str] | None = None) -> None:
             sys.exit(2)
         where = f" {ctx.info_name}" if ctx is not None and ctx.parent is not None else ""
         message = exc.format_message() if hasattr(exc, "format_message") else str(exc)
-        typer.echo(f"robokin{where}: error: {message} (see robokin{where} --help)", err=True)
+        typer.echo(f"robokin{where}: error: {printable(message)} (see robokin{where} --help)", err=True)
         sys.exit(2)
     except RobokinError as exc:
-        typer.echo(f"robokin: error: {exc}", err=True)
+        typer.echo(f"robokin: error: {printable(exc)}", err=True)
         sys.exit(2)
     except (typer.Abort, KeyboardInterrupt):
         typer.echo("robokin: interrupted", err=True)
@@ -106,7 +115,7 @@ def main(argv: list[str] | None = None) -> None:
 
         if os.environ.get("ROBOKIN_DEBUG"):
             raise
-        typer.echo(f"robokin: internal error: {type(exc).__name__}: {exc} "
+        typer.echo(f"robokin: internal error: {type(exc).__name__}: {printable(exc)} "
                    "(set ROBOKIN_DEBUG=1 for the traceback, and please report it)", err=True)
         sys.exit(2)
     sys.exit(code if isinstance(code, int) else 0)

@@ -10,6 +10,7 @@ from typing import Annotated
 
 import typer
 
+from ..text import printable
 from ._common import PackagePathOpt, XacroArgOpt, parse_xacro_args
 
 
@@ -77,7 +78,7 @@ def check(
         package_paths=tuple(str(p) for p in package_path or ()),
         xacro_args=parse_xacro_args(arg), config=config, force_exclude=force_exclude)
     for note in report.notes:
-        typer.echo(f"robokin: warning: {note}", err=True)
+        typer.echo(f"robokin: warning: {printable(note)}", err=True)
     fmt = _auto_format(format)
     if fmt is CheckFormat.text:
         from ._check_text import render_text

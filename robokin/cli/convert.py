@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from ._common import AllowEvalOpt, FileArg, PackagePathOpt, UsageError, XacroArgOpt, load_robot
+from ._common import AllowEvalOpt, FileArg, FollowSymlinksOpt, PackagePathOpt, UsageError, XacroArgOpt, load_robot
 
 
 def convert(
@@ -16,6 +16,7 @@ def convert(
     package_path: PackagePathOpt = None,
     arg: XacroArgOpt = None,
     allow_eval: AllowEvalOpt = False,
+    follow_symlinks: FollowSymlinksOpt = False,
 ) -> None:
     """Write FILE as URDF: a lossless round trip of a URDF, the safe expansion of a xacro file, or
     the URDF of a DH table. On failure OUT is left untouched."""

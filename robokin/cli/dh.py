@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from ._common import UsageError
+from ._common import FollowSymlinksOpt, UsageError
 from .dh2urdf import ConventionOpt, ConventionOption, TableArg, UnitsOption
 
 dh_app = typer.Typer(name="dh", help="DH table utilities.", no_args_is_help=True, add_completion=False)
@@ -22,6 +22,7 @@ def convert(
     convention: ConventionOption = None,
     units: UnitsOption = None,
     rad: Annotated[bool, typer.Option("--rad", help="Write angles in radians (default: degrees).")] = False,
+    follow_symlinks: FollowSymlinksOpt = False,
 ) -> None:
     """Write the same kinematics in the other DH convention; the base and tool transforms absorb
     what the other convention places differently (joint variables, offsets, limits and names are

@@ -9,7 +9,7 @@ from typing import Annotated
 
 import typer
 
-from ._common import UsageError
+from ._common import FollowSymlinksOpt, UsageError
 
 
 class ConventionOpt(str, Enum):
@@ -36,6 +36,7 @@ def dh2urdf(
         "load the URDF (default 1 kg); 0 for no inertial (kinematics only).", show_default=False)] = None,
     convention: ConventionOption = None,
     units: UnitsOption = None,
+    follow_symlinks: FollowSymlinksOpt = False,
 ) -> None:
     """Write the URDF of a DH table: its FK from the base link to the tool link equals the table's
     (base @ A_1 ... A_n @ tool) for every configuration."""

@@ -108,7 +108,7 @@ def _parameter_table(report: DiffReport) -> list[str]:
 
 
 def _print_text(report: DiffReport, path_a: str, path_b: str, notes: bool, parameters: bool | None = None) -> None:
-    from rich.markup import escape
+    from ._common import shown as escape  # rich markup and control characters
 
     out = console()
     out.print(escape(f"A: {path_a} ({report.robot_a}), chain {report.base_a} -> {report.tip_a}"))

@@ -12,6 +12,7 @@ import typer
 from ._common import (
     AllowEvalOpt,
     FileArg,
+    FollowSymlinksOpt,
     PackagePathOpt,
     StrictOpt,
     UsageError,
@@ -20,6 +21,7 @@ from ._common import (
     fmt_num,
     load_robot,
     print_json,
+    shown,
 )
 from ._configuration import DefaultOpt, configuration
 
@@ -74,6 +76,7 @@ def fk(
     package_path: PackagePathOpt = None,
     arg: XacroArgOpt = None,
     allow_eval: AllowEvalOpt = False,
+    follow_symlinks: FollowSymlinksOpt = False,
 ) -> None:
     """Forward kinematics: the pose of every link (or --link) relative to the root (or --base)."""
     robot = load_robot(file, package_path, arg, allow_eval)
@@ -105,28 +108,31 @@ def _print_text(poses: dict, deg: bool, base: str, single: bool) -> None:
     from rich.markup import escape
     from rich.table import Table
 
+    from ..text import printable
+
     out = console()
     unit = "deg" if deg else "rad"
     if single:
         (name, T), = poses.items()
         d = pose_dict(T, deg)
-        out.print(f"T_{escape(base)}_{escape(name)} =")
+        out.print(f"T_{shown(base)}_{shown(name)} =")
         for row in T:
             out.print("  [" + "  ".join(f"{fmt_num(v, 9):>12}" for v in row) + " ]")
         out.print(f"xyz \\[m]  {'  '.join(fmt_num(v, 9) for v in d['xyz'])}")
         out.print(f"rpy \\[{unit}]  {'  '.join(fmt_num(v, 9) for v in d['rpy'])}")
         out.print(f"quat_xyzw  {'  '.join(fmt_num(v, 9) for v in d['quat_xyzw'])}")
         return
-    title = f"poses relative to {base}: xyz [m], rpy [{unit}], quaternion xyzw"
+    title = f"poses relative to {printable(base)}: xyz [m], rpy [{unit}], quaternion xyzw"
     columns = ("link", "x", "y", "z", "roll", "pitch", "yaw", "qx", "qy", "qz", "qw")
     if len(poses) > PLAIN_ROWS:  # rich's table layout costs ~1 ms a row: plain columns for big trees
         import sys
 
-        width = max(len(n) for n in poses)
+        names = {name: printable(name) for name in poses}
+        width = max(len(n) for n in names.values())
         lines = [title, "  ".join([f"{columns[0]:<{width}}", *(f"{c:>12}" for c in columns[1:])])]
         for name, T in poses.items():
             d = pose_dict(T, deg)
-            lines.append("  ".join([f"{name:<{width}}", *(f"{fmt_num(v):>12}" for v in
+            lines.append("  ".join([f"{names[name]:<{width}}", *(f"{fmt_num(v):>12}" for v in
                                                           [*d["xyz"], *d["rpy"], *d["quat_xyzw"]])]))
         sys.stdout.write("\n".join(lines) + "\n")
         return
@@ -135,7 +141,7 @@ def _print_text(poses: dict, deg: bool, base: str, single: bool) -> None:
         table.add_column(col, justify="left" if col == "link" else "right")
     for name, T in poses.items():
         d = pose_dict(T, deg)
-        table.add_row(escape(name), *(fmt_num(v) for v in [*d["xyz"], *d["rpy"], *d["quat_xyzw"]]))
+        table.add_row(shown(name), *(fmt_num(v) for v in [*d["xyz"], *d["rpy"], *d["quat_xyzw"]]))
     out.print(table)
 
 

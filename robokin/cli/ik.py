@@ -16,6 +16,7 @@ import typer
 from ._common import (
     AllowEvalOpt,
     FileArg,
+    FollowSymlinksOpt,
     PackagePathOpt,
     StrictOpt,
     UsageError,
@@ -96,6 +97,7 @@ def ik(
     package_path: PackagePathOpt = None,
     arg: XacroArgOpt = None,
     allow_eval: AllowEvalOpt = False,
+    follow_symlinks: FollowSymlinksOpt = False,
 ) -> None:
     """Inverse kinematics: joint values that put --tip at the target, verified by robokin's FK."""
     from ..ik.solution_set import choose_solutions
@@ -195,8 +197,9 @@ def result_json(robot, res: IKResult, picked: tuple | None = None) -> dict:  # t
 
 def _print_text(res: IKResult, cr, deg: bool, picked: tuple | None = None,  # type: ignore[no-untyped-def]
                 copies: bool = False) -> None:
-    from rich.markup import escape
     from rich.table import Table
+
+    from ._common import shown as escape  # rich markup and control characters
 
     out = console()
     index = {n: i for i, n in enumerate(res.joint_names)}

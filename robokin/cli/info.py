@@ -7,7 +7,17 @@ from typing import Annotated
 
 import typer
 
-from ._common import AllowEvalOpt, FileArg, PackagePathOpt, XacroArgOpt, console, fmt_num, load_robot, print_json
+from ._common import (
+    AllowEvalOpt,
+    FileArg,
+    PackagePathOpt,
+    XacroArgOpt,
+    console,
+    fmt_num,
+    load_robot,
+    print_json,
+    shown,
+)
 
 
 class InfoFormat(str, Enum):
@@ -31,27 +41,26 @@ def info(
     if format is InfoFormat.json:
         print_json(data)
         return
-    from rich.markup import escape
     from rich.table import Table
 
     out = console()
-    types = ", ".join(f"{n} {k}" for k, n in data["joints_by_type"].items()) or "none"
-    out.print(f"[bold]{escape(str(data['robot']))}[/]  ({data['format']}: {escape(str(data['source']))})")
-    out.print(f"  root        {escape(data['root'])}")
+    types = ", ".join(f"{n} {shown(k)}" for k, n in data["joints_by_type"].items()) or "none"
+    out.print(f"[bold]{shown(str(data['robot']))}[/]  ({data['format']}: {shown(str(data['source']))})")
+    out.print(f"  root        {shown(data['root'])}")
     out.print(f"  links       {data['links']}")
     out.print(f"  joints      {data['joints']} ({types})")
     out.print(f"  dof         {data['dof']}")
     out.print(f"  total mass  {fmt_num(data['total_mass'])} kg")
     if data["mimic_joints"]:
         for m in data["mimic_joints"]:
-            out.print(f"  mimic       {escape(m['joint'])} = {m['multiplier']:g} * {escape(str(m['follows']))} "
+            out.print(f"  mimic       {shown(m['joint'])} = {m['multiplier']:g} * {shown(str(m['follows']))} "
                       f"{m['offset']:+g}")
     table = Table(title="serial chains (root to leaf)", title_justify="left")
     table.add_column("leaf link")
     table.add_column("joints", justify="right")
     table.add_column("dof", justify="right")
     for chain in data["chains"]:
-        table.add_row(escape(chain["tip"]), str(chain["joints"]), str(chain["dof"]))
+        table.add_row(shown(chain["tip"]), str(chain["joints"]), str(chain["dof"]))
     out.print(table)
     closed = [c for c in data["chains"] if c.get("analytic")]
     if closed:
@@ -59,7 +68,7 @@ def info(
         for chain in closed:
             a = chain["analytic"]
             text = a["detail"] if a["family"] else f"none: {a['detail']}"
-            out.print(f"  {escape(chain['tip'])}  {escape(text)}")
+            out.print(f"  {shown(chain['tip'])}  {shown(text)}")
 
 
 def _add_closed_forms(robot, data: dict) -> None:  # type: ignore[no-untyped-def]

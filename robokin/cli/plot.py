@@ -7,7 +7,16 @@ from typing import Annotated
 
 import typer
 
-from ._common import AllowEvalOpt, FileArg, PackagePathOpt, StrictOpt, UsageError, XacroArgOpt, load_robot
+from ._common import (
+    AllowEvalOpt,
+    FileArg,
+    FollowSymlinksOpt,
+    PackagePathOpt,
+    StrictOpt,
+    UsageError,
+    XacroArgOpt,
+    load_robot,
+)
 from ._configuration import DefaultOpt
 
 
@@ -41,6 +50,7 @@ def plot(
     package_path: PackagePathOpt = None,
     arg: XacroArgOpt = None,
     allow_eval: AllowEvalOpt = False,
+    follow_symlinks: FollowSymlinksOpt = False,
 ) -> None:
     """Draw the kinematic skeleton: links as segments from joint to joint, joint axes as arrows,
     frames of the named links; equal axis scaling, a choosable 3-D view."""

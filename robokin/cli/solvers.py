@@ -26,8 +26,9 @@ def solvers(format: Annotated[SolversFormat, typer.Option("--format", "-f")] = S
     if format is SolversFormat.json:
         print_json({"solvers": rows})
         return
-    from rich.markup import escape
     from rich.table import Table
+
+    from ._common import shown as escape  # rich markup and control characters
 
     table = Table(title="IK solvers (robokin ik --solver NAME; "
                         "auto: analytic where a closed form covers the chain, else lm)",

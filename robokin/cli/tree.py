@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from ._common import AllowEvalOpt, FileArg, PackagePathOpt, XacroArgOpt, console, load_robot, print_json
+from ._common import AllowEvalOpt, FileArg, PackagePathOpt, XacroArgOpt, console, load_robot, print_json, shown
 
 #: Deeper trees are printed as plain text (analysis.tree.text_tree): rich's tree rendering is
 #: quadratic in the depth, and its guides fill a terminal at about this depth anyway.
@@ -52,11 +52,11 @@ def tree(
     from rich.markup import escape
     from rich.tree import Tree
 
-    top = Tree(f"[bold]{escape(robot.name or '?')}[/]  {robot.dof} dof   [bold cyan]{escape(root)}[/]")
+    top = Tree(f"[bold]{shown(robot.name or '?')}[/]  {robot.dof} dof   [bold cyan]{shown(root)}[/]")
     nodes = {root: top}
-    for j in robot.tree_joints:
-        label = (f"[green]{escape(j.name or '?')}[/] [dim]{escape(t.joint_summary(j))}[/]"
-                 f" -> [bold cyan]{escape(j.child or '?')}[/]")
+    for j in robot.tree_joints:  # joint_summary escapes the names it holds
+        label = (f"[green]{shown(j.name or '?')}[/] [dim]{escape(t.joint_summary(j))}[/]"
+                 f" -> [bold cyan]{shown(j.child or '?')}[/]")
         nodes[j.child or ""] = nodes[j.parent or ""].add(label)
     console().print(top)
 

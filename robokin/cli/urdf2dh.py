@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from ._common import FileArg, PackagePathOpt, UsageError, XacroArgOpt, load_robot
+from ._common import FileArg, FollowSymlinksOpt, PackagePathOpt, UsageError, XacroArgOpt, load_robot
 from .dh2urdf import ConventionOpt
 
 
@@ -24,6 +24,7 @@ def urdf2dh(
     rad: Annotated[bool, typer.Option("--rad", help="Write angles in radians (default: degrees).")] = False,
     package_path: PackagePathOpt = None,
     arg: XacroArgOpt = None,
+    follow_symlinks: FollowSymlinksOpt = False,
 ) -> None:
     """Write the DH table (YAML) of the serial chain --base -> --tip: its FK, with its base and
     tool transforms, equals the chain's for every configuration. Planar, floating and mimic joints

@@ -13,6 +13,7 @@ import typer
 from ._common import (
     AllowEvalOpt,
     FileArg,
+    FollowSymlinksOpt,
     PackagePathOpt,
     UsageError,
     XacroArgOpt,
@@ -105,6 +106,7 @@ def workspace(
     package_path: PackagePathOpt = None,
     arg: XacroArgOpt = None,
     allow_eval: AllowEvalOpt = False,
+    follow_symlinks: FollowSymlinksOpt = False,
 ) -> None:
     """Reachable workspace of a tip link from random configurations within the limits: bounds, reach,
     volume with its uncertainty; --dexterous adds the reachability map by batch IK."""
@@ -167,7 +169,7 @@ class _progress:
 
 
 def _print_text(ws: Workspace) -> None:
-    from rich.markup import escape
+    from ._common import shown as escape  # rich markup and control characters
 
     out = console()
     d = ws.summary()

@@ -185,8 +185,12 @@ def _pose(ctx: _Context, value: Any, key: str) -> np.ndarray:
 def _name(ctx: _Context, value: Any, key: str, row: int | None = None) -> str | None:
     if value is None:
         return None
+    from ..text import has_control
+
     if isinstance(value, bool) or not isinstance(value, (str, int)) or not str(value).strip():
         raise ctx.fail(f"{key} must be a non-empty text, got {_shown(value)}", row)
+    if has_control(str(value)):  # a newline or ESC in a name reaches terminals and CI logs
+        raise ctx.fail(f"{key} {_shown(value)} holds a control character", row)
     return str(value).strip()
 
 

@@ -84,12 +84,12 @@ def test_protect_allows_other_targets_and_missing_inputs(tmp_path):
     assert (tmp_path / "other.urdf").read_text() == "y"
 
 
-def test_symlink_target_is_followed(tmp_path):
+def test_symlink_target_is_followed_when_asked(tmp_path):
     real = tmp_path / "real.urdf"
     real.write_text("old")
     link = tmp_path / "link.urdf"
     link.symlink_to(real)
-    atomic_write_text(link, "new")
+    atomic_write_text(link, "new", follow_symlinks=True)
     assert link.is_symlink() and real.read_text() == "new"
 
 

@@ -19,6 +19,8 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+from ...text import excerpt
+
 __all__ = ["RawTable", "raw_table", "DHIssue", "dh_issues", "issue_findings"]
 
 try:  # the reader's own key lists, so that the rules cannot drift from it
@@ -174,7 +176,8 @@ def _find(t: RawTable, path: str) -> list[DHIssue]:
     # DH04: unknown keys
     for k in data:
         if k not in _TOP_KEYS:
-            out.append(DHIssue("DH04", f"unknown top-level key {k!r}; a DH table may have {', '.join(_TOP_KEYS)}",
+            out.append(DHIssue("DH04", f"unknown top-level key {excerpt(k)}; a DH table may have "
+                               f"{', '.join(_TOP_KEYS)}",
                                t.key_lines.get(str(k))))
     # DH01: convention
     conv = data.get("convention")
@@ -187,7 +190,7 @@ def _find(t: RawTable, path: str) -> list[DHIssue]:
                                "`convention: modified` (proximal; Craig); the same numbers describe different "
                                "robots in the two", 1))
     elif str(conv).strip().lower() not in _CONVENTIONS:
-        out.append(DHIssue("DH01", f"unknown DH convention {conv!r}; use 'standard' or 'modified'",
+        out.append(DHIssue("DH01", f"unknown DH convention {excerpt(conv)}; use 'standard' or 'modified'",
                            t.key_lines.get("convention")))
     # DH02: units
     units = data.get("units")
@@ -195,10 +198,11 @@ def _find(t: RawTable, path: str) -> list[DHIssue]:
     if isinstance(units, Mapping):
         for k, v in units.items():
             if k not in ("length", "angle"):
-                out.append(DHIssue("DH04", f"units: unknown key {k!r}; expected 'length' and/or 'angle'", unit_line))
+                out.append(DHIssue("DH04", f"units: unknown key {excerpt(k)}; expected 'length' and/or 'angle'",
+                                   unit_line))
             elif str(v).lower() not in (_LENGTHS if k == "length" else _ANGLES):
                 known = ", ".join(_LENGTHS if k == "length" else _ANGLES)
-                out.append(DHIssue("DH02", f"units: {k} unit {v!r} is not one of {known}", unit_line, "error"))
+                out.append(DHIssue("DH02", f"units: {k} unit {excerpt(v)} is not one of {known}", unit_line, "error"))
         angle_given = "angle" in units
     elif isinstance(units, str):
         angle_given = any(tok.strip().lower() in _ANGLES for tok in re.split(r"[,; ]", units))
@@ -234,37 +238,41 @@ def _find(t: RawTable, path: str) -> list[DHIssue]:
 def _row_issues(i: int, row: Any, line: int | None) -> list[DHIssue]:
     n = i + 1
     if not isinstance(row, Mapping):
-        return [DHIssue("DH03", f"row {n}: expected a mapping of {', '.join(_REQUIRED)}, got {row!r}", line)]
+        return [DHIssue("DH03", f"row {n}: expected a mapping of {', '.join(_REQUIRED)}, got {excerpt(row)}", line)]
     out: list[DHIssue] = []
     row = {k: v for k, v in row.items() if v is not None and v != ""}
     for k in row:
         if k not in _ROW_KEYS:
-            out.append(DHIssue("DH04", f"row {n}: unknown key {k!r}; a row may have {', '.join(_ROW_KEYS)}", line))
+            out.append(DHIssue("DH04", f"row {n}: unknown key {excerpt(k)}; a row may have "
+                               f"{', '.join(_ROW_KEYS)}", line))
     raw_type = row.get("type", "revolute")  # the reader's default
     kind = _TYPES.get(raw_type.strip().lower()) if isinstance(raw_type, str) else None
     if kind is None:
-        out.append(DHIssue("DH03", f"row {n}: type {raw_type!r} is not revolute or prismatic; a DH row has exactly "
+        out.append(DHIssue("DH03", f"row {n}: type {excerpt(raw_type)} is not revolute or prismatic; a DH row has "
+                           "exactly "
                            "one revolute or prismatic variable", line))
     variables = [k for k in ("theta", "d") if _is_variable(row.get(k))]
     if kind == "prismatic" and "theta" in variables:
-        out.append(DHIssue("DH03", f"row {n}: prismatic row with a variable theta {row['theta']!r}; a prismatic "
+        out.append(DHIssue("DH03", f"row {n}: prismatic row with a variable theta {excerpt(row['theta'])}; a prismatic "
                            "joint moves along z, so theta is a constant (a variable theta makes it revolute)", line))
     elif kind == "revolute" and variables == ["theta", "d"]:
-        out.append(DHIssue("DH03", f"row {n}: revolute row with both theta {row['theta']!r} and d {row['d']!r} "
+        out.append(DHIssue("DH03", f"row {n}: revolute row with both theta {excerpt(row['theta'])} and "
+                           f"d {excerpt(row['d'])} "
                            "variable; a DH row has one joint variable (split it into two rows)", line))
     elif kind == "revolute" and variables == ["d"]:
-        out.append(DHIssue("DH03", f"row {n}: revolute row with a variable d {row['d']!r}; for a revolute joint d is "
+        out.append(DHIssue("DH03", f"row {n}: revolute row with a variable d {excerpt(row['d'])}; for a revolute "
+                           "joint d is "
                            "a constant offset (a variable d makes it prismatic)", line))
     elif variables:
         k = variables[0]
-        out.append(DHIssue("DH03", f"row {n}: {k} = {row[k]!r} is not a number; write the constant offset "
+        out.append(DHIssue("DH03", f"row {n}: {k} = {excerpt(row[k])} is not a number; write the constant offset "
                            f"(the joint variable is added to {'theta' if kind == 'revolute' else 'd'})", line))
     for k in _REQUIRED:
         if k not in row:
-            out.append(DHIssue("DH03", f"row {n}: missing {k!r}; every row needs {', '.join(_REQUIRED)}", line))
+            out.append(DHIssue("DH03", f"row {n}: missing {excerpt(k)}; every row needs {', '.join(_REQUIRED)}", line))
     for k in _NUMERIC:
         if k in row and k not in variables and _number(row[k]) is None:
-            out.append(DHIssue("DH03", f"row {n}: {k} = {row[k]!r} is not a number", line))
+            out.append(DHIssue("DH03", f"row {n}: {k} = {excerpt(row[k])} is not a number", line))
     lo, hi = _number(row.get("lower")), _number(row.get("upper"))
     if ("lower" in row) != ("upper" in row):
         given = "lower" if "lower" in row else "upper"

@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from ...model import Joint, Link, Pose, Robot, SourceSpan
+from ...text import excerpt
 
 __all__ = [
     "opt", "q", "num", "span_of", "joint_units", "Topology", "topology", "iter_origins",
@@ -27,8 +28,9 @@ def opt(rule: Any, ctx: Any, name: str) -> Any:
 
 
 def q(name: str | None) -> str:
-    """A name as it appears in messages: ``'elbow'``, or ``(unnamed)``."""
-    return "(unnamed)" if name is None or name == "" else repr(name)
+    """A name as it appears in messages: ``'elbow'``, or ``(unnamed)``; quoted, escaped and
+    bounded (:func:`robokin.text.excerpt`), since it comes from the file."""
+    return "(unnamed)" if name is None or name == "" else excerpt(name, 100)
 
 
 def num(x: float | None) -> str:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 from collections.abc import Iterator
 
+from ...text import excerpt, printable
 from ..rule import CheckContext, Finding, Rule
 from ._assets import iter_assets
 from ._util import resolve_mesh
@@ -46,4 +47,5 @@ class MeshFileNotFound(Rule):
                 continue  # unresolvable URIs are AS02 / AS03
             if not os.path.isfile(resolved.path):
                 what = "is a folder, not a file" if os.path.isdir(resolved.path) else "not found"
-                yield Finding(f"{owner} {filename!r} {what} (looked at {os.fspath(resolved.path)})", span)
+                looked = printable(os.fspath(resolved.path))
+                yield Finding(f"{owner} {excerpt(filename, 200)} {what} (looked at {looked})", span)

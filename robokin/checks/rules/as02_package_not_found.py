@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
+from ...text import excerpt
 from ..rule import CheckContext, Finding, Rule
 from ._assets import iter_assets
 from ._util import resolve_mesh
@@ -51,4 +52,4 @@ class PackageNotFound(Rule):
             if key in reported:
                 continue  # one finding per missing package
             reported.add(key)
-            yield Finding(f"{owner} {filename!r}: {resolved.problem}", span)
+            yield Finding(f"{owner} {excerpt(filename, 200)}: {resolved.problem}", span)

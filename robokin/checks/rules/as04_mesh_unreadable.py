@@ -6,6 +6,7 @@ import os
 from collections.abc import Iterator
 
 from ...model import Mesh
+from ...text import excerpt
 from ..rule import CheckContext, Finding, Rule
 from ._util import iter_shapes, opt, q, resolve_mesh, span_of
 
@@ -63,6 +64,6 @@ class MeshFileUnreadable(Rule):
             info = mesh_info(resolved.path)
             if not isinstance(info, MeshFailure) or info.kind in _SILENT:
                 continue
-            yield Finding(f"link {q(link.name)} {kind} mesh {shape.filename!r} cannot be loaded: "
+            yield Finding(f"link {q(link.name)} {kind} mesh {excerpt(shape.filename, 200)} cannot be loaded: "
                           f"{info.reason}", span_of(shape, item, link),
                           severity="warning" if info.kind in _LIMITS else None)

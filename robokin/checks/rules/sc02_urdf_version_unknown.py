@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
+from ...text import excerpt
 from ..rule import CheckContext, Finding, Rule
 from ._util import file_span
 from ._version import SUPPORTED, urdf_version
@@ -42,6 +43,6 @@ class UrdfVersionUnknown(Rule):
         if robot is None or robot.version is None:
             return
         if urdf_version(robot) not in SUPPORTED:
-            yield Finding(f"robot version {robot.version!r} is not a known URDF version "
+            yield Finding(f"robot version {excerpt(robot.version)} is not a known URDF version "
                           f"({', '.join(KNOWN_VERSIONS)})",
                           robot.span_root or robot.span or file_span(ctx, 1, 1))

@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from ...model import JOINT_TYPE_DOF
+from ...text import excerpt
 from ..rule import CheckContext, Finding, Rule
 from ._util import q, span_of
 
@@ -40,5 +41,5 @@ class JointTypeUnknown(Rule):
                 yield Finding(f"joint {q(joint.name)} has no type (one of {known})", span_of(joint))
             elif joint.type not in JOINT_TYPE_DOF:
                 hint = f"; did you mean {joint.type.lower()!r}?" if joint.type.lower() in JOINT_TYPE_DOF else ""
-                yield Finding(f"joint {q(joint.name)} has unknown type {joint.type!r} "
+                yield Finding(f"joint {q(joint.name)} has unknown type {excerpt(joint.type)} "
                               f"(one of {known}){hint}", span_of(joint))
