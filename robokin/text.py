@@ -18,7 +18,7 @@ import re
 import reprlib
 from typing import Any
 
-__all__ = ["printable", "excerpt", "utf8_safe", "has_control"]
+__all__ = ["printable", "excerpt", "utf8_safe", "utf8_safe_data", "has_control"]
 
 _UNSAFE = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029\u202a-\u202e\u2066-\u2069\ud800-\udfff]")
 #: C0 and C1 controls and DEL: what a name must not hold
@@ -75,3 +75,14 @@ def utf8_safe(text: str) -> str:
     """``text`` with its lone surrogates written as escapes (``\\xff`` for an undecodable byte of
     a file name), so that it encodes as valid UTF-8; everything else unchanged."""
     return _SURROGATE.sub(_escape, text) if _SURROGATE.search(text) else text
+
+
+def utf8_safe_data(data: Any) -> Any:
+    """:func:`utf8_safe` applied to every string (keys too) of JSON-like data (dicts, lists)."""
+    if isinstance(data, str):
+        return utf8_safe(data)
+    if isinstance(data, dict):
+        return {utf8_safe_data(k): utf8_safe_data(v) for k, v in data.items()}
+    if isinstance(data, (list, tuple)):
+        return [utf8_safe_data(v) for v in data]
+    return data

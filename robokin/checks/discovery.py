@@ -39,7 +39,7 @@ def is_description(name: str) -> bool:
 
 def discover(paths: Iterable[str | os.PathLike[str]], *,
              config_for: Callable[[str], CheckConfig] | None = None,
-             force_exclude: bool | None = None) -> list[str]:
+             force_exclude: bool | None = None, outside: list[str] | None = None) -> list[str]:
     """The files to check, each once (compared after resolving symbolic links).
 
     Args:
@@ -47,10 +47,14 @@ def discover(paths: Iterable[str | os.PathLike[str]], *,
         config_for: the configuration of a file or folder (its ``exclude`` and
             ``force-exclude``); None: the defaults.
         force_exclude: exclude named files too (None: as configured).
+        outside: receives the files left out because they resolve outside their root.
 
     Symbolic links to folders are not followed, and a symbolic link loop found in a folder is
-    skipped. Anything else with a matching name is checked, so that a FIFO or a device named
-    ``robot.urdf`` becomes a finding (the loader refuses it without opening it).
+    skipped. A file that resolves outside its root (the folder searched, or the folder a file
+    given by name is in), such as a repository's link ``creds.dh.csv -> ~/.git-credentials``, is
+    not read: it goes to ``outside``. Anything else with a matching name is checked, so that a
+    FIFO or a device named ``robot.urdf`` becomes a finding (the loader refuses it without
+    opening it).
 
     Raises:
         ConfigError: a path that does not exist, a symbolic link loop given by name, or a
@@ -60,9 +64,12 @@ def discover(paths: Iterable[str | os.PathLike[str]], *,
     out: list[str] = []
     seen: set[str] = set()
 
-    def add(p: str) -> None:
+    def add(p: str, root: str) -> None:
         key = os.path.realpath(p)  # never raises on a loop, unlike Path.resolve
-        if key not in seen:
+        if not _is_inside(key, root):
+            if outside is not None:
+                outside.append(p)
+        elif key not in seen:
             seen.add(key)
             out.append(p)
 
@@ -72,15 +79,16 @@ def discover(paths: Iterable[str | os.PathLike[str]], *,
             found, skipped = _search(p, config_for)
             if not found:
                 raise ConfigError(_nothing_message(p, skipped))
+            root = os.path.realpath(p)
             for f in found:
-                add(f)
+                add(f, root)
         elif _is_link_loop(p):
             raise ConfigError(f"{p}: a symbolic link loop")
         elif os.path.exists(p):
             config = config_for(p)
             forced = force_exclude if force_exclude is not None else bool(config.force_exclude)
             if not (forced and config.excludes(p)):
-                add(p)
+                add(p, os.path.realpath(os.path.dirname(p) or os.curdir))
         else:
             raise ConfigError(f"{p}: no such file or folder")
     return out
@@ -119,6 +127,10 @@ def _nothing_message(path: str, skipped: list[str]) -> str:
         more = f" and {len(skipped) - 3} more" if len(skipped) > 3 else ""
         message += f" outside what the configuration excludes ({shown}{more}; see exclude, extend-exclude)"
     return message
+
+
+def _is_inside(real: str, root: str) -> bool:
+    return real == root or real.startswith(root.rstrip(os.sep) + os.sep)
 
 
 def _is_link_loop(path: str) -> bool:

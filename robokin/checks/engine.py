@@ -49,6 +49,8 @@ _ENGINE_CODES = {INTERNAL_ERROR, UNUSED_SUPPRESSION, UNKNOWN_SUPPRESSION_CODE, F
 
 #: how much of an unreadable file is searched for ``disable-file`` [bytes]
 _RAW_SCAN_BYTES = 1 << 20
+#: the longest message a finding carries [characters]
+_MAX_MESSAGE = 2000
 
 
 @dataclass
@@ -184,11 +186,17 @@ def _raw_text(path: str) -> str | None:
         return None
 
 
+def _bounded(message: str) -> str:
+    """A message cut at :data:`_MAX_MESSAGE` characters: a rule that quotes too much of its input
+    (rules quote excerpts, robokin.text.excerpt) cannot flood the report."""
+    return message if len(message) <= _MAX_MESSAGE else message[:_MAX_MESSAGE] + "... (cut)"
+
+
 def _diag(path: str, rule: type[Rule], finding: Finding, severity: str) -> Diagnostic:
     span = finding.span
     return Diagnostic(path=path, line=max(int(span.line or 0), 0) if span else 0,
                       column=max(int(span.column or 0), 0) if span else 0, code=rule.code,
-                      name=rule.name, severity=severity, message=str(finding.message),
+                      name=rule.name, severity=severity, message=_bounded(str(finding.message)),
                       element=(span.element or "") if span else "")
 
 
@@ -327,9 +335,11 @@ def check_paths(paths: Iterable[str | os.PathLike[str]], *, select: Sequence[str
     def config_for(path: str) -> CheckConfig:
         return explicit or find_config(path, cache) or CheckConfig()
 
-    files = discover(paths, config_for=config_for, force_exclude=force_exclude)
+    outside: list[str] = []
+    files = discover(paths, config_for=config_for, force_exclude=force_exclude, outside=outside)
     pkgs = tuple(os.fspath(p) for p in package_paths)
     report = CheckReport(notes=load_notes())
+    report.notes += [f"{p}: not read: it resolves outside the checked folder" for p in outside]
     settings_of = {p: _settings(config_for(p), p, rules, select, ignore, strict, target) for p in files}
     # xacro files first: what they include decides which are fragments
     loaded = {p: _preload(p, pkgs, xacro_args) for p in files if kind_of(p) == "xacro"}

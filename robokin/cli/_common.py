@@ -175,8 +175,11 @@ def dumps(obj: Any, indent: int = 0) -> str:
 
 
 def print_json(obj: Any) -> None:
-    """Print one JSON document (non-finite floats become null) on stdout."""
-    sys.stdout.write(dumps(_jsonable(obj)) + "\n")
+    """Print one JSON document (non-finite floats become null) on stdout, valid UTF-8 whatever
+    the file names hold (:func:`robokin.text.utf8_safe_data`)."""
+    from ..text import utf8_safe_data
+
+    sys.stdout.write(dumps(utf8_safe_data(_jsonable(obj))) + "\n")
 
 
 def fmt_num(x: float | None, digits: int = 6) -> str:

@@ -42,24 +42,26 @@ def folder(tmp_path: Path) -> Path:
     (d / "loop.urdf").symlink_to("loop.urdf")          # a loop onto itself
     (d / "a.urdf").symlink_to("b.urdf")                # a loop of two
     (d / "b.urdf").symlink_to("a.urdf")
-    (d / "broken.urdf").symlink_to(tmp_path / "nowhere.urdf")
+    (d / "broken.urdf").symlink_to(d / "nowhere.urdf")  # inside the folder (one outside is not read)
     (d / "dirloop").symlink_to(d)                      # a folder loop: not followed
     return d
 
 
 def test_a_folder_with_fifos_devices_and_loops_is_checked_in_one_pass(folder, alarm):
-    names = sorted(Path(p).name for p in discover([folder]))
-    assert names == ["broken.urdf", "good.urdf", "pipe.dh.yaml", "pipe.urdf", "pipe.urdf.xacro",
-                     "zero.urdf"]  # the loops are skipped, the folder loop not followed
+    outside: list[str] = []
+    names = sorted(Path(p).name for p in discover([folder], outside))
+    assert names == ["broken.urdf", "good.urdf", "pipe.dh.yaml", "pipe.urdf", "pipe.urdf.xacro"]
+    # the loops are skipped, the folder loop not followed, /dev/zero is outside the folder
+    assert [Path(p).name for p in outside] == ["zero.urdf"]
     out = robokin("check", "--format", "json", str(folder))
     assert out.returncode == 1, out.stderr
+    assert "zero.urdf: not read: it resolves outside the checked folder" in out.stderr
     assert "Traceback" not in out.stderr + out.stdout
     files = {Path(f["path"]).name: f["diagnostics"] for f in json.loads(out.stdout)["files"]}
     assert files["good.urdf"] == [] or all(d["severity"] != "error" for d in files["good.urdf"])
     for name, why in [("pipe.urdf", "not a regular file (a FIFO)"),
                       ("pipe.urdf.xacro", "not a regular file"),
                       ("pipe.dh.yaml", "not a regular file (a FIFO)"),
-                      ("zero.urdf", "not a regular file (a device)"),
                       ("broken.urdf", "a broken symbolic link")]:
         errors = [d for d in files[name] if d["severity"] == "error"]
         assert errors and why in errors[0]["message"], (name, files[name])

@@ -8,6 +8,7 @@ expansion, not in the file GitHub shows): the message says where instead.
 
 from __future__ import annotations
 
+from ...text import utf8_safe
 from ..engine import CheckReport
 
 __all__ = ["format_github", "escape_data", "escape_property"]
@@ -16,8 +17,9 @@ _LEVEL = {"error": "error", "warning": "warning", "info": "notice"}
 
 
 def escape_data(text: str) -> str:
-    """Escape a command's message: ``%`` -> ``%25``, CR -> ``%0D``, LF -> ``%0A``."""
-    return text.replace("%", "%25").replace("\r", "%0D").replace("\n", "%0A")
+    """Escape a command's message: ``%`` -> ``%25``, CR -> ``%0D``, LF -> ``%0A`` (and an
+    undecodable byte of a file name as the text ``\\xff``, so that the line is valid UTF-8)."""
+    return utf8_safe(text).replace("%", "%25").replace("\r", "%0D").replace("\n", "%0A")
 
 
 def escape_property(text: str) -> str:

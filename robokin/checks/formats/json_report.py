@@ -16,6 +16,7 @@ from __future__ import annotations
 import json
 from typing import Any
 
+from ...text import utf8_safe_data
 from ..engine import CheckReport
 
 __all__ = ["format_json", "report_to_dict"]
@@ -37,5 +38,6 @@ def report_to_dict(report: CheckReport) -> dict[str, Any]:
 
 
 def format_json(report: CheckReport) -> str:
-    """The contract's JSON object, indented, with a final newline."""
-    return json.dumps(report_to_dict(report), indent=2, ensure_ascii=False) + "\n"
+    """The contract's JSON object, indented, with a final newline; valid UTF-8 whatever the file
+    names (an undecodable byte of a name is written as the text ``\\xff``)."""
+    return json.dumps(utf8_safe_data(report_to_dict(report)), indent=2, ensure_ascii=False) + "\n"

@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 from urllib.parse import quote
 
+from ...text import utf8_safe_data
 from ..engine import CheckReport
 from ..registry import all_rules, group_of, rule_doc, rule_summary
 
@@ -25,10 +26,13 @@ _LEVEL = {"error": "error", "warning": "warning", "info": "note"}
 
 
 def _uri(path: str) -> str:
+    """The file as a URI: relative to the working folder where it is below it, else ``file://``.
+    Built from the name's bytes (``os.fsencode``), percent-escaped, so that a name that is not
+    UTF-8 is still a valid URI naming exactly that file."""
     rel = os.path.relpath(os.path.abspath(path))
     if rel.startswith(".."):
-        return Path(path).resolve().as_uri()
-    return quote(Path(rel).as_posix())
+        return "file://" + quote(os.fsencode(Path(path).resolve().as_posix()))
+    return quote(os.fsencode(Path(rel).as_posix()))
 
 
 def _first_paragraph(text: str) -> str:
@@ -82,4 +86,4 @@ def report_to_sarif(report: CheckReport) -> dict[str, Any]:
 
 def format_sarif(report: CheckReport) -> str:
     """The SARIF log as indented JSON with a final newline."""
-    return json.dumps(report_to_sarif(report), indent=2, ensure_ascii=False) + "\n"
+    return json.dumps(utf8_safe_data(report_to_sarif(report)), indent=2, ensure_ascii=False) + "\n"
