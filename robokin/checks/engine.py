@@ -36,16 +36,25 @@ from .discovery import discover, kind_of
 from .fragments import display_names, expansion_facts, find_fragments, relocate
 from .registry import TARGETS, all_rules, load_notes
 from .rule import CheckContext, Finding, Rule
-from .suppressions import Suppression, apply_suppressions, covers_code, parse_suppressions
+from .suppressions import (
+    MAX_SELECTORS,
+    MAX_SUPPRESSIONS,
+    SelectorIndex,
+    Suppression,
+    apply_suppressions,
+    scan_suppressions,
+)
 
 __all__ = ["FileResult", "CheckReport", "check_paths", "discover", "kind_of", "exit_code_of",
-           "INTERNAL_ERROR", "UNUSED_SUPPRESSION", "UNKNOWN_SUPPRESSION_CODE", "FILE_NOT_LOADED"]
+           "INTERNAL_ERROR", "UNUSED_SUPPRESSION", "UNKNOWN_SUPPRESSION_CODE", "FILE_NOT_LOADED",
+           "SUPPRESSION_LIMIT"]
 
 INTERNAL_ERROR = "RK00"
 UNUSED_SUPPRESSION = "RK01"
 UNKNOWN_SUPPRESSION_CODE = "RK02"
 FILE_NOT_LOADED = "RK03"
-_ENGINE_CODES = {INTERNAL_ERROR, UNUSED_SUPPRESSION, UNKNOWN_SUPPRESSION_CODE, FILE_NOT_LOADED}
+SUPPRESSION_LIMIT = "RK04"
+_ENGINE_CODES = {INTERNAL_ERROR, UNUSED_SUPPRESSION, UNKNOWN_SUPPRESSION_CODE, FILE_NOT_LOADED, SUPPRESSION_LIMIT}
 
 #: how much of an unreadable file is searched for ``disable-file`` [bytes]
 _RAW_SCAN_BYTES = 1 << 20
@@ -254,11 +263,12 @@ def _check_file(path: str, settings: _Settings, all_: Sequence[type[Rule]], pack
                                   getattr(error, "line", None) or 0, getattr(error, "column", None) or 0))
     if error is not None and text is None:
         text = _raw_text(path)  # only its disable-file comments can apply: there is no tree
-    sups = parse_suppressions(text, kind)
+    scan = scan_suppressions(text, kind)
+    sups = scan.suppressions
     if error is not None and kind != "dh":
         sups = [s for s in sups if s.file_level]
     diags = apply_suppressions(diags, sups)
-    diags.extend(_suppression_findings(path, sups, settings, all_))
+    diags.extend(_suppression_findings(path, sups, settings, all_, scan.ignored))
     moved: dict[str, list[Diagnostic]] = {}
     if kind == "xacro" and name is not None:
         diags, moved = relocate(diags, path, robot, error, name)
@@ -267,20 +277,34 @@ def _check_file(path: str, settings: _Settings, all_: Sequence[type[Rule]], pack
 
 
 def _suppression_findings(path: str, sups: Sequence[Suppression], settings: _Settings,
-                          all_: Sequence[type[Rule]]) -> list[Diagnostic]:
+                          all_: Sequence[type[Rule]], ignored: int = 0) -> list[Diagnostic]:
+    """RK01, RK02 and RK04 for a file's suppressions; selectors are looked up in sets
+    (SelectorIndex), so that many selectors and many suppressions stay linear."""
+    from ..text import excerpt, printable
+
     codes = {r.code for r in settings.rules}
+    rules = SelectorIndex((r.code, r.name) for r in all_)
+    enabled = {(r.code, r.name) for r in settings.rules}
     out = []
+    if ignored and SUPPRESSION_LIMIT in codes:
+        out.append(_engine_diag(path, SUPPRESSION_LIMIT, f"{ignored:,} suppression comments past the first "
+                                f"{MAX_SUPPRESSIONS:,} of the file are ignored"))
     for sup in sups:
-        known = [c for c in sup.codes if any(covers_code(c, r.code, r.name) for r in all_)]
+        named = [rules.named(c) for c in sup.codes]
         if UNKNOWN_SUPPRESSION_CODE in codes:
-            for c in sup.codes:
-                if c not in known:
+            for c, found in zip(sup.codes, named):
+                if not found:
                     out.append(_engine_diag(path, UNKNOWN_SUPPRESSION_CODE,
-                                            f"suppression names {c!r}, which is no rule code, group or name",
+                                            f"suppression names {excerpt(c)}, which is no rule code, group or name",
                                             sup.line, sup.column))
-        meant = not sup.codes or any(covers_code(c, r.code, r.name) for c in known for r in settings.rules)
+        if sup.dropped and SUPPRESSION_LIMIT in codes:
+            out.append(_engine_diag(path, SUPPRESSION_LIMIT, f"suppression names {sup.dropped:,} more distinct "
+                                    f"selectors than the {MAX_SELECTORS} it is read for; they are ignored",
+                                    sup.line, sup.column))
+        meant = not sup.codes or any(not enabled.isdisjoint(found) for found in named)
         if not sup.used and meant and UNUSED_SUPPRESSION in codes:
-            what = ", ".join(sup.codes) or "every rule"
+            what = ", ".join(printable(c[:40]) for c in sup.codes[:10]) or "every rule"
+            what += f" and {len(sup.codes) - 10} more" if len(sup.codes) > 10 else ""
             where = ("in this file" if sup.file_level else "in the document" if sup.whole_document
                      else f"in <{sup.element}>" if sup.element
                      else f"on line {sup.start_line}" if sup.start_line > 0
@@ -323,6 +347,9 @@ def check_paths(paths: Iterable[str | os.PathLike[str]], *, select: Sequence[str
         ConfigError: a path that does not exist or has nothing to check, an unknown selector or
             target, a bad configuration file.
     """
+    from ..io.meshes import new_run
+
+    new_run()  # the meshes of this run share one budget (robokin.io.meshes)
     rules = all_rules()
     if select is not None:
         select = validate_selectors(select, "--select", rules)

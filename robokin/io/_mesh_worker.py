@@ -16,7 +16,10 @@ then each line asks for one mesh, and the worker answers each on stdout, in orde
 Until stdin ends. Besides the parent's limits, an audit hook refuses (after the imports) process
 creation, sockets, file writes, and reading anything but regular files below the mesh's own
 folder and the folders Python imports from; a zip-based format (3MF) is refused when its central
-directory adds up to more than ``max_unzipped`` bytes before anything is decompressed.
+directory adds up to more than ``max_unzipped`` bytes before anything is decompressed, and a
+COLLADA file when its node instancing expands to more than :data:`MAX_INSTANCES` copies of
+geometry (a 2 KB file of nodes that each instance the one before ten times is a million copies,
+minutes and gigabytes in the loader) before the loader builds its scene.
 
 Standalone: it imports nothing from robokin.
 """
@@ -32,6 +35,8 @@ import sys
 SUPPORTED = {"stl": "stl", "obj": "obj", "ply": "ply", "off": "off", "glb": "glb", "gltf": "gltf",
              "dae": "dae", "3mf": "3mf"}
 _ZIPPED = ("3mf",)
+#: The most geometry instances a COLLADA scene may expand to.
+MAX_INSTANCES = 100_000
 _BLOCKED_EVENTS = (
     "os.system", "os.exec", "os.spawn", "os.posix_spawn", "os.fork", "os.forkpty", "os.kill",
     "os.killpg", "subprocess.Popen", "socket.", "os.remove", "os.rename", "os.rmdir",
@@ -96,6 +101,49 @@ def _unzipped_size(path: str) -> int:
         return sum(max(0, info.file_size) for info in archive.infolist())
 
 
+def _collada_instances(path: str, cap: int) -> int:
+    """How many copies of geometry the visual scenes of a COLLADA file instance (counting each
+    ``instance_geometry`` reached through ``instance_node`` as often as it is reached), stopping
+    past ``cap``. A node that instances itself counts as past the cap."""
+    from lxml import etree
+
+    parser = etree.XMLParser(resolve_entities=False, no_network=True, load_dtd=False, huge_tree=False)
+    root = etree.parse(path, parser).getroot()
+
+    def local(e) -> str:  # type: ignore[no-untyped-def]
+        return etree.QName(e).localname if isinstance(e.tag, str) else ""
+
+    nodes = {n.get("id"): n for n in root.iter() if local(n) == "node" and n.get("id")}
+    copies: dict[str, int] = {}  # node id -> copies one instance of it makes
+    busy: set[str] = set()
+
+    def count(element) -> int:  # type: ignore[no-untyped-def]
+        total = 0
+        for e in element.iter():
+            kind = local(e)
+            if kind == "instance_geometry":
+                total += 1
+            elif kind == "instance_node":
+                target = (e.get("url") or "").lstrip("#")
+                if target in busy:
+                    return cap + 1  # a cycle
+                if target not in copies and target in nodes:
+                    busy.add(target)
+                    copies[target] = count(nodes[target])
+                    busy.discard(target)
+                total += copies.get(target, 0)
+            if total > cap:
+                return cap + 1
+        return total
+
+    total = 0
+    for scene in (e for e in root.iter() if local(e) == "visual_scene"):
+        total += count(scene)
+        if total > cap:
+            return cap + 1
+    return total
+
+
 def _info(mesh) -> dict:  # type: ignore[no-untyped-def]
     import numpy as np
 
@@ -129,6 +177,10 @@ def load(path: str, max_bytes: int, max_unzipped: int) -> dict:
                 return {"ok": False, "kind": "too-large",
                         "message": f"it decompresses to {unzipped >> 20} MiB, more than "
                                    f"{max_unzipped >> 20} MiB (a zip bomb?)"}
+        if ext == "dae" and _collada_instances(path, MAX_INSTANCES) > MAX_INSTANCES:
+            return {"ok": False, "kind": "too-large",
+                    "message": f"its nodes instance more than {MAX_INSTANCES:,} copies of geometry "
+                               "(an instancing bomb?)"}
         import trimesh
 
         mesh = trimesh.load(path, file_type=file_type, force="mesh", process=True)

@@ -1,15 +1,18 @@
 """What a mesh file gives the rules, kept across runs in the user's cache folder.
 
 One small JSON file per mesh (never pickle: an entry is data, checked field by field when it is
-read), named by a hash of the mesh's resolved path and holding that path, its size and its
-modification time in nanoseconds. An entry counts only while all three still match, so a changed
-mesh is read again; an entry that is not what this module writes (truncated, edited, from another
-version) is ignored. Entries are written atomically (a temporary file, then ``os.replace``), and a
-cache that cannot be written is no error.
+read), named by a hash of the mesh's resolved path and holding that path and the file's stamp
+(:class:`FileStamp`): its size, modification time, status-change time (ctime), inode and device.
+An entry counts only while all of them still match, so a changed mesh is read again, even one
+swapped for a file of the same size with its modification time set back (``touch -d``, ``cp -p``,
+an archive), since that changes the ctime or the inode, which no user can set. An entry that is
+not what this module writes (truncated, edited, from another version) is ignored. Entries are
+written atomically (a temporary file, then ``os.replace``), and a cache that cannot be written
+is no error.
 
 Where: ``$ROBOKIN_CACHE_DIR`` if set, else the platform's user cache folder for robokin
 (``$XDG_CACHE_HOME/robokin`` or ``~/.cache/robokin`` on Linux, ``~/Library/Caches/robokin`` on
-macOS, ``%LOCALAPPDATA%\\robokin\\Cache`` on Windows), below it ``meshes/v1``.
+macOS, ``%LOCALAPPDATA%\\robokin\\Cache`` on Windows), below it ``meshes/v2``.
 ``ROBOKIN_NO_CACHE=1`` (or ``ROBOKIN_CACHE_DIR=""``) turns it off.
 """
 
@@ -20,15 +23,38 @@ import json
 import math
 import os
 import tempfile
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
-__all__ = ["cache_dir", "load_entry", "store_entry", "valid_info", "ENV_DIR", "ENV_OFF", "FORMAT"]
+__all__ = ["cache_dir", "load_entry", "store_entry", "valid_info", "FileStamp", "ENV_DIR", "ENV_OFF", "FORMAT"]
 
 ENV_DIR = "ROBOKIN_CACHE_DIR"
 ENV_OFF = "ROBOKIN_NO_CACHE"
-#: Bumped whenever what an entry holds or means changes.
-FORMAT = 1
+#: Bumped whenever what an entry holds or means changes (2: keyed on ctime, inode and device too).
+FORMAT = 2
+
+
+@dataclass(frozen=True)
+class FileStamp:
+    """What identifies one version of a file without reading it.
+
+    Attributes:
+        size: [bytes].
+        mtime_ns: modification time [ns] (anyone who can write the file can set it).
+        ctime_ns: status-change time [ns], set by the system on every change (and by no user).
+        ino, dev: the inode and the device (a file replaced by another is another inode).
+    """
+
+    size: int
+    mtime_ns: int
+    ctime_ns: int
+    ino: int
+    dev: int
+
+    @classmethod
+    def of(cls, st: os.stat_result) -> FileStamp:
+        return cls(st.st_size, st.st_mtime_ns, st.st_ctime_ns, st.st_ino, st.st_dev)
 _FAILURE_KINDS = frozenset({"unreadable", "empty", "memory", "unsupported"})
 
 
@@ -51,9 +77,9 @@ def _entry_path(folder: Path, real: str) -> Path:
     return folder / digest[:2] / f"{digest[2:34]}.json"
 
 
-def load_entry(real: str, size: int, mtime_ns: int, loader: str) -> dict[str, Any] | None:
-    """The cached answer for the mesh at resolved path ``real`` with this size and mtime, read
-    by ``loader`` (trimesh's version): ``{"info": {...}}`` or ``{"failure": {"kind", "message"}}``;
+def load_entry(real: str, stamp: FileStamp, loader: str) -> dict[str, Any] | None:
+    """The cached answer for the mesh at resolved path ``real`` with this stamp, read by
+    ``loader`` (trimesh's version): ``{"info": {...}}`` or ``{"failure": {"kind", "message"}}``;
     None on a miss or anything unexpected."""
     folder = cache_dir()
     if folder is None:
@@ -64,8 +90,7 @@ def load_entry(real: str, size: int, mtime_ns: int, loader: str) -> dict[str, An
     except (OSError, ValueError, UnicodeDecodeError):
         return None
     if not isinstance(data, dict) or data.get("format") != FORMAT or data.get("path") != real \
-            or data.get("size") != size or data.get("mtime_ns") != mtime_ns \
-            or data.get("loader") != loader:
+            or any(data.get(k) != v for k, v in asdict(stamp).items()) or data.get("loader") != loader:
         return None
     if "info" in data and valid_info(data["info"]):
         return {"info": data["info"]}
@@ -76,14 +101,13 @@ def load_entry(real: str, size: int, mtime_ns: int, loader: str) -> dict[str, An
     return None
 
 
-def store_entry(real: str, size: int, mtime_ns: int, loader: str, answer: dict[str, Any]) -> None:
+def store_entry(real: str, stamp: FileStamp, loader: str, answer: dict[str, Any]) -> None:
     """Keep ``answer`` (``{"info": ...}`` or ``{"failure": ...}``) for the mesh; silently nothing
     when caching is off or the folder cannot be written."""
     folder = cache_dir()
     if folder is None:
         return
-    entry = {"format": FORMAT, "path": real, "size": size, "mtime_ns": mtime_ns, "loader": loader,
-             **answer}
+    entry = {"format": FORMAT, "path": real, **asdict(stamp), "loader": loader, **answer}
     target = _entry_path(folder, real)
     try:
         target.parent.mkdir(parents=True, exist_ok=True, mode=0o700)

@@ -6,11 +6,17 @@ as its buffer. :func:`mesh_info` therefore
 1. resolves the path and opens only a regular file (``stat.S_ISREG`` after resolving symbolic
    links) of at most :data:`MAX_MESH_BYTES`;
 2. looks in this process's memo, then in the cache across runs (:mod:`.mesh_cache`, keyed on
-   the resolved path, the size and the modification time in nanoseconds);
+   the resolved path and the file's stamp: size, modification and status-change times, inode);
 3. otherwise asks the mesh worker (:mod:`._mesh_worker`): one trimesh process for the whole run,
    limited in memory (:data:`WORKER_MEMORY_MB`), time (:data:`LOAD_TIMEOUT_S` a mesh) and output,
    which cannot write files or reach the network. A mesh that kills or stalls it gets a
    :class:`MeshFailure`, and the next mesh gets a new worker.
+
+Each mesh is limited, and so is the run: the meshes the worker loads in one run (from
+:func:`new_run`, which ``check`` calls) share a budget of :data:`RUN_MAX_MESHES` meshes,
+:data:`RUN_MAX_BYTES` of files and :data:`RUN_MAX_SECONDS` of loading, so that a handful of small
+instancing bombs cannot take minutes and gigabytes between them. Past it, a mesh gets the failure
+``"budget"``; answers from the cache cost nothing.
 
 Nothing here raises for a bad mesh: every problem is a :class:`MeshFailure`.
 """
@@ -29,8 +35,9 @@ from typing import Any
 
 from . import mesh_cache
 
-__all__ = ["MeshInfo", "MeshFailure", "mesh_info", "mesh_infos", "clear_memo", "shutdown",
-           "MAX_MESH_BYTES", "MAX_UNZIPPED_BYTES", "LOAD_TIMEOUT_S", "WORKER_MEMORY_MB"]
+__all__ = ["MeshInfo", "MeshFailure", "mesh_info", "mesh_infos", "clear_memo", "new_run", "shutdown",
+           "MAX_MESH_BYTES", "MAX_UNZIPPED_BYTES", "LOAD_TIMEOUT_S", "WORKER_MEMORY_MB",
+           "RUN_MAX_MESHES", "RUN_MAX_BYTES", "RUN_MAX_SECONDS"]
 
 #: The largest mesh file robokin loads [bytes].
 MAX_MESH_BYTES = 100 << 20
@@ -41,6 +48,10 @@ LOAD_TIMEOUT_S = 30.0
 _START_S = 60.0
 #: The worker's address space [MiB].
 WORKER_MEMORY_MB = 2048
+#: What the worker may load in one run, together: meshes, file bytes, and time [s].
+RUN_MAX_MESHES = 2000
+RUN_MAX_BYTES = 1 << 30
+RUN_MAX_SECONDS = 20.0
 _WORKER = Path(__file__).with_name("_mesh_worker.py")
 
 
@@ -91,7 +102,8 @@ class MeshFailure:
     Attributes:
         kind: ``"missing"``, ``"not-regular"``, ``"too-large"``, ``"unsupported"`` (a format
             robokin does not read: no finding), ``"unreadable"`` (the loader failed on it),
-            ``"empty"``, ``"timeout"``, ``"memory"`` or ``"worker"`` (the worker could not run).
+            ``"empty"``, ``"timeout"``, ``"memory"``, ``"budget"`` (the run's meshes used up
+            their budget before this one) or ``"worker"`` (the worker could not run).
         reason: one line, without the path.
     """
 
@@ -99,14 +111,45 @@ class MeshFailure:
     reason: str
 
 
-_memo: dict[tuple[str, int, int], MeshInfo | MeshFailure] = {}
+_memo: dict[tuple[str, mesh_cache.FileStamp], MeshInfo | MeshFailure] = {}
 _lock = threading.Lock()
 
 
+class _Budget:
+    """What the worker has spent in this run: meshes, bytes, seconds."""
+
+    def __init__(self) -> None:
+        self.meshes, self.bytes, self.seconds = 0, 0, 0.0
+
+    def refusal(self, size: int) -> str | None:
+        """Why a mesh of ``size`` bytes may not be loaded any more, or None."""
+        if self.meshes >= RUN_MAX_MESHES:
+            return f"this run loaded {RUN_MAX_MESHES} meshes already (the run's budget)"
+        if self.bytes + size > RUN_MAX_BYTES:
+            return f"the meshes of this run would pass {RUN_MAX_BYTES >> 20} MiB together (the run's budget)"
+        if self.seconds >= RUN_MAX_SECONDS:
+            return f"loading the meshes of this run took {RUN_MAX_SECONDS:g} s already (the run's budget)"
+        return None
+
+    @property
+    def seconds_left(self) -> float:
+        return max(RUN_MAX_SECONDS - self.seconds, 0.0)
+
+
+_budget = _Budget()
+
+
 def clear_memo() -> None:
-    """Forget this process's answers (the cache across runs stays)."""
+    """Forget this process's answers (the cache across runs stays) and start a new run."""
     with _lock:
         _memo.clear()
+    new_run()
+
+
+def new_run() -> None:
+    """Start a new run: the meshes loaded from now on share a fresh budget (the memo stays)."""
+    global _budget
+    _budget = _Budget()
 
 
 def mesh_info(path: str | os.PathLike[str]) -> MeshInfo | MeshFailure:
@@ -124,12 +167,13 @@ def mesh_info(path: str | os.PathLike[str]) -> MeshInfo | MeshFailure:
         return MeshFailure("not-regular", f"not a regular file ({what})")
     if st.st_size > MAX_MESH_BYTES:
         return MeshFailure("too-large", f"larger than {MAX_MESH_BYTES >> 20} MiB")
-    key = (real, st.st_size, st.st_mtime_ns)
+    key = (real, mesh_cache.FileStamp.of(st))
     with _lock:
         found = _memo.get(key)
         if found is None:
-            found = _load(real, st.st_size, st.st_mtime_ns)
-            _memo[key] = found
+            found = _load(real, key[1])
+            if found.__class__ is not MeshFailure or found.kind != "budget":
+                _memo[key] = found  # a mesh left out for the budget may load in the next run
     return found
 
 
@@ -147,23 +191,41 @@ def _loader_version() -> str:
         return "trimesh ?"
 
 
-def _load(real: str, size: int, mtime_ns: int) -> MeshInfo | MeshFailure:
+def _load(real: str, stamp: mesh_cache.FileStamp) -> MeshInfo | MeshFailure:
     loader = _loader_version()
-    cached = mesh_cache.load_entry(real, size, mtime_ns, loader)
+    cached = mesh_cache.load_entry(real, stamp, loader)
     if cached is not None:
         if "info" in cached:
             return MeshInfo.from_json(cached["info"])
         return MeshFailure(cached["failure"]["kind"], cached["failure"]["message"])
-    answer = _worker_pool.ask(real)
+    budget = _budget
+    refusal = budget.refusal(stamp.size)
+    if refusal is not None:
+        return MeshFailure("budget", refusal)
+    budget.meshes += 1
+    budget.bytes += stamp.size
+    start = time.monotonic()
+    try:
+        answer = _worker_pool.ask(real, budget.seconds_left)
+    finally:
+        budget.seconds += time.monotonic() - start
+    if not _unchanged(real, stamp):  # swapped while it was read: answer for no version of it
+        return MeshFailure("unreadable", "the file changed while it was read")
     if answer.get("ok") is True and mesh_cache.valid_info(answer.get("info")):
-        mesh_cache.store_entry(real, size, mtime_ns, loader, {"info": answer["info"]})
+        mesh_cache.store_entry(real, stamp, loader, {"info": answer["info"]})
         return MeshInfo.from_json(answer["info"])
     kind = str(answer.get("kind") or "unreadable")
     reason = str(answer.get("message") or "the loader failed")
     if kind in ("unreadable", "empty", "memory", "unsupported"):  # the same file fails the same
-        mesh_cache.store_entry(real, size, mtime_ns, loader,
-                               {"failure": {"kind": kind, "message": reason}})
+        mesh_cache.store_entry(real, stamp, loader, {"failure": {"kind": kind, "message": reason}})
     return MeshFailure(kind, reason)
+
+
+def _unchanged(real: str, stamp: mesh_cache.FileStamp) -> bool:
+    try:
+        return mesh_cache.FileStamp.of(os.stat(real)) == stamp
+    except OSError:
+        return False
 
 
 class _WorkerPool:
@@ -173,19 +235,28 @@ class _WorkerPool:
         self._worker: Any = None
         self._fresh = False
 
-    def ask(self, real: str) -> dict[str, Any]:
+    def ask(self, real: str, seconds_left: float = float("inf")) -> dict[str, Any]:
+        """The worker's answer for one mesh, within its own time limit and ``seconds_left`` of
+        the run's budget (which also pays for starting the worker)."""
         from ._worker import WorkerFailure
 
+        started = time.monotonic()
         try:
             worker = self._start()
         except WorkerFailure as exc:
             return {"ok": False, "kind": "worker", "message": str(exc)}
-        deadline = time.monotonic() + LOAD_TIMEOUT_S + (_START_S if self._fresh else 0.0)
+        own = LOAD_TIMEOUT_S + (_START_S if self._fresh else 0.0)
+        left = seconds_left - (time.monotonic() - started)
+        by_budget = left < own
+        deadline = time.monotonic() + max(min(own, left), 0.0)
         try:
             worker.send({"path": real})
             answer = worker.receive(deadline)
         except WorkerFailure as exc:
             self.shutdown()
+            if by_budget and (exc.kind == "timeout" or exc.out_of_time):
+                return {"ok": False, "kind": "budget", "message": "loading the meshes of this run took "
+                        f"{RUN_MAX_SECONDS:g} s (the run's budget ran out on this one)"}
             return _failure_answer(exc)
         self._fresh = False
         return answer if isinstance(answer, dict) else {"ok": False, "kind": "unreadable",

@@ -23,10 +23,12 @@ _OLD_DIRECTIVE = re.compile(r"^\s*robokin:\s*(disable-file|disable)\b\s*(?:=\s*(
 
 
 def _old_parse(comment: str):
+    """The old regex's reading, with the selectors deduplicated (as they are now) and no cap hit."""
     m = _OLD_DIRECTIVE.match(comment)
     if m is None:
         return None
-    return m.group(1) == "disable-file", tuple(c.strip() for c in (m.group(2) or "").split(",") if c.strip())
+    codes = tuple(dict.fromkeys(c.strip() for c in (m.group(2) or "").split(",") if c.strip()))
+    return m.group(1) == "disable-file", codes, 0
 
 
 pieces = st.lists(st.sampled_from(["<!--", "-->", "<", "!", "-", " ", "\n", "a", "robokin:",
@@ -53,7 +55,7 @@ def test_an_unterminated_comment_flood_is_linear(tmp_path):
     start = time.perf_counter()
     assert list(sup_mod._xml_comments(text)) == []
     spaced = "A" + " " * 200_000 + "B"
-    assert sup_mod._parse_directive(f"robokin: disable={spaced}" + " " * 100_000) == (False, (spaced,))
+    assert sup_mod._parse_directive(f"robokin: disable={spaced}" + " " * 100_000) == (False, (spaced,), 0)
     path = tmp_path / "flood.urdf"
     path.write_text(text)
     report = check_paths([path])

@@ -27,9 +27,9 @@ def loads(monkeypatch, tmp_path):
     seen: list[str] = []
     real_ask = meshes._worker_pool.ask
 
-    def spy(real: str):
+    def spy(real: str, *args):
         seen.append(real)
-        return real_ask(real)
+        return real_ask(real, *args)
 
     monkeypatch.setattr(meshes._worker_pool, "ask", spy)
     meshes.clear_memo()
@@ -154,7 +154,7 @@ def test_two_processes_share_the_cache(tmp_path):
     env = {**os.environ, "ROBOKIN_CACHE_DIR": str(tmp_path / "shared")}
     code = ("from robokin.io import meshes; import json;"
             "calls = []; ask = meshes._worker_pool.ask;"
-            "meshes._worker_pool.ask = lambda p: calls.append(p) or ask(p);"
+            "meshes._worker_pool.ask = lambda p, *a: calls.append(p) or ask(p, *a);"
             f"info = meshes.mesh_info({str(path)!r}); print(json.dumps([len(calls), info.extents]))")
     runs = [json.loads(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                                       env=env, timeout=120, check=True).stdout) for _ in range(2)]

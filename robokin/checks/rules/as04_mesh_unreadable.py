@@ -13,7 +13,7 @@ from ._util import iter_shapes, opt, q, resolve_mesh, span_of
 __all__ = ["MeshFileUnreadable"]
 
 #: Failures that say more about robokin's limits than about the file: warnings.
-_LIMITS = ("too-large", "timeout", "memory")
+_LIMITS = ("too-large", "timeout", "memory", "budget")
 #: Failures that are no finding here: no such file (AS01), a format robokin does not read, a
 #: worker that could not start (the environment's problem, not the file's).
 _SILENT = ("missing", "unsupported", "worker")
