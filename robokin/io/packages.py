@@ -13,7 +13,13 @@ is ``NAME``. :func:`find_package` looks, in this order,
 
 The walk below a root skips hidden folders, folders marked ``CATKIN_IGNORE``, ``COLCON_IGNORE`` or
 ``AMENT_IGNORE``, and (as rospack does) does not descend into a folder that is itself a package.
-Lookups are cached per process; :func:`clear_cache` forgets them (tests, long-lived servers).
+
+A description names its packages, so it chooses how many lookups there are: 20,000 distinct
+names, each searched afresh, took minutes. So each root is walked once per run into an index of
+the packages it holds (at most :data:`MAX_INDEX_FOLDERS` folders), each ancestor's children are
+read once, every answer (a miss too) is kept for the whole run, and at most
+:data:`MAX_PACKAGES` distinct names are looked up: a later one is reported as not searched.
+:func:`clear_cache` starts a new run (tests, long-lived servers).
 
 This module imports nothing from robokin, so the sandboxed xacro worker can load it on its own.
 """
@@ -33,6 +39,8 @@ from urllib.parse import unquote, urlsplit
 
 __all__ = [
     "MAX_DEPTH",
+    "MAX_INDEX_FOLDERS",
+    "MAX_PACKAGES",
     "ResolvedUri",
     "clear_cache",
     "find_package",
@@ -43,6 +51,10 @@ __all__ = [
 
 #: How many folder levels below a package-path root are searched.
 MAX_DEPTH = 4
+#: How many folders the walk below one root looks at.
+MAX_INDEX_FOLDERS = 50_000
+#: How many distinct package names one run looks up.
+MAX_PACKAGES = 1000
 #: At most this many entries of one folder are looked at (a guard against huge folders).
 _MAX_ENTRIES = 10_000
 #: A package.xml larger than this is not read [bytes].
@@ -58,10 +70,27 @@ def ros_package_path() -> tuple[str, ...]:
 
 
 def clear_cache() -> None:
-    """Forget every cached package lookup and package.xml name."""
+    """Forget every cached package lookup, index and package.xml name: a new run."""
     _find_cached.cache_clear()
     _package_xml_name_cached.cache_clear()
     _resolve_cached.cache_clear()
+    _below_index.cache_clear()
+    _children_index.cache_clear()
+    _names_asked.clear()
+
+
+#: the distinct names looked up in this run (at most MAX_PACKAGES)
+_names_asked: set[str] = set()
+
+
+def _over_the_cap(name: str) -> bool:
+    """Whether ``name`` is a new name past :data:`MAX_PACKAGES` in this run (then not searched)."""
+    if name in _names_asked:
+        return False
+    if len(_names_asked) >= MAX_PACKAGES:
+        return True
+    _names_asked.add(name)
+    return False
 
 
 def find_package(name: str, start: str | Path | None, package_paths: Sequence[str | Path] = (),
@@ -75,9 +104,10 @@ def find_package(name: str, start: str | Path | None, package_paths: Sequence[st
         ros_paths: the ``ROS_PACKAGE_PATH`` entries; None reads the environment variable.
 
     Returns:
-        The package folder as an absolute path (symlinks kept), or None.
+        The package folder as an absolute path (symlinks kept), or None (also for a new name past
+        :data:`MAX_PACKAGES` in this run).
     """
-    if not _is_valid_package_name(name):
+    if not _is_valid_package_name(name) or _over_the_cap(name):
         return None
     roots = tuple(_absolute(p) for p in package_paths)
     ros = tuple(_absolute(p) for p in (ros_package_path() if ros_paths is None else ros_paths))
@@ -90,16 +120,16 @@ def find_package(name: str, start: str | Path | None, package_paths: Sequence[st
     return None if found is None else Path(found)
 
 
-@functools.lru_cache(maxsize=1024)
+@functools.lru_cache(maxsize=1 << 16)
 def _find_cached(name: str, roots: tuple[str, ...], start_dir: str | None,
                  ros: tuple[str, ...]) -> str | None:
     for root in roots:
-        if (found := _search_below(root, name)) is not None:
+        if (found := _below_index(root).get(name)) is not None:
             return found
     if start_dir is not None and (found := _search_upward(start_dir, name)) is not None:
         return found
     for root in ros:
-        if (found := _search_below(root, name)) is not None:
+        if (found := _below_index(root).get(name)) is not None:
             return found
     return None
 
@@ -111,11 +141,6 @@ def _absolute(path: str | Path) -> str:
 def _is_valid_package_name(name: str) -> bool:
     return bool(name) and name not in (".", "..") and "/" not in name and "\\" not in name \
         and "\0" not in name
-
-
-def _is_package(folder: str, name: str) -> bool:
-    """Whether ``folder`` is package ``name``: named so, or its package.xml says so."""
-    return os.path.basename(folder) == name or package_xml_name(folder) == name
 
 
 def _subfolders(folder: str) -> Iterator[str]:
@@ -143,24 +168,30 @@ def _is_ignored(folder: str) -> bool:
     return any(os.path.exists(os.path.join(folder, m)) for m in _IGNORE_MARKERS)
 
 
-def _search_below(root: str, name: str, max_depth: int = MAX_DEPTH) -> str | None:
-    """Breadth-first search of ``root`` and folders below it, ``max_depth`` levels at most."""
+@functools.lru_cache(maxsize=256)
+def _below_index(root: str, max_depth: int = MAX_DEPTH) -> dict[str, str]:
+    """Package name -> folder for ``root`` and the folders below it, ``max_depth`` levels at
+    most: the first folder breadth first that is named so or whose package.xml says so (what a
+    search for each name would find), from one walk of at most :data:`MAX_INDEX_FOLDERS`."""
+    index: dict[str, str] = {}
     if not os.path.isdir(root):
-        return None
+        return index
     queue: deque[tuple[str, int]] = deque([(root, 0)])
     seen: set[str] = set()
-    while queue:
+    while queue and len(seen) < MAX_INDEX_FOLDERS:
         folder, depth = queue.popleft()
         real = os.path.realpath(folder)
         if real in seen or _is_ignored(folder):
             continue
         seen.add(real)
-        if _is_package(folder, name):
-            return folder
-        if depth >= max_depth or (depth > 0 and package_xml_name(folder) is not None):
+        declared = package_xml_name(folder)
+        for key in (os.path.basename(folder), declared):
+            if key:
+                index.setdefault(key, folder)
+        if depth >= max_depth or (depth > 0 and declared is not None):
             continue  # like rospack: no packages inside packages
         queue.extend((child, depth + 1) for child in _subfolders(folder))
-    return None
+    return index
 
 
 def _is_declared_package(folder: str, name: str) -> bool:
@@ -170,6 +201,19 @@ def _is_declared_package(folder: str, name: str) -> bool:
     return declared is not None and (declared == name or os.path.basename(folder) == name)
 
 
+@functools.lru_cache(maxsize=4096)
+def _children_index(folder: str) -> dict[str, str]:
+    """Package name -> child of ``folder`` for its children with a package.xml (by that file's
+    ``<name>`` and by the child's name; the first child by name wins), read once a run."""
+    index: dict[str, str] = {}
+    for child in _subfolders(folder):
+        declared = package_xml_name(child)
+        if declared is not None and not _is_ignored(child):
+            index.setdefault(declared, child)
+            index.setdefault(os.path.basename(child), child)
+    return index
+
+
 def _search_upward(start_dir: str, name: str) -> str | None:
     """At each ancestor of ``start_dir`` (itself included): the ancestor, then its children;
     only folders with a package.xml count."""
@@ -177,9 +221,8 @@ def _search_upward(start_dir: str, name: str) -> str | None:
     while True:
         if _is_declared_package(folder, name):
             return folder
-        for child in _subfolders(folder):
-            if _is_declared_package(child, name) and not _is_ignored(child):
-                return child
+        if (child := _children_index(folder).get(name)) is not None:
+            return child
         parent = os.path.dirname(folder)
         if parent == folder:
             return None
@@ -276,7 +319,7 @@ def resolve_uri(uri: str, base_dir: str | Path, package_paths: Sequence[str | Pa
     return _resolve_cached(uri, os.fspath(base_dir), tuple(os.fspath(p) for p in package_paths), ros)
 
 
-@functools.lru_cache(maxsize=8192)
+@functools.lru_cache(maxsize=1 << 16)
 def _resolve_cached(uri: str, base_dir: str, package_paths: tuple[str, ...],
                     ros_paths: tuple[str, ...]) -> ResolvedUri:
     base = _absolute(base_dir)
@@ -317,6 +360,10 @@ def _resolve_package(uri: str, text: str, base: str, package_paths: Sequence[str
     if inner_norm.startswith("..") or os.path.isabs(inner_norm):
         return malformed("the path leaves the package")
     folder = find_package(name, base, package_paths, ros_paths=ros_paths)
+    if folder is None and name not in _names_asked:
+        return ResolvedUri(uri, "package", None,
+                           f"package {name!r} not searched: this run already looked up {MAX_PACKAGES:,} "
+                           "distinct packages", "not-found", name)
     if folder is None:
         hint = "searched --package-path" if package_paths else "no --package-path given"
         return ResolvedUri(uri, "package", None,
