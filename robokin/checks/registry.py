@@ -3,9 +3,11 @@
 Built-in rules are the :class:`~robokin.checks.rule.Rule` subclasses of the modules in
 :mod:`robokin.checks.rules` (one rule a module). Plugins arrive through the entry-point group
 ``robokin.checks``; an entry point may name a Rule subclass, a module holding Rule subclasses, or
-a callable returning an iterable of Rule subclasses. Everything loads lazily on first use, and each
-module and plugin is isolated: one that fails to import or holds an invalid rule becomes a note in
-:func:`load_notes` (the CLI prints it on stderr) and never takes the others down.
+a callable returning an iterable of Rule subclasses. A distribution found in the current folder
+(a repository under check can ship a ``*.dist-info``) is never loaded (robokin._plugins).
+Everything loads lazily on first use, and each module and plugin is isolated: one that fails to
+import or holds an invalid rule becomes a note in :func:`load_notes` (the CLI prints it on
+stderr) and never takes the others down.
 """
 
 from __future__ import annotations
@@ -140,14 +142,16 @@ def _load_builtins() -> None:
 
 
 def _load_plugins() -> None:
-    from importlib.metadata import entry_points
+    from .._plugins import trusted_entry_points
 
     try:
-        eps = sorted(entry_points(group=ENTRY_POINT_GROUP), key=lambda ep: ep.name)
+        found_eps, skipped = trusted_entry_points(ENTRY_POINT_GROUP)
     except Exception as exc:  # noqa: BLE001 - broken metadata of some installed distribution
         _notes.append(f"plugins: cannot read entry points: {exc}")
         return
-    for ep in eps:
+    for ep, why in skipped:  # a distribution in the checked folder: never imported
+        _notes.append(f"plugin {ep.name!r} ({ep.value}): {why}")
+    for ep in sorted(found_eps, key=lambda ep: ep.name):
         source = f"plugin {ep.name!r} ({ep.value})"
         try:
             obj = ep.load()

@@ -5,7 +5,8 @@ imported until it is needed: a built-in is described by its import path and the 
 (checked with ``importlib.util.find_spec``, which imports nothing), and the entry points are read
 the first time the registry is listed or asked for a name it does not know. A plugin whose import
 fails, or that is not a :class:`~robokin.ik.backend.Backend`, is listed as unavailable with the
-error; it never takes the caller down.
+error; it never takes the caller down. A distribution found in the current folder (a repository
+can ship a ``*.dist-info``) is listed as unavailable and never imported (robokin._plugins).
 """
 
 from __future__ import annotations
@@ -144,11 +145,16 @@ def _load_plugins() -> None:
     if _PLUGINS_LOADED:
         return
     _PLUGINS_LOADED = True
-    from importlib.metadata import entry_points
-
+    from .._plugins import trusted_entry_points
     from .backend import Backend
 
-    for ep in entry_points(group=ENTRY_POINT_GROUP):
+    eps, skipped = trusted_entry_points(ENTRY_POINT_GROUP)
+    for ep, why in skipped:  # a distribution in the current folder: listed, never imported
+        if ep.name not in _REGISTRY:
+            dist = getattr(getattr(ep, "dist", None), "name", None) or "unknown distribution"
+            _REGISTRY[ep.name] = SolverEntry(ep.name, "numeric", f"plugin {ep.value}", frozenset(),
+                                             origin=f"plugin {dist}", error=why)
+    for ep in eps:
         dist = getattr(ep.dist, "name", None) or "unknown distribution"
         origin = f"plugin {dist}"
         if ep.name in _REGISTRY:
