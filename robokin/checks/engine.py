@@ -23,6 +23,15 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import ConfigError, RobokinError
+from ._engine_findings import (
+    FILE_NOT_LOADED,
+    INTERNAL_ERROR,
+    SUPPRESSION_LIMIT,
+    UNKNOWN_SUPPRESSION_CODE,
+    UNUSED_SUPPRESSION,
+)
+from ._engine_findings import engine_diag as _engine_diag
+from ._engine_findings import suppression_findings as _suppression_findings
 from .config import (
     CheckConfig,
     find_config,
@@ -36,24 +45,12 @@ from .discovery import discover, kind_of
 from .fragments import display_names, expansion_facts, find_fragments, relocate
 from .registry import TARGETS, all_rules, load_notes
 from .rule import CheckContext, Finding, Rule
-from .suppressions import (
-    MAX_SELECTORS,
-    MAX_SUPPRESSIONS,
-    SelectorIndex,
-    Suppression,
-    apply_suppressions,
-    scan_suppressions,
-)
+from .suppressions import apply_suppressions, scan_suppressions
 
 __all__ = ["FileResult", "CheckReport", "check_paths", "discover", "kind_of", "exit_code_of",
            "INTERNAL_ERROR", "UNUSED_SUPPRESSION", "UNKNOWN_SUPPRESSION_CODE", "FILE_NOT_LOADED",
            "SUPPRESSION_LIMIT"]
 
-INTERNAL_ERROR = "RK00"
-UNUSED_SUPPRESSION = "RK01"
-UNKNOWN_SUPPRESSION_CODE = "RK02"
-FILE_NOT_LOADED = "RK03"
-SUPPRESSION_LIMIT = "RK04"
 _ENGINE_CODES = {INTERNAL_ERROR, UNUSED_SUPPRESSION, UNKNOWN_SUPPRESSION_CODE, FILE_NOT_LOADED, SUPPRESSION_LIMIT}
 
 #: how much of an unreadable file is searched for ``disable-file`` [bytes]
@@ -209,14 +206,6 @@ def _diag(path: str, rule: type[Rule], finding: Finding, severity: str) -> Diagn
                       element=(span.element or "") if span else "")
 
 
-def _engine_diag(path: str, code: str, message: str, line: int = 0, column: int = 0,
-                 severity: str | None = None) -> Diagnostic:
-    from .registry import get_rule
-
-    rule = get_rule(code)
-    return Diagnostic(path, line, column, code, rule.name, severity or rule.severity, message)
-
-
 def _run_rule(rule_cls: type[Rule], ctx: CheckContext, settings: _Settings, path: str
               ) -> list[Diagnostic]:
     ctx.options = {**rule_cls.options, **settings.options.get(rule_cls.code, {})}
@@ -268,51 +257,12 @@ def _check_file(path: str, settings: _Settings, all_: Sequence[type[Rule]], pack
     if error is not None and kind != "dh":
         sups = [s for s in sups if s.file_level]
     diags = apply_suppressions(diags, sups)
-    diags.extend(_suppression_findings(path, sups, settings, all_, scan.ignored))
+    diags.extend(_suppression_findings(path, sups, settings.rules, all_, scan.ignored))
     moved: dict[str, list[Diagnostic]] = {}
     if kind == "xacro" and name is not None:
         diags, moved = relocate(diags, path, robot, error, name)
     return FileResult(path=path, robot_name=getattr(robot, "name", None), diagnostics=sorted(diags),
                       kind=kind, strict=settings.strict, expanded=kind == "xacro" and robot is not None), moved
-
-
-def _suppression_findings(path: str, sups: Sequence[Suppression], settings: _Settings,
-                          all_: Sequence[type[Rule]], ignored: int = 0) -> list[Diagnostic]:
-    """RK01, RK02 and RK04 for a file's suppressions; selectors are looked up in sets
-    (SelectorIndex), so that many selectors and many suppressions stay linear."""
-    from ..text import excerpt, printable
-
-    codes = {r.code for r in settings.rules}
-    rules = SelectorIndex((r.code, r.name) for r in all_)
-    enabled = {(r.code, r.name) for r in settings.rules}
-    out = []
-    if ignored and SUPPRESSION_LIMIT in codes:
-        out.append(_engine_diag(path, SUPPRESSION_LIMIT, f"{ignored:,} suppression comments past the first "
-                                f"{MAX_SUPPRESSIONS:,} of the file are ignored"))
-    for sup in sups:
-        named = [rules.named(c) for c in sup.codes]
-        if UNKNOWN_SUPPRESSION_CODE in codes:
-            for c, found in zip(sup.codes, named):
-                if not found:
-                    out.append(_engine_diag(path, UNKNOWN_SUPPRESSION_CODE,
-                                            f"suppression names {excerpt(c)}, which is no rule code, group or name",
-                                            sup.line, sup.column))
-        if sup.dropped and SUPPRESSION_LIMIT in codes:
-            out.append(_engine_diag(path, SUPPRESSION_LIMIT, f"suppression names {sup.dropped:,} more distinct "
-                                    f"selectors than the {MAX_SELECTORS} it is read for; they are ignored",
-                                    sup.line, sup.column))
-        meant = not sup.codes or any(not enabled.isdisjoint(found) for found in named)
-        if not sup.used and meant and UNUSED_SUPPRESSION in codes:
-            what = ", ".join(printable(c[:40]) for c in sup.codes[:10]) or "every rule"
-            what += f" and {len(sup.codes) - 10} more" if len(sup.codes) > 10 else ""
-            where = ("in this file" if sup.file_level else "in the document" if sup.whole_document
-                     else f"in <{sup.element}>" if sup.element
-                     else f"on line {sup.start_line}" if sup.start_line > 0
-                     else "(no element follows it)")
-            out.append(_engine_diag(path, UNUSED_SUPPRESSION,
-                                    f"suppression of {what} matches no finding {where}; remove it",
-                                    sup.line, sup.column))
-    return out
 
 
 def _internal(path: str, exc: BaseException) -> FileResult:
