@@ -68,7 +68,7 @@ def _through(includers: list[str]) -> str:
     if not includers:
         return "only definitions, included by no checked file"
     more = f" and {len(includers) - 2} more" if len(includers) > 2 else ""
-    return f"checked through {', '.join(includers[:2])}{more}"
+    return f"checked through {', '.join(printable(p) for p in includers[:2])}{more}"
 
 
 def _render_rule_counts(report: CheckReport, console: Console) -> None:

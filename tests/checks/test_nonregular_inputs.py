@@ -49,7 +49,7 @@ def folder(tmp_path: Path) -> Path:
 
 def test_a_folder_with_fifos_devices_and_loops_is_checked_in_one_pass(folder, alarm):
     outside: list[str] = []
-    names = sorted(Path(p).name for p in discover([folder], outside))
+    names = sorted(Path(p).name for p in discover([folder], outside=outside))
     assert names == ["broken.urdf", "good.urdf", "pipe.dh.yaml", "pipe.urdf", "pipe.urdf.xacro"]
     # the loops are skipped, the folder loop not followed, /dev/zero is outside the folder
     assert [Path(p).name for p in outside] == ["zero.urdf"]
