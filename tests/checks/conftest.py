@@ -8,6 +8,8 @@ from pathlib import Path
 
 import pytest
 
+from ..cli.conftest import run  # noqa: F401 - the CLI fixture, for the tests that run `robokin check`
+
 DATA = Path(__file__).parent / "data_engine"
 
 

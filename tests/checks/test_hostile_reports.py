@@ -21,7 +21,7 @@ import pytest
 
 from robokin.checks import check_paths
 
-from ..cli.conftest import ROBOTS, run  # noqa: F401 - the CLI fixture
+from ..cli.conftest import ROBOTS
 
 SECRET = "ghp_TOPSECRET7f3a9c"
 FORMATS = ["text", "concise", "json", "github", "sarif"]
