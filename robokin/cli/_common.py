@@ -116,7 +116,7 @@ def report_notes(notes: list[str], *, strict: bool, source: str | None = None) -
         more = f" (and {len(notes) - 1} more)" if len(notes) > 1 else ""
         raise UsageError(f"{prefix}{notes[0]}{more}; an error because of --strict")
     for note in notes:
-        typer.echo(f"robokin: warning: {prefix}{note}", err=True)
+        typer.echo(printable(f"robokin: warning: {prefix}{note}"), err=True)
 
 
 def fmt_duration(seconds: float) -> str:

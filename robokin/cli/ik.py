@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
+from ..text import printable
 from ._common import (
     AllowEvalOpt,
     FileArg,
@@ -160,7 +161,7 @@ def ik(
     else:
         _print_text(res, cr, deg, picked, copies)
     if not res.success:
-        typer.echo(f"robokin ik: no solution: {res.reason}", err=True)
+        typer.echo(printable(f"robokin ik: no solution: {res.reason}"), err=True)
         raise typer.Exit(1)
 
 
