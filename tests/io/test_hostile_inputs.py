@@ -122,7 +122,7 @@ CASES = {
             ("laughs", "laughs.dh.yaml", "DH05 [error] the DH table cannot be read: YAML aliases (*a)"),
             ("duplicate", "duplicate_joints.dh.yaml", "DH05 [error] the DH table cannot be read: duplicate key"),
             ("bigint", "bigint.dh.yaml", "DH03 [error] row 1: a = 7777"),
-            ("minus", "minus.dh.yaml", "1' is not a number"),  # DH03; the excerpt is item 2's
+            ("minus", "minus.dh.yaml", "... (100,001 characters) is not a number"),  # DH03: item 2's excerpt
             ("deep_toml", "deep.dh.toml", "DH05 [error] the DH table cannot be read: the DH table is nested too"),
             ("dotted_toml", "dotted.dh.toml", "DH05 [error] the DH table cannot be read: a line of the DH table has"),
             ("rows16k", "rows16k.dh.yaml", "DH05 [error] the DH table cannot be read: 16,000 rows"),
