@@ -23,6 +23,15 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import ConfigError, RobokinError
+from ._engine_findings import (
+    FILE_NOT_LOADED,
+    INTERNAL_ERROR,
+    SUPPRESSION_LIMIT,
+    UNKNOWN_SUPPRESSION_CODE,
+    UNUSED_SUPPRESSION,
+)
+from ._engine_findings import engine_diag as _engine_diag
+from ._engine_findings import suppression_findings as _suppression_findings
 from .config import (
     CheckConfig,
     find_config,
@@ -36,19 +45,18 @@ from .discovery import discover, kind_of
 from .fragments import display_names, expansion_facts, find_fragments, relocate
 from .registry import TARGETS, all_rules, load_notes
 from .rule import CheckContext, Finding, Rule
-from .suppressions import Suppression, apply_suppressions, covers_code, parse_suppressions
+from .suppressions import apply_suppressions, scan_suppressions
 
 __all__ = ["FileResult", "CheckReport", "check_paths", "discover", "kind_of", "exit_code_of",
-           "INTERNAL_ERROR", "UNUSED_SUPPRESSION", "UNKNOWN_SUPPRESSION_CODE", "FILE_NOT_LOADED"]
+           "INTERNAL_ERROR", "UNUSED_SUPPRESSION", "UNKNOWN_SUPPRESSION_CODE", "FILE_NOT_LOADED",
+           "SUPPRESSION_LIMIT"]
 
-INTERNAL_ERROR = "RK00"
-UNUSED_SUPPRESSION = "RK01"
-UNKNOWN_SUPPRESSION_CODE = "RK02"
-FILE_NOT_LOADED = "RK03"
-_ENGINE_CODES = {INTERNAL_ERROR, UNUSED_SUPPRESSION, UNKNOWN_SUPPRESSION_CODE, FILE_NOT_LOADED}
+_ENGINE_CODES = {INTERNAL_ERROR, UNUSED_SUPPRESSION, UNKNOWN_SUPPRESSION_CODE, FILE_NOT_LOADED, SUPPRESSION_LIMIT}
 
 #: how much of an unreadable file is searched for ``disable-file`` [bytes]
 _RAW_SCAN_BYTES = 1 << 20
+#: the longest message a finding carries [characters]
+_MAX_MESSAGE = 2000
 
 
 @dataclass
@@ -184,20 +192,18 @@ def _raw_text(path: str) -> str | None:
         return None
 
 
+def _bounded(message: str) -> str:
+    """A message cut at :data:`_MAX_MESSAGE` characters: a rule that quotes too much of its input
+    (rules quote excerpts, robokin.text.excerpt) cannot flood the report."""
+    return message if len(message) <= _MAX_MESSAGE else message[:_MAX_MESSAGE] + "... (cut)"
+
+
 def _diag(path: str, rule: type[Rule], finding: Finding, severity: str) -> Diagnostic:
     span = finding.span
     return Diagnostic(path=path, line=max(int(span.line or 0), 0) if span else 0,
                       column=max(int(span.column or 0), 0) if span else 0, code=rule.code,
-                      name=rule.name, severity=severity, message=str(finding.message),
+                      name=rule.name, severity=severity, message=_bounded(str(finding.message)),
                       element=(span.element or "") if span else "")
-
-
-def _engine_diag(path: str, code: str, message: str, line: int = 0, column: int = 0,
-                 severity: str | None = None) -> Diagnostic:
-    from .registry import get_rule
-
-    rule = get_rule(code)
-    return Diagnostic(path, line, column, code, rule.name, severity or rule.severity, message)
 
 
 def _run_rule(rule_cls: type[Rule], ctx: CheckContext, settings: _Settings, path: str
@@ -246,41 +252,17 @@ def _check_file(path: str, settings: _Settings, all_: Sequence[type[Rule]], pack
                                   getattr(error, "line", None) or 0, getattr(error, "column", None) or 0))
     if error is not None and text is None:
         text = _raw_text(path)  # only its disable-file comments can apply: there is no tree
-    sups = parse_suppressions(text, kind)
+    scan = scan_suppressions(text, kind)
+    sups = scan.suppressions
     if error is not None and kind != "dh":
         sups = [s for s in sups if s.file_level]
     diags = apply_suppressions(diags, sups)
-    diags.extend(_suppression_findings(path, sups, settings, all_))
+    diags.extend(_suppression_findings(path, sups, settings.rules, all_, scan.ignored))
     moved: dict[str, list[Diagnostic]] = {}
     if kind == "xacro" and name is not None:
         diags, moved = relocate(diags, path, robot, error, name)
     return FileResult(path=path, robot_name=getattr(robot, "name", None), diagnostics=sorted(diags),
                       kind=kind, strict=settings.strict, expanded=kind == "xacro" and robot is not None), moved
-
-
-def _suppression_findings(path: str, sups: Sequence[Suppression], settings: _Settings,
-                          all_: Sequence[type[Rule]]) -> list[Diagnostic]:
-    codes = {r.code for r in settings.rules}
-    out = []
-    for sup in sups:
-        known = [c for c in sup.codes if any(covers_code(c, r.code, r.name) for r in all_)]
-        if UNKNOWN_SUPPRESSION_CODE in codes:
-            for c in sup.codes:
-                if c not in known:
-                    out.append(_engine_diag(path, UNKNOWN_SUPPRESSION_CODE,
-                                            f"suppression names {c!r}, which is no rule code, group or name",
-                                            sup.line, sup.column))
-        meant = not sup.codes or any(covers_code(c, r.code, r.name) for c in known for r in settings.rules)
-        if not sup.used and meant and UNUSED_SUPPRESSION in codes:
-            what = ", ".join(sup.codes) or "every rule"
-            where = ("in this file" if sup.file_level else "in the document" if sup.whole_document
-                     else f"in <{sup.element}>" if sup.element
-                     else f"on line {sup.start_line}" if sup.start_line > 0
-                     else "(no element follows it)")
-            out.append(_engine_diag(path, UNUSED_SUPPRESSION,
-                                    f"suppression of {what} matches no finding {where}; remove it",
-                                    sup.line, sup.column))
-    return out
 
 
 def _internal(path: str, exc: BaseException) -> FileResult:
@@ -315,6 +297,9 @@ def check_paths(paths: Iterable[str | os.PathLike[str]], *, select: Sequence[str
         ConfigError: a path that does not exist or has nothing to check, an unknown selector or
             target, a bad configuration file.
     """
+    from ..io.meshes import new_run
+
+    new_run()  # the meshes of this run share one budget (robokin.io.meshes)
     rules = all_rules()
     if select is not None:
         select = validate_selectors(select, "--select", rules)
@@ -327,9 +312,11 @@ def check_paths(paths: Iterable[str | os.PathLike[str]], *, select: Sequence[str
     def config_for(path: str) -> CheckConfig:
         return explicit or find_config(path, cache) or CheckConfig()
 
-    files = discover(paths, config_for=config_for, force_exclude=force_exclude)
+    outside: list[str] = []
+    files = discover(paths, config_for=config_for, force_exclude=force_exclude, outside=outside)
     pkgs = tuple(os.fspath(p) for p in package_paths)
     report = CheckReport(notes=load_notes())
+    report.notes += [f"{p}: not read: it resolves outside the checked folder" for p in outside]
     settings_of = {p: _settings(config_for(p), p, rules, select, ignore, strict, target) for p in files}
     # xacro files first: what they include decides which are fragments
     loaded = {p: _preload(p, pkgs, xacro_args) for p in files if kind_of(p) == "xacro"}

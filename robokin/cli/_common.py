@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 import typer
 
 from ..errors import RobokinError
+from ..text import printable
 
 if TYPE_CHECKING:
     from rich.console import Console
@@ -27,6 +28,10 @@ FileArg = Annotated[Path, typer.Argument(help="URDF, xacro file or DH table.", s
 StrictOpt = Annotated[bool, typer.Option(
     "--strict", help="Joint values outside their limits, and angles above 2 pi without --deg, are errors "
                      "instead of warnings.")]
+#: Every command that writes a file takes it; app.py applies it (robokin.io.atomic.following_symlinks)
+FollowSymlinksOpt = Annotated[bool, typer.Option(
+    "--follow-symlinks", help="Write through an output path that is a symbolic link or passes through one "
+                              "below the current folder (refused without it).")]
 
 
 class UsageError(RobokinError):
@@ -92,7 +97,15 @@ def warn_problems(path: str, problems: list[Any]) -> None:
         if sp is not None and sp.line:
             where += f":{sp.line}" + (f":{sp.column}" if sp.column else "")
         times = f" ({counts[message]} times)" if counts[message] > 1 else ""
-        typer.echo(f"{where}: warning: {message}{times}", err=True)
+        typer.echo(printable(f"{where}: warning: {message}{times}"), err=True)
+
+
+def shown(text: object) -> str:
+    """A name or path from the input for rich markup: control characters escaped
+    (:func:`robokin.text.printable`), then rich's markup characters."""
+    from rich.markup import escape
+
+    return escape(printable(text))
 
 
 def report_notes(notes: list[str], *, strict: bool, source: str | None = None) -> None:
@@ -103,7 +116,7 @@ def report_notes(notes: list[str], *, strict: bool, source: str | None = None) -
         more = f" (and {len(notes) - 1} more)" if len(notes) > 1 else ""
         raise UsageError(f"{prefix}{notes[0]}{more}; an error because of --strict")
     for note in notes:
-        typer.echo(f"robokin: warning: {prefix}{note}", err=True)
+        typer.echo(printable(f"robokin: warning: {prefix}{note}"), err=True)
 
 
 def fmt_duration(seconds: float) -> str:
@@ -162,8 +175,11 @@ def dumps(obj: Any, indent: int = 0) -> str:
 
 
 def print_json(obj: Any) -> None:
-    """Print one JSON document (non-finite floats become null) on stdout."""
-    sys.stdout.write(dumps(_jsonable(obj)) + "\n")
+    """Print one JSON document (non-finite floats become null) on stdout, valid UTF-8 whatever
+    the file names hold (:func:`robokin.text.utf8_safe_data`)."""
+    from ..text import utf8_safe_data
+
+    sys.stdout.write(dumps(utf8_safe_data(_jsonable(obj))) + "\n")
 
 
 def fmt_num(x: float | None, digits: int = 6) -> str:

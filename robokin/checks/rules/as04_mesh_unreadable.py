@@ -6,13 +6,14 @@ import os
 from collections.abc import Iterator
 
 from ...model import Mesh
+from ...text import excerpt
 from ..rule import CheckContext, Finding, Rule
 from ._util import iter_shapes, opt, q, resolve_mesh, span_of
 
 __all__ = ["MeshFileUnreadable"]
 
 #: Failures that say more about robokin's limits than about the file: warnings.
-_LIMITS = ("too-large", "timeout", "memory")
+_LIMITS = ("too-large", "timeout", "memory", "budget")
 #: Failures that are no finding here: no such file (AS01), a format robokin does not read, a
 #: worker that could not start (the environment's problem, not the file's).
 _SILENT = ("missing", "unsupported", "worker")
@@ -63,6 +64,6 @@ class MeshFileUnreadable(Rule):
             info = mesh_info(resolved.path)
             if not isinstance(info, MeshFailure) or info.kind in _SILENT:
                 continue
-            yield Finding(f"link {q(link.name)} {kind} mesh {shape.filename!r} cannot be loaded: "
+            yield Finding(f"link {q(link.name)} {kind} mesh {excerpt(shape.filename, 200)} cannot be loaded: "
                           f"{info.reason}", span_of(shape, item, link),
                           severity="warning" if info.kind in _LIMITS else None)
