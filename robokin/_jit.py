@@ -42,6 +42,7 @@ __all__ = ["KERNEL_MODULES", "KernelRun", "kernel_module", "compiled_module", "a
 #: modules written as numba kernels (they import only math, numpy, numba and each other)
 KERNEL_MODULES = frozenset({
     "robokin.kinematics._sincos", "robokin.kinematics._frame_steps", "robokin.kinematics._chain_kernels",
+    "robokin.kinematics._cholesky",
     "robokin.kinematics._tree_kernels", "robokin.ik._kernel", "robokin.ik._verify_kernel",
     "robokin.ik.backends.bio_kernel", "robokin.analysis._grid_kernel",
     "robokin.ik.backends.analytic._vec", "robokin.ik.backends.analytic._lines",

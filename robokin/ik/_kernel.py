@@ -24,6 +24,7 @@ import numpy as np
 from numba import njit, prange
 
 from ..kinematics._chain_kernels import chain_fk, chain_jacobian, pose_error
+from ..kinematics._cholesky import cholesky_solve
 
 __all__ = ["METHOD_LM", "METHOD_NEWTON", "solve_first", "solve_batch", "solve_all", "uniform01", "row_keys"]
 
@@ -98,36 +99,6 @@ DUAL_ABOVE = 8
 
 
 @njit(**_OPTS)
-def _cholesky_solve(H, m, rhs, out):
-    """out <- H^-1 rhs for the symmetric H [m, m] (lower triangle given, overwritten by L); False
-    if H is not positive definite."""
-    for a in range(m):
-        s = H[a, a]
-        for k in range(a):
-            s -= H[a, k] * H[a, k]
-        if s <= 0.0:
-            return False
-        d = math.sqrt(s)
-        H[a, a] = d
-        for b in range(a + 1, m):
-            s = H[b, a]
-            for k in range(a):
-                s -= H[b, k] * H[a, k]
-            H[b, a] = s / d
-    for a in range(m):  # L y = rhs
-        s = rhs[a]
-        for k in range(a):
-            s -= H[a, k] * out[k]
-        out[a] = s / H[a, a]
-    for a in range(m - 1, -1, -1):  # L^T out = y
-        s = out[a]
-        for k in range(a + 1, m):
-            s -= H[k, a] * out[k]
-        out[a] = s / H[a, a]
-    return True
-
-
-@njit(**_OPTS)
 def _lm_step(Je, err, w, lam, H, g, dx):
     """dx <- -(Je^T W Je + lam I)^-1 Je^T W e, by Cholesky; False if the system is not positive
     definite.
@@ -149,7 +120,7 @@ def _lm_step(Je, err, w, lam, H, g, dx):
             H[a, a] += lam
             g[a] = -math.sqrt(w[a]) * err[a]
         y = np.empty(6)
-        if not _cholesky_solve(H, 6, g, y):
+        if not cholesky_solve(H, 6, g, y):
             return False
         for c in range(n):
             s = 0.0
@@ -168,7 +139,7 @@ def _lm_step(Je, err, w, lam, H, g, dx):
                 s += Je[r, a] * w[r] * Je[r, b]
             H[a, b] = s
         H[a, a] += lam
-    return _cholesky_solve(H, n, g, dx)
+    return cholesky_solve(H, n, g, dx)
 
 
 @njit(**_OPTS)

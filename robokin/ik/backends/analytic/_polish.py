@@ -15,6 +15,7 @@ import math
 import numpy as np
 from numba import njit
 
+from ....kinematics._cholesky import cholesky_solve
 from ._vec import add, cross, mm, mv, rot, row3, sub, transpose
 
 _OPTS = dict(cache=True, nogil=True, error_model="numpy")
@@ -58,6 +59,7 @@ def polish(h, c, Tz, v, fixed, Rt, pt, H, C, A, b):
     steps; H, C (E, 3), A (E, E), b (E,) are scratch. Returns (position error [m], rotation error [rad])."""
     E = h.shape[0]
     ep, er = 1.0, 1.0
+    dv = np.empty(E)
     for it in range(STEPS + 1):
         R, p = _pose(h, c, Tz, v, H, C)
         dp = sub(p, pt)
@@ -91,7 +93,8 @@ def polish(h, c, Tz, v, fixed, Rt, pt, H, C, A, b):
             trace += A[i, i]
         for i in range(E):
             A[i, i] += 1e-12 * trace + 1e-300
-        dv = np.linalg.solve(A, b)
+        if not cholesky_solve(A, E, b, dv):   # A is J^T J damped: positive definite
+            break
         for i in range(E):
             if i != fixed:
                 v[i] += dv[i]
