@@ -246,6 +246,22 @@ class KernelRun:
         finally:
             _spent[0] += time.perf_counter() - start
 
+    def call_ranges(self, module: str, name: str, n: int, *args: Any, grain: int = 1) -> None:
+        """``module.name(lo, hi, *args)`` over items 0 .. n-1 (a batch kernel, see
+        :mod:`robokin._threads`): compiled, in chunks of at least ``grain`` items on the kernel
+        threads; interpreted, in one call."""
+        if n <= 0:
+            return
+        if not self.is_compiled:   # (an arithmetic edge finishes the call compiled, on this thread)
+            self.call(module, name, 0, n, *args)
+            return
+        fn = getattr(kernel_module(module, True), name)
+        if id(fn) not in _ready:
+            self._load(module, fn, (0, n, *args))
+        from ._threads import run_ranges
+
+        run_ranges(fn, n, args, grain=grain)
+
     def _load(self, module: str, fn: Any, args: tuple) -> None:
         start = time.perf_counter()
         try:

@@ -21,7 +21,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
 
 from ..kinematics._chain_kernels import chain_fk, chain_jacobian, pose_error
 from ..kinematics._cholesky import cholesky_solve
@@ -269,19 +269,19 @@ def solve_first(pre, pre_kind, kind, axis, axis_code, var, mult, off, Rt, pt, w,
                   target)
 
 
-@njit(cache=True, nogil=True, error_model="numpy", parallel=True)
-def solve_batch(pre, pre_kind, kind, axis, axis_code, var, mult, off, Rt, pt, w, seeds, lower, upper,
+@njit(**_OPTS)
+def solve_batch(lo, hi, pre, pre_kind, kind, axis, axis_code, var, mult, off, Rt, pt, w, seeds, lower, upper,
                 sample_lo, sample_hi, method, tol_p, tol_r, max_iter, stall, lam_scale, lam_bias, a0, a1, state,
                 targets, active, x_out, attempt_out, iters_out, err_out):
-    """N targets in parallel: for each i with active[i], attempts a0 .. a1-1 on target i.
+    """Targets lo .. hi-1 of N: for each i with active[i], attempts a0 .. a1-1 on target i (targets
+    are independent: robokin._threads runs ranges of them on several threads).
 
     Rt [N, 3, 3], pt [N, 3], seeds [N, n]; targets [N] the target numbers that key the random
     restarts. Writes x_out [N, n], attempt_out [N] (-1: none converged), adds to iters_out [N], and
     err_out [N, 2] (position, rotation) of the converged or best attempt.
     """
-    N = Rt.shape[0]
     n = seeds.shape[1]
-    for i in prange(N):
+    for i in range(lo, hi):
         if not active[i]:
             continue
         x = np.empty(n)

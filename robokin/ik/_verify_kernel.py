@@ -6,14 +6,12 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
 
 from ..kinematics._chain_kernels import rotation_log
 from ..kinematics._tree_kernels import _frames
 
-__all__ = ["check_serial", "check_parallel", "choose_one", "choose_batch"]
-
-_CHECK_BLOCK = 256   # candidates per parallel task
+__all__ = ["check_range", "choose_one", "choose_batch"]
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -51,9 +49,15 @@ def _pose_error(F, tip, base, Rt, pt, w, R, p, E, rv):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _check_range(lo_m, hi_m, X, target, seed_chain, q_seed, variables, continuous, lower, upper, slack,
-                 parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off,
-                 tip, base, needed, R_target, p_target, w, tol_pos, tol_rot, x_out, in_limits, pos, rot, ok):
+def check_range(lo_m, hi_m, X, target, seed_chain, q_seed, variables, continuous, lower, upper, slack,
+                parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off,
+                tip, base, needed, R_target, p_target, w, tol_pos, tol_rot, x_out, in_limits, pos, rot, ok):
+    """Check candidates lo_m .. hi_m-1 of X [M, n], of targets ``target`` [M]: continuous joints
+    wrapped to within pi of the seed, the limits checked (with ``slack``) and then clamped onto, the
+    full configuration (the target's seed row of q_seed with the chain's ``variables`` set) through
+    the tree FK of the links ``needed``, and the errors of ``tip`` relative to ``base`` against the
+    target. Writes rows lo_m .. hi_m-1 of x_out [M, n], in_limits, pos, rot and ok (within limits and
+    both tolerances) [M]. Candidates are independent: ranges of them run on several threads."""
     F = np.empty((parent.shape[0], 12))
     q = np.empty(q_seed.shape[1])
     R = np.empty((3, 3))
@@ -84,34 +88,6 @@ def _check_range(lo_m, hi_m, X, target, seed_chain, q_seed, variables, continuou
         pos[m] = e_pos
         rot[m] = e_rot
         ok[m] = inside and e_pos <= tol_pos and e_rot <= tol_rot
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def check_serial(X, target, seed_chain, q_seed, variables, continuous, lower, upper, slack,
-                 parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off,
-                 tip, base, needed, R_target, p_target, w, tol_pos, tol_rot, x_out, in_limits, pos, rot, ok):
-    """Check candidates X [M, n] of targets ``target`` [M]: continuous joints wrapped to within pi of
-    the seed, the limits checked (with ``slack``) and then clamped onto, the full configuration
-    (the target's seed row of q_seed with the chain's ``variables`` set) through the tree FK of the
-    links ``needed``, and the errors of ``tip`` relative to ``base`` against the target. Writes
-    x_out [M, n], in_limits, pos, rot and ok (within limits and both tolerances) [M]."""
-    _check_range(0, X.shape[0], X, target, seed_chain, q_seed, variables, continuous, lower, upper, slack,
-                 parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off,
-                 tip, base, needed, R_target, p_target, w, tol_pos, tol_rot, x_out, in_limits, pos, rot, ok)
-
-
-@njit(cache=True, nogil=True, error_model="numpy", parallel=True)
-def check_parallel(X, target, seed_chain, q_seed, variables, continuous, lower, upper, slack,
-                   parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off,
-                   tip, base, needed, R_target, p_target, w, tol_pos, tol_rot, x_out, in_limits, pos, rot, ok):
-    """check_serial in parallel over blocks of candidates."""
-    M = X.shape[0]
-    blocks = (M + _CHECK_BLOCK - 1) // _CHECK_BLOCK
-    for b in prange(blocks):
-        _check_range(b * _CHECK_BLOCK, min(M, (b + 1) * _CHECK_BLOCK), X, target, seed_chain, q_seed, variables,
-                     continuous, lower, upper, slack, parent, origin, origin_kind, perm, sign, m_start, m_end, kind,
-                     axis, axis_code, var, mult, off, tip, base, needed, R_target, p_target, w, tol_pos, tol_rot,
-                     x_out, in_limits, pos, rot, ok)
 
 
 @njit(cache=True, nogil=True)

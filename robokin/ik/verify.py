@@ -22,7 +22,8 @@ __all__ = ["rotation_vectors", "residuals", "wrap_near", "verify"]
 
 #: slack on the limits for values a backend put exactly on a bound (then clamped onto it)
 LIMIT_SLACK = 1e-10
-#: candidates up to this many are checked on the calling thread
+#: candidates up to this many are checked on the calling thread (and interpreted, for one target);
+#: a larger set in chunks of at least this many on the kernel threads
 _SERIAL_UP_TO = 512
 
 
@@ -88,11 +89,11 @@ def verify(problem: IKProblem, x: np.ndarray, target_index: np.ndarray
     c = np.ascontiguousarray
     if M > _SERIAL_UP_TO:   # many candidates (every copy of every solution): worth the compiled code
         problem.kernels.escalate()
-    kernel = "check_parallel" if M > _SERIAL_UP_TO else "check_serial"
-    problem.kernels.call(
-        "robokin.ik._verify_kernel", kernel, c(x, dtype=float), c(target_index, dtype=np.int64),
+    problem.kernels.call_ranges(
+        "robokin.ik._verify_kernel", "check_range", M, c(x, dtype=float), c(target_index, dtype=np.int64),
         c(problem.seed_chain), c(problem.seed),
         c(ch.variables, dtype=np.int64), c(ch.continuous, dtype=np.bool_), c(problem.lower), c(problem.upper),
         LIMIT_SLACK, *cr.arrays().kernel_args(), tip, base, needed, c(problem.R_target), c(problem.p_target),
-        c(problem.weights), float(problem.tol_pos), float(problem.tol_rot), x_out, in_limits, pos, rot, ok)
+        c(problem.weights), float(problem.tol_pos), float(problem.tol_rot), x_out, in_limits, pos, rot, ok,
+        grain=_SERIAL_UP_TO)
     return x_out, in_limits, pos, rot, ok

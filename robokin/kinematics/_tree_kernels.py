@@ -1,4 +1,4 @@
-"""Compiled (numba) FK of every link of the tree, for N configurations in parallel.
+"""Compiled (numba) FK of every link of the tree, for N configurations in blocks.
 
 The same machine code serves every robot: it walks the arrays of :class:`TreeArrays` (parents,
 constant origins, elementary motions), so ``cache=True`` compiles it once per install. Per
@@ -14,12 +14,12 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
 
 from ._frame_steps import times_constant, times_motion
 from ._sincos import SINCOS_LIMIT, sincos_block
 
-__all__ = ["tree_fk_batch", "tree_fk_serial", "tree_fk_one"]
+__all__ = ["tree_fk_blocks", "block_count", "tree_fk_one"]
 
 _BLOCK = 64   # configurations per block: a block's frames (L x 12 x 64 doubles) stay in cache
 
@@ -74,7 +74,7 @@ def _frames(q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, ax
 @njit(cache=True, nogil=True, error_model="numpy")
 def _block(blk, Q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off,
            targets, needed, out):
-    """Block ``blk`` of tree_fk_batch: configurations blk * _BLOCK onwards (see tree_fk_batch)."""
+    """Block ``blk`` of tree_fk_blocks: configurations blk * _BLOCK onwards (see tree_fk_blocks)."""
     N = Q.shape[0]
     L = parent.shape[0]
     K = targets.shape[0]
@@ -182,28 +182,26 @@ def _block(blk, Q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind
             out[kk, n, 3, 3] = 1.0
 
 
-@njit(cache=True, nogil=True, error_model="numpy", parallel=True)
-def tree_fk_batch(Q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off,
-                  targets, needed, out):
-    """out [K, N, 4, 4] <- T_world_link of the target links (``targets`` [K] link indices) for
-    every configuration of Q [N, dof]; ``needed`` lists the targets' ancestries (see _frames).
-
-    Structure of arrays: blocks of _BLOCK configurations run in parallel; within a block every
-    frame entry is a row of _BLOCK values, and each step of the tree walk is a loop over the block
-    with no branch inside, which the compiler vectorises (sin and cos included, see _sincos).
-    """
-    for blk in prange((Q.shape[0] + _BLOCK - 1) // _BLOCK):
-        _block(blk, Q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off,
-               targets, needed, out)
-
-
 @njit(cache=True, nogil=True, error_model="numpy")
-def tree_fk_serial(Q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off,
-                   targets, needed, out):
-    """tree_fk_batch on the calling thread (for a few configurations, where waking threads costs more)."""
-    for blk in range((Q.shape[0] + _BLOCK - 1) // _BLOCK):
+def tree_fk_blocks(lo, hi, Q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var,
+                   mult, off, targets, needed, out):
+    """out [K, N, 4, 4] <- T_world_link of the target links (``targets`` [K] link indices) for the
+    configurations of Q [N, dof] in blocks lo .. hi-1 of _BLOCK (see :func:`block_count`);
+    ``needed`` lists the targets' ancestries (see _frames).
+
+    Structure of arrays: within a block every frame entry is a row of _BLOCK values, and each step
+    of the tree walk is a loop over the block with no branch inside, which the compiler vectorises
+    (sin and cos included, see _sincos). Blocks are independent: robokin._threads runs ranges of
+    them on several threads.
+    """
+    for blk in range(lo, hi):
         _block(blk, Q, parent, origin, origin_kind, perm, sign, m_start, m_end, kind, axis, axis_code, var, mult, off,
                targets, needed, out)
+
+
+def block_count(configurations: int) -> int:
+    """The blocks of tree_fk_blocks that cover ``configurations`` configurations."""
+    return (configurations + _BLOCK - 1) // _BLOCK
 
 
 @njit(cache=True, nogil=True, error_model="numpy")

@@ -105,8 +105,11 @@ def kernel_poses(cr: CompiledRobot, q: np.ndarray, targets: tuple[int, ...] | No
         KernelRun(False).call(_TREE, "tree_fk_one", np.ascontiguousarray(q, dtype=float), *args, index, needed, out)
         return out
     out = np.empty((len(index), q.shape[0], 4, 4))
-    KernelRun(True).call(_TREE, "tree_fk_batch" if q.shape[0] > _SERIAL_UP_TO else "tree_fk_serial",
-                         np.ascontiguousarray(q, dtype=float), *args, index, needed, out)
+    from ._tree_kernels import block_count
+
+    KernelRun(True).call_ranges(_TREE, "tree_fk_blocks", block_count(q.shape[0]),
+                                np.ascontiguousarray(q, dtype=float), *args, index, needed, out,
+                                grain=_SERIAL_UP_TO // 64)
     return out
 
 

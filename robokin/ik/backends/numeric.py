@@ -3,7 +3,7 @@
 The kernel runs a block of attempts per call; between blocks the driver checks the time budget, so
 the budget caps the work without making the answer depend on timing: attempt k always starts from
 the same point, whatever the block size or the machine's speed. A single target runs on the calling
-thread; a batch runs in parallel over targets (numba ``prange``).
+thread; a batch runs in parallel over targets (ranges of them on the kernel threads, robokin._threads).
 
 A single target's first block runs the kernel interpreted (``problem.kernels``, see
 :func:`robokin.ik.problem.kernel_form`): most targets converge within it, in milliseconds and
@@ -83,7 +83,7 @@ def run_attempts(problem: IKProblem, method: int, max_attempts: int, max_iterati
     while a0 < max_attempts and not np.all(done):
         a1 = min(max_attempts, a0 + block)
         t_block = _search_clock(problem)
-        problem.kernels.call(_KERNEL, "solve_batch", *args, problem.R_target, problem.p_target, *tail, seeds,
+        problem.kernels.call_ranges(_KERNEL, "solve_batch", N, *args, problem.R_target, problem.p_target, *tail, seeds,
                              problem.lower, problem.upper, lo_s, hi_s, method, problem.tol_pos, problem.tol_rot,
                              max_iterations, stall, LAMBDA_SCALE, LAMBDA_BIAS, a0, a1, problem.random_state, keys,
                              ~done, x_out, attempt_out, iters, errors)

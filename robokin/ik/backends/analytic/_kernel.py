@@ -1,6 +1,6 @@
 """The batch kernels: every closed-form solution of N targets, checked by FK, in two compiled passes.
 
-Pass 1 (:func:`solve_base`), per target (``prange`` over the batch; a serial twin for one target):
+Pass 1 (:func:`solve_base`), per target (ranges of the batch on the kernel threads, robokin._threads):
 for each value of the free joint (none, or the seed's value and/or a sweep), freeze it into the lines,
 reverse the chain where the family is stated tip to base, solve the family's closed form and map the
 angles back to chain variables ``x = (v - off) / mult``. A solution is exact as computed when the lines
@@ -21,7 +21,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
 
 from . import _parallel, _pieper, _planar
 from ._polish import polish
@@ -232,21 +232,14 @@ def _one_target(i, family, case, rev, free, exact, h, c, Tz, var, mult, off, low
         base_count[i, q] = -1
 
 
-@njit(parallel=True, **_OPTS)
-def solve_base(family, case, rev, free, exact, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt, seed_x, free_x,
-               seed_first, tol_pos, tol_rot, all_solutions, base_x, base_code, base_count):
-    """Pass 1 over the batch (parallel); see :func:`_one_target`."""
-    for i in prange(Rt.shape[0]):
+@njit(**_OPTS)
+def solve_base(lo, hi, family, case, rev, free, exact, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt, seed_x,
+               free_x, seed_first, tol_pos, tol_rot, all_solutions, base_x, base_code, base_count):
+    """Pass 1 for targets lo .. hi-1 of the batch (see :func:`_one_target`; targets are independent,
+    robokin._threads runs ranges of them on several threads)."""
+    for i in range(lo, hi):
         _one_target(i, family, case, rev, free, exact, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt, seed_x,
                     free_x, seed_first, tol_pos, tol_rot, all_solutions, base_x, base_code, base_count)
-
-
-@njit(**_OPTS)
-def solve_base_one(family, case, rev, free, exact, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt, seed_x,
-                   free_x, seed_first, tol_pos, tol_rot, all_solutions, base_x, base_code, base_count):
-    """Pass 1 for one target, on the calling thread."""
-    _one_target(0, family, case, rev, free, exact, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt, seed_x,
-                free_x, seed_first, tol_pos, tol_rot, all_solutions, base_x, base_code, base_count)
 
 
 @njit(**_OPTS)
@@ -302,14 +295,9 @@ def _write_target(i, lower, upper, period, base_x, base_code, base_count, out_x,
                 digit[v] = 0
 
 
-@njit(parallel=True, **_OPTS)
-def write_solutions(lower, upper, period, base_x, base_code, base_count, out_x, out_code):
-    """Pass 2 over the batch: out_x (N, K, n) and out_code (N, K) (the branch bits), pre-filled with NaN and 8."""
-    for i in prange(base_x.shape[0]):
-        _write_target(i, lower, upper, period, base_x, base_code, base_count, out_x, out_code)
-
-
 @njit(**_OPTS)
-def write_solutions_one(lower, upper, period, base_x, base_code, base_count, out_x, out_code):
-    """Pass 2 for one target."""
-    _write_target(0, lower, upper, period, base_x, base_code, base_count, out_x, out_code)
+def write_solutions(lo, hi, lower, upper, period, base_x, base_code, base_count, out_x, out_code):
+    """Pass 2 for targets lo .. hi-1: out_x (N, K, n) and out_code (N, K) (the branch bits), pre-filled
+    with NaN and 8."""
+    for i in range(lo, hi):
+        _write_target(i, lower, upper, period, base_x, base_code, base_count, out_x, out_code)

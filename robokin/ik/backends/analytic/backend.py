@@ -130,8 +130,8 @@ class AnalyticBackend(Backend):
         width = max(int(rows.max()) if N else 0, 1)
         out_x = np.full((N, width, n), np.nan)
         out_code = np.full((N, width), 8, dtype=np.int64)
-        write = K.write_solutions_one if N == 1 else K.write_solutions
-        write(problem.lower, problem.upper, prep.period, base_x, base_code, base_count, out_x, out_code)
+        K.ranges("write_solutions", N, problem.lower, problem.upper, prep.period, base_x, base_code, base_count,
+                 out_x, out_code)
         zeros = np.zeros(N, dtype=np.int64)
         return Candidates(out_x, zeros, zeros, prep.labels[out_code])
 
@@ -148,8 +148,17 @@ class _Kernels:
     def __init__(self, problem: IKProblem) -> None:
         self._call = problem.kernels.call
 
+        self._ranges = problem.kernels.call_ranges
+
     def __getattr__(self, name: str):  # type: ignore[no-untyped-def]
-        return lambda *args: self._call("robokin.ik.backends.analytic._kernel", name, *args)
+        return lambda *args: self._call(_MODULE, name, *args)
+
+    def ranges(self, name: str, n: int, *args) -> None:  # type: ignore[no-untyped-def]
+        """A batch kernel ``name(lo, hi, *args)`` over targets 0 .. n-1."""
+        self._ranges(_MODULE, name, n, *args)
+
+
+_MODULE = "robokin.ik.backends.analytic._kernel"
 
 
 class _Prepared:
@@ -186,8 +195,7 @@ def _pass1(K, geometry, seeds, sweep, tol, family, N, n):  # type: ignore[no-unt
     base_x = np.empty((N, B, n))
     base_code = np.empty((N, B), dtype=np.int64)
     base_count = np.empty((N, B), dtype=np.int64)
-    kernel = K.solve_base_one if N == 1 else K.solve_base
-    kernel(*geometry, seeds, sweep, True, *tol, base_x, base_code, base_count)
+    K.ranges("solve_base", N, *geometry, seeds, sweep, True, *tol, base_x, base_code, base_count)
     return base_x, base_code, base_count
 
 
