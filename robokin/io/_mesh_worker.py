@@ -13,6 +13,13 @@ then each line asks for one mesh, and the worker answers each on stdout, in orde
                               "inertia": [[...] x3] | null}}
       | {"ok": false, "kind": "unsupported|unreadable|empty|too-large|memory", "message": "..."}
 
+    {"path": REALPATH, "geometry": true, "max_faces": N}      (the viewer's request: the triangles)
+    ->  {"ok": true, "parts": [{"vertices": B64, "faces": B64, "color": [r, g, b, a] | null}, ...]}
+
+where ``vertices`` is float32 (V, 3) and ``faces`` uint32 (F, 3), little-endian, base64; one part
+per geometry of the file (transforms applied) and colour (its material's or face colours' RGBA in
+0-255, null where the file gives none); more than ``max_faces`` triangles in all is ``too-large``.
+
 Until stdin ends. Besides the parent's limits, an audit hook refuses (after the imports) process
 creation, sockets, file writes, and reading anything but regular files below the mesh's own
 folder and the folders Python imports from; a zip-based format (3MF) is refused when its central
@@ -160,8 +167,64 @@ def _info(mesh) -> dict:  # type: ignore[no-untyped-def]
     return info
 
 
-def load(path: str, max_bytes: int, max_unzipped: int) -> dict:
-    """The answer for one mesh (never raises but for MemoryError)."""
+#: distinct face colours of one geometry above which it is drawn in their mean colour
+_MAX_COLOURS = 16
+
+
+def _b64(array) -> str:  # type: ignore[no-untyped-def]
+    import base64
+
+    return base64.b64encode(array.astype(array.dtype.newbyteorder("<")).tobytes()).decode("ascii")
+
+
+def _colour_groups(mesh) -> list:  # type: ignore[no-untyped-def]
+    """(face indices or None for all, RGBA 0-255 or None) for one geometry."""
+    import numpy as np
+
+    visual = getattr(mesh, "visual", None)
+    kind = getattr(visual, "kind", None)
+    if kind == "texture":
+        colour = getattr(getattr(visual, "material", None), "main_color", None)
+        return [(None, None if colour is None else [int(c) for c in np.asarray(colour).ravel()[:4]])]
+    if kind in ("face", "vertex"):
+        colours = np.asarray(visual.face_colors, dtype=np.uint8)
+        unique, inverse = np.unique(colours, axis=0, return_inverse=True)
+        inverse = np.asarray(inverse).ravel()
+        if len(unique) > _MAX_COLOURS:
+            return [(None, [int(c) for c in colours.mean(axis=0).round()])]
+        return [(np.flatnonzero(inverse == i), [int(c) for c in unique[i]]) for i in range(len(unique))]
+    return [(None, None)]
+
+
+def _parts(path: str, file_type: str, max_faces: int) -> dict:
+    import numpy as np
+    import trimesh
+
+    loaded = trimesh.load(path, file_type=file_type, force="scene", process=True)  # merged vertices
+    meshes = [m for m in loaded.dump() if isinstance(m, trimesh.Trimesh) and len(m.faces)]
+    total = sum(len(m.faces) for m in meshes)
+    if total == 0:
+        return {"ok": False, "kind": "empty", "message": "no triangles in it"}
+    if total > max_faces:
+        return {"ok": False, "kind": "too-large", "message": f"{total} triangles, more than {max_faces}"}
+    parts = []
+    for mesh in meshes:
+        vertices = np.asarray(mesh.vertices, dtype=np.float32)
+        if not np.all(np.isfinite(vertices)):
+            return {"ok": False, "kind": "unreadable", "message": "non-finite vertex coordinates"}
+        faces = np.asarray(mesh.faces, dtype=np.uint32)
+        for rows, colour in _colour_groups(mesh):
+            sub_vertices, sub = vertices, faces
+            if rows is not None:  # only the vertices this colour's faces use
+                used, sub = np.unique(faces[rows], return_inverse=True)
+                sub_vertices, sub = vertices[used], sub.reshape(-1, 3).astype(np.uint32)
+            parts.append({"vertices": _b64(sub_vertices), "faces": _b64(sub), "color": colour})
+    return {"ok": True, "parts": parts}
+
+
+def load(path: str, max_bytes: int, max_unzipped: int, max_faces: int | None = None) -> dict:
+    """The answer for one mesh (never raises but for MemoryError): its info, or with
+    ``max_faces`` its triangles (see the module docstring)."""
     ext = os.path.basename(path).rsplit(".", 1)[-1].lower() if "." in os.path.basename(path) else ""
     file_type = SUPPORTED.get(ext)
     if file_type is None:
@@ -181,6 +244,8 @@ def load(path: str, max_bytes: int, max_unzipped: int) -> dict:
             return {"ok": False, "kind": "too-large",
                     "message": f"its nodes instance more than {MAX_INSTANCES:,} copies of geometry "
                                "(an instancing bomb?)"}
+        if max_faces is not None:
+            return _parts(path, file_type, max_faces)
         import trimesh
 
         mesh = trimesh.load(path, file_type=file_type, force="mesh", process=True)
@@ -216,13 +281,15 @@ def main() -> None:
     max_unzipped = int(setup.get("max_unzipped", 1 << 28))
     for line in sys.stdin:
         try:
-            path = os.path.realpath(str(json.loads(line)["path"]))
-        except (ValueError, KeyError, TypeError):
+            request = json.loads(line)
+            path = os.path.realpath(str(request["path"]))
+            max_faces = int(request["max_faces"]) if request.get("geometry") else None
+        except (ValueError, KeyError, TypeError, AttributeError):
             answer = {"ok": False, "kind": "unreadable", "message": "bad request"}
         else:
             state.update(folder=os.path.dirname(path), mesh=path)
             try:
-                answer = load(path, state["max_bytes"], max_unzipped)
+                answer = load(path, state["max_bytes"], max_unzipped, max_faces)
             except MemoryError:
                 answer = {"ok": False, "kind": "memory", "message": "memory limit exceeded"}
         out.write(json.dumps(answer) + "\n")
