@@ -27,6 +27,8 @@ if TYPE_CHECKING:
 __all__ = ["IKPanel", "matrix_from_handle", "parse_pose"]
 
 NONE = "(none)"
+#: the time budget of one solve while the handle is being dragged [s]
+DRAG_BUDGET_S = 0.02
 _REACHED, _UNREACHED = (40, 190, 80), (230, 30, 30)
 
 
@@ -74,7 +76,7 @@ class IKPanel:
         self.closed_form = False
         self._compiled = False
         self._warming = False
-        self._target: np.ndarray | None = None
+        self._target: tuple[np.ndarray, bool] | None = None
         self._wake = threading.Condition()
         self._busy = False
         self._stop = False
@@ -151,7 +153,9 @@ class IKPanel:
     def _dragged(self, event: Any) -> None:
         if event.client_id is None:
             return
-        self.request(matrix_from_handle(self.handle.wxyz, self.handle.position))
+        # while dragging, each pose gets a short budget; where the drag ends, the full search
+        self.request(matrix_from_handle(self.handle.wxyz, self.handle.position),
+                     thorough=getattr(event, "phase", "end") == "end")
 
     def set_target(self, T: np.ndarray) -> None:
         """Move the handle to T_root_tip (4, 4) and solve for it, as a drag there does."""
@@ -164,10 +168,12 @@ class IKPanel:
         self.handle.wxyz = wxyz_from_matrices(T)
         self.request(T)
 
-    def request(self, T: np.ndarray) -> None:
-        """Ask for T to be solved; a newer request replaces one not yet started."""
+    def request(self, T: np.ndarray, thorough: bool = True) -> None:
+        """Ask for T to be solved; a newer request replaces one not yet started. Not
+        ``thorough``: within :data:`DRAG_BUDGET_S` (an unreachable target would otherwise cost the
+        solver's whole search, about a second, on every step of a drag)."""
         with self._wake:
-            self._target = np.array(T, dtype=float)
+            self._target = (np.array(T, dtype=float), thorough)
             self._wake.notify()
 
     def wait(self, timeout: float = 10.0) -> bool:
@@ -201,10 +207,13 @@ class IKPanel:
             self.request(matrix_from_handle(self.handle.wxyz, self.handle.position))
 
     def _chosen(self, event: Any) -> None:
-        k = int(self.choice.value) - 1
-        if event.client_id is None or not 0 <= k < len(self.solutions):
-            return
-        self.viewer.set_configuration(self.solutions[k], source="ik")
+        if event.client_id is not None:
+            self.choose(int(self.choice.value) - 1)
+
+    def choose(self, k: int) -> None:
+        """Show solution ``k`` (0-based) of the last target."""
+        if 0 <= k < len(self.solutions):
+            self.viewer.set_configuration(self.solutions[k], source="ik")
 
     # -- solving ----------------------------------------------------------------------------------
 
@@ -215,9 +224,9 @@ class IKPanel:
                     self._wake.wait()
                 if self._stop:
                     return
-                T, self._target, self._busy = self._target, None, True
+                (T, thorough), self._target, self._busy = self._target, None, True
             try:
-                self._solve(T)
+                self._solve(T, thorough)
             except RobokinError as exc:
                 self.status.content = f"**{exc}**"
             except Exception as exc:  # noqa: BLE001 - a solver bug must not kill the viewer
@@ -227,7 +236,7 @@ class IKPanel:
                     self._busy = False
                     self._wake.notify_all()
 
-    def _solve(self, T: np.ndarray) -> None:
+    def _solve(self, T: np.ndarray, thorough: bool = True) -> None:
         import robokin
 
         viewer, tip = self.viewer, self.tip
@@ -235,6 +244,8 @@ class IKPanel:
             return
         seed = viewer.q
         options: dict[str, Any] = {"compiled": self._compiled}
+        if not thorough and not self.closed_form:
+            options["timeout"] = DRAG_BUDGET_S
         result = robokin.ik(viewer.robot, T, tip=tip, solver=self.solver, seed=seed,
                             position_only=bool(self.position_only.value), all_solutions=self.closed_form, **options)
         self.solves += 1

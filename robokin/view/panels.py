@@ -46,9 +46,11 @@ class ScenePanel:
                 box.on_update(lambda _e, box=box: viewer.show("ghost", bool(box.value)))
                 self.extra["ghost"] = box
                 gui.add_markdown(viewer.ghost.summary())
-            problems = viewer.mesh_problems
-            self.missing = gui.add_markdown(_problems_text(problems), visible=bool(problems))
             self.notice = gui.add_markdown("", visible=False)
+        problems = viewer.mesh_problems
+        if problems:
+            with gui.add_folder(f"Meshes not drawn ({len(problems)})", expand_by_default=False):
+                self.missing = gui.add_markdown(_problems_text(problems))
 
     def shown(self) -> dict[str, bool]:
         """What the checkboxes show now (kept across a reload)."""
@@ -60,10 +62,16 @@ class ScenePanel:
 
 
 def _problems_text(problems: list[Any]) -> str:
-    rows = [f"- `{p.link}` {p.group} `{p.filename}`: {p.reason}; "
-            + (f"drawn as its {p.drawn_as}" if p.drawn_as else "left out") for p in problems[:50]]
-    more = f"\n- and {len(problems) - 50} more" if len(problems) > 50 else ""
-    return f"**Meshes not drawn as themselves ({len(problems)})**\n\n" + "\n".join(rows) + more
+    """The meshes not drawn as themselves, one line per reason."""
+    groups: dict[tuple[str, str | None], list[str]] = {}
+    for p in problems:
+        groups.setdefault((p.reason, p.drawn_as), []).append(f"{p.link} ({p.group})")
+    rows = []
+    for (reason, drawn_as), where in groups.items():
+        shown = ", ".join(where[:8]) + (f" and {len(where) - 8} more" if len(where) > 8 else "")
+        rows.append(f"- {len(where)}: {reason}; " + (f"drawn as the {drawn_as}" if drawn_as else "left out")
+                    + f". {shown}")
+    return f"**Meshes not drawn as themselves ({len(problems)})**\n\n" + "\n".join(rows)
 
 
 class FindingsPanel:

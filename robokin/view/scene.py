@@ -54,6 +54,7 @@ class RobotScene:
                  ghost: tuple[tuple[int, int, int], float] | None = None,
                  on_click: Callable[[str], None] | None = None) -> None:
         self.server, self.robot, self.root, self.size = server, robot, root, max(float(size), 1e-3)
+        self.ghost = ghost
         cr = robot.compiled
         self.link_names: tuple[str, ...] = cr.link_names
         self.frames: list[Any] = []
@@ -63,8 +64,9 @@ class RobotScene:
         self._tint: dict[str, tuple[int, int, int]] = {}
         self._selected: str | None = None
         self._last: np.ndarray | None = None
+        left_out = any(p.group == "visual" and p.drawn_as is None for p in geometry.problems)
         self._visible = {"visual": True, "collision": False, "frames": False, "axes": False,
-                         "skeleton": ghost is None and not any(g.visual for g in geometry.links.values())}
+                         "skeleton": ghost is None and (left_out or not any(g.visual for g in geometry.links.values()))}
         axes_length = 0.12 * self.size
         self.root_frame = server.scene.add_frame(root, show_axes=False)
         for i, link in enumerate(cr.links):
@@ -78,7 +80,7 @@ class RobotScene:
                 self._add_parts(i, link.name, parts, ghost, on_click)
             if ghost is None and link.joint is not None and link.joint.type in _AXIS_COLORS:
                 self._add_axis(i, link.name, link.joint.type, link.joint.effective_axis)
-        self.skeleton = None
+        self.skeleton = self.marker = None
         if ghost is None:
             self.skeleton = server.scene.add_line_segments(
                 f"{root}/skeleton", np.zeros((max(len(cr.links) - 1, 1), 2, 3)), (90, 90, 90),
@@ -167,10 +169,17 @@ class RobotScene:
             self._apply_color(name)
 
     def select(self, link: str | None) -> None:
-        """Highlight ``link`` (None: no link)."""
+        """Highlight ``link`` (None: no link): its visual parts, and a sphere at its origin (seen
+        also where the link has no geometry)."""
         old, self._selected = self._selected, link
         for name in {old, link} - {None}:
             self._apply_color(name)  # type: ignore[arg-type]
+        if self.marker is not None:
+            self.marker.remove()
+            self.marker = None
+        if link is not None and self.ghost is None:
+            self.marker = self.server.scene.add_icosphere(
+                f"{self.frame_node(link)}/selected", radius=0.025 * self.size, color=HIGHLIGHT, cast_shadow=False)
 
     def color_of(self, link: str) -> tuple[int, int, int] | None:
         """The colour the link's first visual part is drawn in now."""

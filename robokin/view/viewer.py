@@ -135,6 +135,8 @@ class Viewer:
         points = robot_points(cr.link_names, self._poses, self.geometry)
         self.size = float(np.max(np.ptp(points, axis=0))) if len(points) > 1 else 1.0
         self.size = max(self.size, 0.05)
+        server.scene.add_light_hemisphere("/light", sky_color=(255, 255, 255), ground_color=(110, 110, 120),
+                                          intensity=1.6)
         server.scene.add_grid("/grid", width=4 * self.size, height=4 * self.size, cell_size=self.size / 10,
                               plane="xy", position=(0.0, 0.0, float(min(points[:, 2].min(), 0.0))))
         self.scene = RobotScene(server, robot, self.geometry, "/robot", self.size, on_click=self.select)

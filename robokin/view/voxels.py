@@ -9,6 +9,7 @@ to deep blue). Voxels sit in the frame of the map's base link, so they move with
 from __future__ import annotations
 
 import os
+import zipfile
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -33,6 +34,7 @@ class VoxelMap:
         centres: (N, 3) voxel centres in the base link's frame [m]; colors: (N, 3) uint8.
         voxel: the voxel's side [m]; base, tip: links; dexterous: colours are reachability shares.
         total: the occupied voxels in the file (N is fewer when thinned).
+        other_robot: the robot the map was made for, when it is not this one (else None).
     """
 
     centres: np.ndarray
@@ -42,6 +44,7 @@ class VoxelMap:
     tip: str
     dexterous: bool
     total: int
+    other_robot: str | None = None
 
 
 def _ramp(t: np.ndarray, low: tuple[int, int, int], high: tuple[int, int, int]) -> np.ndarray:
@@ -68,12 +71,14 @@ def load_voxels(path: str | os.PathLike[str], robot: Robot) -> VoxelMap:
         base, tip = str(data["base"]), str(data["tip"])
     except FileNotFoundError:
         raise RobokinError(f"{where}: no such file") from None
-    except (OSError, ValueError, KeyError, TypeError, EOFError) as exc:
+    except (OSError, ValueError, KeyError, TypeError, EOFError, zipfile.BadZipFile) as exc:
         raise RobokinError(f"{where}: not a workspace map from `robokin workspace --output` ({exc})") from None
     if counts.ndim != 3 or share.shape != counts.shape or not (np.isfinite(voxel) and voxel > 0):
         raise RobokinError(f"{where}: not a workspace map from `robokin workspace --output` (bad grid)")
-    if base not in robot.compiled.link_index:
-        raise RobokinError(f"{where}: its base link {base!r} is not a link of robot {robot.name!r}")
+    for role, link in (("base", base), ("tip", tip)):
+        if link not in robot.compiled.link_index:
+            raise RobokinError(f"{where}: its {role} link {link!r} is not a link of robot {robot.name!r}")
+    made_for = str(data.get("robot", ""))
     index = np.argwhere(counts > 0)
     total = len(index)
     if total > MAX_VOXELS:
@@ -87,7 +92,8 @@ def load_voxels(path: str | os.PathLike[str], robot: Robot) -> VoxelMap:
     else:
         c = np.log1p(counts[tuple(index.T)].astype(float)) if len(index) else np.zeros(0)
         colors = _ramp(c / max(float(c.max()) if len(c) else 1.0, 1e-12), (200, 220, 255), (20, 60, 200))
-    return VoxelMap(centres.astype(np.float32), colors, voxel, base, tip, dexterous, total)
+    return VoxelMap(centres.astype(np.float32), colors, voxel, base, tip, dexterous, total,
+                    made_for if made_for != robot.name else None)
 
 
 class VoxelOverlay:
@@ -107,4 +113,5 @@ class VoxelOverlay:
         what = "share of orientations reached, red (none) to green (all)" if v.dexterous \
             else "samples per voxel, pale (few) to deep blue (many)"
         thinned = f", {len(v.centres)} drawn" if len(v.centres) < v.total else ""
-        return f"{v.total} voxels of {v.voxel:g} m{thinned} for tip {v.tip!r} in {v.base!r}; colour: {what}"
+        other = f" (made for robot {v.other_robot!r})" if v.other_robot else ""
+        return f"{v.total} voxels of {v.voxel:g} m{thinned} for tip {v.tip!r} in {v.base!r}{other}; colour: {what}"
