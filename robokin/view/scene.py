@@ -95,7 +95,7 @@ class RobotScene:
             color, opacity = (ghost[0], ghost[1]) if ghost is not None else (part.color, part.opacity)
             handle = scene.add_mesh_simple(f"{self.root}/l{i}/v{k}", part.vertices, part.faces, color=color,
                                            opacity=opacity, flat_shading=True, side="double",
-                                           cast_shadow=ghost is None, receive_shadow=ghost is None)
+                                           cast_shadow=False, receive_shadow=False)  # no light casts shadows
             if on_click is not None:
                 handle.on_click(lambda _event, link=name: on_click(link))
             self.visuals[name].append((handle, color))
@@ -104,7 +104,7 @@ class RobotScene:
         for k, part in enumerate(parts.collision):
             self.collisions[name].append(scene.add_mesh_simple(
                 f"{self.root}/l{i}/c{k}", part.vertices, part.faces, color=COLLISION_COLOR, opacity=0.55,
-                flat_shading=True, side="double", cast_shadow=False, visible=False))
+                flat_shading=True, side="double", cast_shadow=False, receive_shadow=False, visible=False))
 
     def _add_axis(self, i: int, name: str, kind: str, axis: tuple[float, float, float]) -> None:
         a = np.asarray(axis, dtype=float)
