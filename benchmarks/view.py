@@ -145,10 +145,7 @@ def _instrument_sliders(times: list[tuple[float, float]]) -> None:
 def interactive(browser, path: str, package_paths: tuple[str, ...], slider: str) -> dict[str, float]:  # type: ignore[no-untyped-def]
     v = _viewer(path, package_paths=package_paths)
     try:
-        page = browser.new_page(viewport=VIEWPORT)
-        page.add_init_script(PAGE_JS)
-        page.goto(v_url(v))
-        page.get_by_text("Reframe", exact=True).wait_for(timeout=60_000)
+        page = _open(browser, v)
         panel = page.evaluate("performance.now()")
         w, h = VIEWPORT["width"] * 0.6, VIEWPORT["height"] * 0.8
         page.evaluate(f"window.__rkWatch({VIEWPORT['width'] * 0.1}, {VIEWPORT['height'] * 0.1}, {int(w)}, {int(h)})")
@@ -179,6 +176,15 @@ def v_url(v) -> str:  # type: ignore[no-untyped-def]
     return f"http://127.0.0.1:{v.port}"
 
 
+def _open(browser, v):  # type: ignore[no-untyped-def]
+    """A new tab on viewer ``v`` with the instruments, once its panel is there."""
+    page = browser.new_page(viewport=VIEWPORT)
+    page.add_init_script(PAGE_JS)
+    page.goto(v_url(v))
+    page.get_by_text("Reframe", exact=True).wait_for(timeout=60_000)
+    return page
+
+
 def slider_latency(browser, path: str, slider: str, watch: tuple[int, int, int, int],  # type: ignore[no-untyped-def]
                    runs: int) -> dict[str, list[float]]:
     times: list[tuple[float, float]] = []
@@ -186,10 +192,7 @@ def slider_latency(browser, path: str, slider: str, watch: tuple[int, int, int, 
     v = _viewer(path)
     out: dict[str, list[float]] = {"to_server": [], "server": [], "to_frame": [], "total": []}
     try:
-        page = browser.new_page(viewport=VIEWPORT)
-        page.add_init_script(PAGE_JS)
-        page.goto(v_url(v))
-        page.get_by_text("Reframe", exact=True).wait_for(timeout=60_000)
+        page = _open(browser, v)
         time.sleep(2)
         page.evaluate(f"window.__rkWatch({watch[0]}, {watch[1]}, {watch[2]}, {watch[3]})")
         origin = page.evaluate("performance.timeOrigin")
@@ -217,10 +220,7 @@ def slider_latency(browser, path: str, slider: str, watch: tuple[int, int, int, 
 def drag_rate(browser, path: str, tip: str, seconds: float = 3.0) -> dict[str, float]:  # type: ignore[no-untyped-def]
     v = _viewer(path, tip=tip)
     try:
-        page = browser.new_page(viewport=VIEWPORT)
-        page.add_init_script(PAGE_JS)
-        page.goto(v_url(v))
-        page.get_by_text("Reframe", exact=True).wait_for(timeout=60_000)
+        page = _open(browser, v)
         v.set_configuration(READY)   # Franka's "ready" pose, away from the limits and singularities
         time.sleep(2)
         v.ik.wait()

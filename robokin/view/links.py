@@ -3,7 +3,6 @@ as xyz, rpy and quaternion and as a ``robokin ik --pose`` argument."""
 
 from __future__ import annotations
 
-import math
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -68,7 +67,7 @@ class PosePanel:
         self.viewer = viewer
         with gui.add_folder("Selected link"):
             self.text = gui.add_markdown("Click a link in the scene or in Links.")
-            self.pose = gui.add_text("--pose", "", hint="the link's pose as robokin ik reads it")
+            self.pose = gui.add_text("As ik command", "", hint="robokin ik with this pose as --pose")
 
     def refresh(self, link: str | None, T: np.ndarray | None, deg: bool) -> None:
         if link is None or T is None:
@@ -93,7 +92,3 @@ class PosePanel:
 def _numbers(values: Any) -> str:
     return " ".join(f"{0.0 if abs(float(v)) < 5e-10 else float(v):.6g}" for v in values)
 
-
-def angle_text(value: float, deg: bool) -> str:
-    """An angle [rad] for the panel."""
-    return f"{math.degrees(value):.3g} deg" if deg else f"{value:.4g} rad"
