@@ -91,4 +91,3 @@ class PosePanel:
 
 def _numbers(values: Any) -> str:
     return " ".join(f"{0.0 if abs(float(v)) < 5e-10 else float(v):.6g}" for v in values)
-
