@@ -11,6 +11,10 @@ skipped. Keys::
     exclude = [".*", "build"]        # globs skipped in a folder search (replaces DEFAULT_EXCLUDE)
     extend-exclude = ["legacy/**"]   # globs skipped besides ``exclude``
     force-exclude = false            # exclude files named on the command line too
+    fixable = ["ALL"]                # rules whose fixes --fix applies (default: all)
+    unfixable = ["JL02"]             # rules whose fixes it never applies
+    extend-safe-fixes = ["KN"]       # rules whose unsafe fixes count as safe
+    extend-unsafe-fixes = ["XML05"]  # rules whose safe fixes count as unsafe
     [per-file-ignores]               # glob relative to the config file's folder -> selectors
     "robots/legacy/*.urdf" = ["IN"]
     [severity]                       # selector -> error, warning or info
@@ -43,11 +47,15 @@ from .rule import Rule
 
 __all__ = [
     "CheckConfig", "load_config", "find_config", "match_selector", "validate_selectors",
-    "select_rules", "resolve_severity_override", "DEFAULT_EXCLUDE",
+    "select_rules", "resolve_severity_override", "fix_allowed", "fix_is_safe", "DEFAULT_EXCLUDE",
 ]
 
 _KEYS = {"select", "ignore", "strict", "target", "per-file-ignores", "severity", "options",
-         "exclude", "extend-exclude", "force-exclude"}
+         "exclude", "extend-exclude", "force-exclude", "fixable", "unfixable", "extend-safe-fixes",
+         "extend-unsafe-fixes"}
+#: the fix keys -> CheckConfig field
+_FIX_KEYS = {"fixable": "fixable", "unfixable": "unfixable", "extend-safe-fixes": "extend_safe_fixes",
+             "extend-unsafe-fixes": "extend_unsafe_fixes"}
 #: What a folder search skips unless ``exclude`` says otherwise: hidden files and folders (.git,
 #: .venv), build trees (colcon's build/ and install/ hold copies of the sources) and installed
 #: Python packages (which ship URDFs of their own).
@@ -70,6 +78,10 @@ class CheckConfig:
         exclude: globs a folder search skips (``exclude`` or :data:`DEFAULT_EXCLUDE`, then
             ``extend-exclude``).
         force_exclude: None where the file does not say.
+        fixable, unfixable: selectors of the rules whose fixes may / may not be applied (as
+            select / ignore; ``fixable`` None means every rule).
+        extend_safe_fixes, extend_unsafe_fixes: selectors of the rules whose unsafe fixes count
+            as safe / whose safe fixes count as unsafe (the more specific wins, unsafe a tie).
     """
 
     path: Path | None = None
@@ -82,6 +94,10 @@ class CheckConfig:
     options: dict[str, dict[str, Any]] = field(default_factory=dict)
     exclude: tuple[str, ...] = DEFAULT_EXCLUDE
     force_exclude: bool | None = None
+    fixable: tuple[str, ...] | None = None
+    unfixable: tuple[str, ...] = ()
+    extend_safe_fixes: tuple[str, ...] = ()
+    extend_unsafe_fixes: tuple[str, ...] = ()
 
     def excludes(self, path: str | os.PathLike[str]) -> bool:
         """True when ``path`` (a file or a folder) matches ``exclude``: by its name, or by its path
@@ -183,6 +199,21 @@ def select_rules(rules: Sequence[type[Rule]], select: Sequence[str] | None,
     return out
 
 
+def fix_allowed(config: CheckConfig, rule: type[Rule]) -> bool:
+    """Whether ``fixable`` / ``unfixable`` let the rule's fixes be applied (most specific wins,
+    ``unfixable`` a tie)."""
+    chosen = _best(config.fixable, rule) if config.fixable is not None else 1
+    return chosen > 0 and chosen > _best(config.unfixable, rule)
+
+
+def fix_is_safe(config: CheckConfig, rule: type[Rule], safe: bool) -> bool:
+    """A fix's safety after ``extend-safe-fixes`` / ``extend-unsafe-fixes``."""
+    promote, demote = _best(config.extend_safe_fixes, rule), _best(config.extend_unsafe_fixes, rule)
+    if promote or demote:
+        return promote > demote
+    return safe
+
+
 def resolve_severity_override(overrides: dict[str, str], rule: type[Rule]) -> str | None:
     """The severity the most specific matching selector of ``overrides`` gives, or None."""
     best, sev = 0, None
@@ -280,6 +311,9 @@ def _from_table(table: dict[str, Any], path: Path, prefix: str) -> CheckConfig:
             if value not in _SEVERITIES:
                 raise ConfigError(f"{where} severity.{key}: expected one of {', '.join(_SEVERITIES)}, got {value!r}")
         kw["severity"] = dict(sev)
+    for key, attr in _FIX_KEYS.items():
+        if key in table:
+            kw[attr] = validate_selectors(_str_list(table[key], f"{where} {key}"), f"{where} {key}", rules)
     if "options" in table:
         kw["options"] = _parse_options(table["options"], f"{where} options", rules)
     exclude = tuple(_str_list(table["exclude"], f"{where} exclude")) if "exclude" in table else DEFAULT_EXCLUDE

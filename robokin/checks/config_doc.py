@@ -35,6 +35,14 @@ extend-exclude = ["robots/legacy/**", "generated"]
 # true: exclude applies to files named on the command line too, as --force-exclude (the
 # pre-commit hook passes it, so that the hook honours exclude).
 force-exclude = false
+# Rules whose fixes --fix applies (default: every rule), and rules whose fixes it never applies;
+# selectors as in select / ignore (`robokin rules CODE` says whether a rule can fix, and how safely).
+fixable = ["ALL"]
+unfixable = ["JL02"]
+# Rules whose unsafe fixes count as safe (applied by --fix without --unsafe-fixes), and rules
+# whose safe fixes count as unsafe; the more specific selector wins, unsafe a tie.
+extend-safe-fixes = ["KN02"]
+extend-unsafe-fixes = ["XML05"]
 
 # Glob (relative to this file's folder; without "/" it matches a file name anywhere) -> rules
 # skipped in the files it matches.

@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from enum import Enum
+from typing import Any
 
 __all__ = ["Severity", "Diagnostic"]
 
@@ -33,6 +34,7 @@ class Diagnostic:
         severity: ``"error"``, ``"warning"`` or ``"info"``.
         message: what is wrong, naming the link or joint and the values with units.
         element: the element path, such as ``link[@name='base']/inertial/inertia``.
+        fix: the :class:`~robokin.checks.fixes.model.Fix` that repairs it, or None (not compared).
     """
 
     path: str
@@ -43,6 +45,9 @@ class Diagnostic:
     severity: str
     message: str
     element: str = ""
+    fix: Any = field(default=None, compare=False)
 
     def to_dict(self) -> dict[str, object]:
-        return asdict(self)
+        out = asdict(self)
+        out["fix"] = self.fix.to_dict() if self.fix is not None else None
+        return out

@@ -18,7 +18,7 @@ from __future__ import annotations
 import os
 import stat
 from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -35,6 +35,8 @@ from ._engine_findings import suppression_findings as _suppression_findings
 from .config import (
     CheckConfig,
     find_config,
+    fix_allowed,
+    fix_is_safe,
     load_config,
     resolve_severity_override,
     select_rules,
@@ -42,6 +44,7 @@ from .config import (
 )
 from .diagnostic import Diagnostic, Severity
 from .discovery import discover, kind_of
+from .fixes.resolve import FixContext, SourceTexts, resolve
 from .fragments import display_names, expansion_facts, find_fragments, relocate
 from .registry import TARGETS, all_rules, load_notes
 from .rule import CheckContext, Finding, Rule
@@ -94,10 +97,14 @@ class FileResult:
 
 @dataclass
 class CheckReport:
-    """The result of one run: per-file findings and the notes met while loading plugins."""
+    """The result of one run: per-file findings, the notes met while loading plugins, and the
+    texts the findings' fixes were computed against (see :mod:`robokin.checks.fixes`); ``fixed``
+    counts the findings ``--fix`` repaired (None when it did not run)."""
 
     files: list[FileResult] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
+    sources: SourceTexts = field(default_factory=SourceTexts)
+    fixed: int | None = None
 
     @property
     def diagnostics(self) -> list[Diagnostic]:
@@ -148,6 +155,7 @@ class _Settings:
     strict: bool
     severity: Mapping[str, str]
     options: Mapping[str, Mapping[str, Any]]
+    config: CheckConfig = field(default_factory=CheckConfig)
 
 
 def _settings(config: CheckConfig, file: str, rules: Sequence[type[Rule]], select: Sequence[str] | None,
@@ -156,7 +164,7 @@ def _settings(config: CheckConfig, file: str, rules: Sequence[type[Rule]], selec
                           (*config.ignore, *ignore, *config.ignores_for(file)))
     return _Settings(rules=tuple(chosen), target=target or config.target,
                      strict=strict if strict is not None else bool(config.strict),
-                     severity=config.severity, options=config.options)
+                     severity=config.severity, options=config.options, config=config)
 
 
 def _severity(rule: type[Rule], finding: Finding, settings: _Settings) -> str:
@@ -198,21 +206,33 @@ def _bounded(message: str) -> str:
     return message if len(message) <= _MAX_MESSAGE else message[:_MAX_MESSAGE] + "... (cut)"
 
 
-def _diag(path: str, rule: type[Rule], finding: Finding, severity: str) -> Diagnostic:
+def _diag(path: str, rule: type[Rule], finding: Finding, severity: str, fix: Any = None) -> Diagnostic:
     span = finding.span
     return Diagnostic(path=path, line=max(int(span.line or 0), 0) if span else 0,
                       column=max(int(span.column or 0), 0) if span else 0, code=rule.code,
                       name=rule.name, severity=severity, message=_bounded(str(finding.message)),
-                      element=(span.element or "") if span else "")
+                      element=(span.element or "") if span else "", fix=fix)
 
 
-def _run_rule(rule_cls: type[Rule], ctx: CheckContext, settings: _Settings, path: str
-              ) -> list[Diagnostic]:
+def _fix_of(rule: type[Rule], finding: Finding, ctx: CheckContext, settings: _Settings,
+            fctx: FixContext | None) -> Any:
+    """The finding's resolved fix under the configuration's fixable / unfixable / extend-*-fixes."""
+    if finding.fix is None or fctx is None or not fix_allowed(settings.config, rule):
+        return None
+    fix = resolve(finding.fix, ctx, fctx)
+    if fix is not None and fix_is_safe(settings.config, rule, fix.safe) != fix.safe:
+        fix = replace(fix, safe=not fix.safe)
+    return fix
+
+
+def _run_rule(rule_cls: type[Rule], ctx: CheckContext, settings: _Settings, path: str,
+              fctx: FixContext | None = None) -> list[Diagnostic]:
     ctx.options = {**rule_cls.options, **settings.options.get(rule_cls.code, {})}
     out: list[Diagnostic] = []
     try:
         for finding in rule_cls().check(ctx):
-            out.append(_diag(path, rule_cls, finding, _severity(rule_cls, finding, settings)))
+            out.append(_diag(path, rule_cls, finding, _severity(rule_cls, finding, settings),
+                             _fix_of(rule_cls, finding, ctx, settings, fctx)))
     except Exception as exc:  # noqa: BLE001 - one rule's bug must not stop the others
         out.append(_engine_diag(path, INTERNAL_ERROR, f"rule {rule_cls.code} ({rule_cls.name}) failed: "
                                 f"{type(exc).__name__}: {exc}"))
@@ -224,7 +244,8 @@ _Loaded = tuple[Any, list[Any], Exception | None]
 
 def _check_file(path: str, settings: _Settings, all_: Sequence[type[Rule]], package_paths: Sequence[str],
                 xacro_args: Mapping[str, str] | None, loaded: _Loaded | None = None,
-                name: Any = None) -> tuple[FileResult, dict[str, list[Diagnostic]]]:
+                name: Any = None, fctx: FixContext | None = None, density: float | None = None
+                ) -> tuple[FileResult, dict[str, list[Diagnostic]]]:
     """The file's findings, and those that belong to files its xacro expansion came from."""
     kind = kind_of(path)
     robot, problems, error = loaded if loaded is not None else _load(path, package_paths, xacro_args)
@@ -234,7 +255,7 @@ def _check_file(path: str, settings: _Settings, all_: Sequence[type[Rule]], pack
     ctx = CheckContext(path=path, kind=kind, robot=robot, text=text,
                        dh_table=(getattr(robot, "metadata", None) or {}).get("dh_table"),
                        error=error, problems=problems, package_paths=tuple(package_paths),
-                       target=settings.target)
+                       target=settings.target, density=density)
     enabled = {r.code for r in settings.rules}
     # A file that could not be read: every rule looks (cheap, there is no model) so that the
     # fallback RK03 fires only when no rule at all explains the failure.
@@ -244,7 +265,7 @@ def _check_file(path: str, settings: _Settings, all_: Sequence[type[Rule]], pack
     for rule_cls in candidates:
         if kind not in rule_cls.kinds or rule_cls.code in _ENGINE_CODES:
             continue
-        found = _run_rule(rule_cls, ctx, settings, path)
+        found = _run_rule(rule_cls, ctx, settings, path, fctx)
         explained = explained or any(d.code != INTERNAL_ERROR for d in found)
         diags.extend(d for d in found if d.code in enabled or d.code == INTERNAL_ERROR)
     if error is not None and not explained and FILE_NOT_LOADED in enabled:
@@ -278,7 +299,7 @@ def check_paths(paths: Iterable[str | os.PathLike[str]], *, select: Sequence[str
                 target: str | None = None, package_paths: Sequence[str | os.PathLike[str]] = (),
                 xacro_args: Mapping[str, str] | None = None,
                 config: str | os.PathLike[str] | None = None,
-                force_exclude: bool | None = None) -> CheckReport:
+                force_exclude: bool | None = None, density: float | None = None) -> CheckReport:
     """Check files and folders; every problem of every file in one pass.
 
     Args:
@@ -292,6 +313,8 @@ def check_paths(paths: Iterable[str | os.PathLike[str]], *, select: Sequence[str
         xacro_args: ``--arg name:=value`` for xacro files.
         config: one configuration file for every path instead of the search upward.
         force_exclude: apply ``exclude`` to files named in ``paths`` too (None: as configured).
+        density: [kg/m^3] for the fixes that give a massless link a mass from its geometry
+            (None: those links get no such fix).
 
     Raises:
         ConfigError: a path that does not exist or has nothing to check, an unknown selector or
@@ -300,6 +323,7 @@ def check_paths(paths: Iterable[str | os.PathLike[str]], *, select: Sequence[str
     from ..io.meshes import new_run
 
     new_run()  # the meshes of this run share one budget (robokin.io.meshes)
+    paths = list(paths)
     rules = all_rules()
     if select is not None:
         select = validate_selectors(select, "--select", rules)
@@ -325,6 +349,8 @@ def check_paths(paths: Iterable[str | os.PathLike[str]], *, select: Sequence[str
     fragments = find_fragments(list(loaded), {p: f[0] for p, f in facts.items()},
                                {p: f[1] for p, f in facts.items()})
     name = display_names(files)
+    fctx = FixContext(roots=tuple(os.path.realpath(os.fspath(p)) for p in paths), sources=report.sources,
+                      name=name)
     results: dict[str, FileResult] = {}
     moved: dict[str, list[Diagnostic]] = {}  # file -> findings other files' expansions put there
     sources: dict[str, list[str]] = {}       # file -> the checked files those came from
@@ -335,7 +361,8 @@ def check_paths(paths: Iterable[str | os.PathLike[str]], *, select: Sequence[str
             pre = loaded.pop(path, None)
             if isinstance(pre, BaseException):
                 raise pre
-            results[path], elsewhere = _check_file(path, settings_of[path], rules, pkgs, xacro_args, pre, name)
+            results[path], elsewhere = _check_file(path, settings_of[path], rules, pkgs, xacro_args, pre, name,
+                                                   fctx, density)
         except Exception as exc:  # noqa: BLE001 - never a traceback: the file gets RK00
             results[path], elsewhere = _internal(path, exc), {}
         for where, found in elsewhere.items():

@@ -135,7 +135,7 @@ def relocate(diags: Sequence[Diagnostic], path: str, robot: Any, error: Any,
         target = name(where[0])
         moved.setdefault(target, []).append(Diagnostic(
             target, where[1], where[2], d.code, d.name, d.severity, _without_origin(d.message, where[0]),
-            d.element))
+            d.element, d.fix))
     return kept, moved
 
 

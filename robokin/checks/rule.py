@@ -13,17 +13,20 @@ from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
 from ..model import Robot, SourceSpan
+from .fixes.model import FixProposal
 
 __all__ = ["Rule", "Finding", "CheckContext"]
 
 
 @dataclass(frozen=True)
 class Finding:
-    """What a rule reports: a message at a place; severity None means the rule's (configured) one."""
+    """What a rule reports: a message at a place; severity None means the rule's (configured) one;
+    ``fix`` the change that repairs it, if the rule has one (see :mod:`robokin.checks.fixes`)."""
 
     message: str
     span: SourceSpan | None = None
     severity: str | None = None
+    fix: FixProposal | None = None
 
 
 @dataclass
@@ -42,6 +45,7 @@ class CheckContext:
         package_paths: extra package search roots from ``--package-path``.
         options: the rule's options (defaults merged with configuration).
         target: the consumer whose severities apply (``mujoco``, ``gazebo``, ...) or None.
+        density: ``--density`` [kg/m^3] for fixes that must invent a mass (None: not given).
     """
 
     path: str
@@ -54,6 +58,7 @@ class CheckContext:
     package_paths: tuple[str, ...] = ()
     options: dict[str, Any] = field(default_factory=dict)
     target: str | None = None
+    density: float | None = None
 
 
 class Rule:
@@ -67,6 +72,7 @@ class Rule:
         kinds: the input kinds the rule applies to.
         options: option name -> default value (typed by the default).
         target_severity: consumer -> severity that applies under ``--target``.
+        fix_kinds: the fixes the rule can propose: ``("safe",)``, ``("unsafe",)``, both, or none.
     """
 
     code: ClassVar[str]
@@ -76,6 +82,7 @@ class Rule:
     kinds: ClassVar[tuple[str, ...]] = ("urdf", "xacro")
     options: ClassVar[dict[str, Any]] = {}
     target_severity: ClassVar[dict[str, str]] = {}
+    fix_kinds: ClassVar[tuple[str, ...]] = ()
 
     def check(self, ctx: CheckContext) -> Iterator[Finding]:  # pragma: no cover - abstract
         raise NotImplementedError

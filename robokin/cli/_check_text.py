@@ -48,6 +48,8 @@ def render_text(report: CheckReport, console: Console) -> None:
             line.append(" ")
             line.append(d.code.ljust(5), style="bold")
             line.append(" ")
+            if d.fix is not None and d.fix.edits:
+                line.append("[*] " if d.fix.safe else "[-] ", style="cyan")
             line.append(printable(d.message))
             line.append(f"  [{printable(d.name)}]", style="dim")
             console.print(line)
@@ -62,6 +64,15 @@ def render_text(report: CheckReport, console: Console) -> None:
     if fragments:
         files += f" ({_plural(fragments, 'xacro fragment')} among them, checked through the files that include them)"
     console.print(Text(f"Checked {files}: {verdict}", style=style))
+    remain = len(report.diagnostics)
+    if report.fixed is not None:
+        console.print(Text(f"Fixed {_plural(report.fixed, 'finding')}; {remain} remain.", style="bold"))
+    safe = sum(1 for d in report.diagnostics if d.fix is not None and d.fix.edits and d.fix.safe)
+    unsafe = sum(1 for d in report.diagnostics if d.fix is not None and d.fix.edits and not d.fix.safe)
+    if safe or unsafe:
+        more = f" ({unsafe} more with --fix --unsafe-fixes)" if unsafe else ""
+        console.print(Text(f"[*] {safe} fixable with --fix{more}; [-] marks an unsafe fix; "
+                           "--diff shows the changes.", style="dim"))
 
 
 def _through(includers: list[str]) -> str:

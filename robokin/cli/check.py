@@ -63,20 +63,57 @@ def check(
         "--force-exclude/--no-force-exclude",
         help="Apply the configuration's exclude to files named on the command line too (pre-commit).",
         show_default=False)] = None,
+    fix: Annotated[bool, typer.Option(
+        "--fix", help="Apply the safe fixes in place (atomic writes; a file changed since it was read is not written).")] = False,
+    unsafe_fixes: Annotated[bool, typer.Option(
+        "--unsafe-fixes", help="With --fix or --diff: apply the unsafe fixes too (review them).")] = False,
+    diff: Annotated[bool, typer.Option(
+        "--diff", help="Print what --fix would change as a unified diff and write nothing (exit 1 on a change).")] = False,
+    density: Annotated[float | None, typer.Option(
+        "--density", help="[kg/m^3] for fixes that give a massless link a mass from its geometry (no default).",
+        show_default=False)] = None,
 ) -> None:
     """Check robot descriptions: every problem of every file in one pass.
 
     Exit 0: no errors; 1: errors (or warnings with --strict); 2: usage or configuration error,
-    or a path with nothing to check. `robokin rules --config` documents the configuration keys.
+    or a path with nothing to check. With --fix the exit code follows the findings that remain;
+    with --diff it is 1 when there is a change. `robokin rules --config` documents the
+    configuration keys, `robokin rules CODE` whether a rule can fix.
     """
     from ..checks.engine import check_paths
     from ..checks.formats import format_report
 
-    report = check_paths(
-        [str(p) for p in paths], select=_codes(select), ignore=_codes(ignore), strict=strict,
-        target=target.value if target else None,
-        package_paths=tuple(str(p) for p in package_path or ()),
-        xacro_args=parse_xacro_args(arg), config=config, force_exclude=force_exclude)
+    if density is not None and not (density > 0 and density < float("inf")):
+        typer.echo(f"robokin: error: --density must be a positive number of kg/m^3, got {density:g}", err=True)
+        raise typer.Exit(2)
+
+    def run():  # type: ignore[no-untyped-def]
+        return check_paths(
+            [str(p) for p in paths], select=_codes(select), ignore=_codes(ignore), strict=strict,
+            target=target.value if target else None,
+            package_paths=tuple(str(p) for p in package_path or ()),
+            xacro_args=parse_xacro_args(arg), config=config, force_exclude=force_exclude, density=density)
+
+    if diff:
+        from ..checks.fixes.run import diff_run
+
+        outcome = diff_run(run, unsafe=unsafe_fixes)
+        for note in outcome.report.notes:
+            typer.echo(f"robokin: warning: {note}", err=True)
+        sys.stdout.write(outcome.diff)
+        sys.stdout.flush()
+        n = outcome.report.fixed or 0
+        typer.echo(f"robokin: would fix {n} finding{'s' * (n != 1)}", err=True)
+        raise typer.Exit(1 if outcome.diff else outcome.report.exit_code)
+    if fix:
+        from ..checks.fixes.run import fix_run
+
+        outcome = fix_run(run, unsafe=unsafe_fixes)
+        report = outcome.report
+        for line in outcome.refused:
+            typer.echo(f"robokin: warning: {line}", err=True)
+    else:
+        report = run()
     for note in report.notes:
         typer.echo(f"robokin: warning: {printable(note)}", err=True)
     fmt = _auto_format(format)

@@ -22,10 +22,22 @@ def _rule_dict(rule: type, with_doc: bool) -> dict[str, object]:
         "code": rule.code, "name": rule.name, "group": group_of(rule.code), "severity": rule.severity,
         "default_enabled": bool(rule.default_enabled), "kinds": list(rule.kinds),
         "summary": rule_summary(rule), "options": dict(rule.options),
-        "target_severity": dict(rule.target_severity)}
+        "target_severity": dict(rule.target_severity), "fix": list(getattr(rule, "fix_kinds", ()))}
     if with_doc:
         out["doc"] = rule_doc(rule)
     return out
+
+
+def _fix_text(rule: type) -> str:
+    """What ``--fix`` can do for the rule: its fix kinds, in words."""
+    kinds = tuple(getattr(rule, "fix_kinds", ()))
+    if not kinds:
+        return "none (robokin check --fix leaves its findings)"
+    if kinds == ("safe",):
+        return "safe (applied by --fix)"
+    if kinds == ("unsafe",):
+        return "unsafe (applied by --fix --unsafe-fixes; review it)"
+    return "safe where the docstring says so (applied by --fix), else unsafe (--fix --unsafe-fixes)"
 
 
 def rules(
@@ -67,6 +79,7 @@ def rules(
         con.print(Text(f"{r.code} {r.name}", style="bold"))
         default = "on by default" if r.default_enabled else "opt-in (enable with --select)"
         con.print(Text(f"severity: {r.severity}; {default}; applies to: {', '.join(r.kinds)}", style="dim"))
+        con.print(Text(f"fix: {_fix_text(r)}", style="dim"))
         if r.target_severity:
             raised = ", ".join(f"{t}: {s}" for t, s in r.target_severity.items())
             con.print(Text(f"with --target: {raised}", style="dim"))
@@ -76,10 +89,12 @@ def rules(
     from ..checks.registry import rule_summary
 
     table = Table(box=None, pad_edge=False, show_edge=False)
-    for column in ("code", "name", "severity", "default", "summary"):
+    for column in ("code", "name", "severity", "default", "fix", "summary"):
         table.add_column(column, no_wrap=column != "summary")
     for r in chosen:
-        table.add_row(r.code, r.name, r.severity, "on" if r.default_enabled else "off", Text(rule_summary(r)))
+        kinds = getattr(r, "fix_kinds", ())
+        table.add_row(r.code, r.name, r.severity, "on" if r.default_enabled else "off",
+                      "/".join(kinds) if kinds else "-", Text(rule_summary(r)))
     console().print(table)
 
 

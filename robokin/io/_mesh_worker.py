@@ -10,7 +10,8 @@ then each line asks for one mesh, and the worker answers each on stdout, in orde
     {"path": REALPATH}
     ->  {"ok": true, "info": {"bounds": [[x, y, z], [x, y, z]], "faces": n, "watertight": bool,
                               "volume": v | null, "center_mass": [...] | null,
-                              "inertia": [[...] x3] | null}}
+                              "inertia": [[...] x3] | null,
+                              "hull": {"volume", "center_mass", "inertia"} | null}}
       | {"ok": false, "kind": "unsupported|unreadable|empty|too-large|memory", "message": "..."}
 
 Until stdin ends. Besides the parent's limits, an audit hook refuses (after the imports) process
@@ -149,15 +150,30 @@ def _info(mesh) -> dict:  # type: ignore[no-untyped-def]
 
     bounds = np.asarray(mesh.bounds, dtype=float)
     info: dict = {"bounds": bounds.tolist(), "faces": int(len(mesh.faces)),
-                  "watertight": False, "volume": None, "center_mass": None, "inertia": None}
+                  "watertight": False, "volume": None, "center_mass": None, "inertia": None, "hull": None}
     if mesh.is_watertight:
         info["watertight"] = True
-        volume = float(mesh.volume)
-        center = np.asarray(mesh.center_mass, dtype=float)
-        inertia = np.asarray(mesh.moment_inertia, dtype=float)  # density 1, about the centroid
-        if np.isfinite(volume) and np.all(np.isfinite(center)) and np.all(np.isfinite(inertia)):
-            info.update(volume=volume, center_mass=center.tolist(), inertia=inertia.tolist())
+        solid = _solid(mesh)
+        if solid is not None:
+            info.update(solid)
+    else:
+        try:
+            info["hull"] = _solid(mesh.convex_hull)  # what a fix may use for a surface that is not closed
+        except Exception:  # noqa: BLE001 - a flat or degenerate mesh has no hull volume
+            info["hull"] = None
     return info
+
+
+def _solid(mesh) -> dict | None:  # type: ignore[no-untyped-def]
+    """Volume, centroid and inertia at density 1 about the centroid (mesh axes), or None."""
+    import numpy as np
+
+    volume = float(mesh.volume)
+    center = np.asarray(mesh.center_mass, dtype=float)
+    inertia = np.asarray(mesh.moment_inertia, dtype=float)
+    if volume > 0 and np.isfinite(volume) and np.all(np.isfinite(center)) and np.all(np.isfinite(inertia)):
+        return {"volume": volume, "center_mass": center.tolist(), "inertia": inertia.tolist()}
+    return None
 
 
 def load(path: str, max_bytes: int, max_unzipped: int) -> dict:

@@ -31,8 +31,9 @@ __all__ = ["cache_dir", "load_entry", "store_entry", "valid_info", "FileStamp", 
 
 ENV_DIR = "ROBOKIN_CACHE_DIR"
 ENV_OFF = "ROBOKIN_NO_CACHE"
-#: Bumped whenever what an entry holds or means changes (2: keyed on ctime, inode and device too).
-FORMAT = 2
+#: Bumped whenever what an entry holds or means changes (2: keyed on ctime, inode and device too;
+#: 3: the convex hull of a mesh that is not watertight).
+FORMAT = 3
 
 
 @dataclass(frozen=True)
@@ -141,6 +142,13 @@ def valid_info(info: Any) -> bool:
     if not (isinstance(info.get("faces"), int) and info["faces"] > 0
             and isinstance(info.get("watertight"), bool)):
         return False
+    hull = info.get("hull")
+    if hull is not None and not (isinstance(hull, dict) and hull.get("volume") is not None and _valid_solid(hull)):
+        return False
+    return _valid_solid(info)
+
+
+def _valid_solid(info: dict[str, Any]) -> bool:
     volume, center, inertia = info.get("volume"), info.get("center_mass"), info.get("inertia")
     if volume is None:
         return center is None and inertia is None

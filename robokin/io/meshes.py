@@ -67,6 +67,8 @@ class MeshInfo:
         center_mass: centroid of the solid, shape (3,), or None.
         inertia: inertia tensor of the solid at density 1 about its centroid, axes of the mesh
             frame, shape (3, 3) as nested tuples, or None.
+        hull: for a mesh that is not watertight, its convex hull's (volume, center_mass,
+            inertia) in the same form, or None.
     """
 
     bounds: tuple[tuple[float, float, float], tuple[float, float, float]]
@@ -75,6 +77,7 @@ class MeshInfo:
     volume: float | None = None
     center_mass: tuple[float, float, float] | None = None
     inertia: tuple[tuple[float, float, float], ...] | None = None
+    hull: tuple[float, tuple[float, float, float], tuple[tuple[float, float, float], ...]] | None = None
 
     @property
     def extents(self) -> tuple[float, float, float]:
@@ -89,10 +92,13 @@ class MeshInfo:
 
         lo, hi = (vec(b) for b in info["bounds"])
         inertia = info.get("inertia")
+        hull = info.get("hull")
         return cls((lo, hi), int(info["faces"]), bool(info["watertight"]),
                    None if info.get("volume") is None else float(info["volume"]),
                    vec(info.get("center_mass")),
-                   None if inertia is None else tuple(vec(r) for r in inertia))
+                   None if inertia is None else tuple(vec(r) for r in inertia),
+                   None if not hull else (float(hull["volume"]), vec(hull["center_mass"]),
+                                          tuple(vec(r) for r in hull["inertia"])))
 
 
 @dataclass(frozen=True)

@@ -4,8 +4,12 @@
 
     {"files": [{"path": ..., "robot": ..., "kind": "urdf",
                 "diagnostics": [{"code", "name", "severity", "message", "line", "column",
-                                 "element"}]}],
+                                 "element", "fix"}]}],
      "summary": {"files": 1, "errors": 1, "warnings": 0, "infos": 0}}
+
+``fix`` is null or ``{"safe": bool, "message": ..., "edits": [{"path", "start": {"line", "column"},
+"end": {"line", "column"}, "text"}]}`` (end exclusive, columns in code points; no edits: a fix to
+make by hand, the message says where).
 
 ``line`` and ``column`` are 1-based (0: the whole file); for xacro input they point into the
 expanded document while ``path`` names the xacro file.
@@ -32,9 +36,13 @@ def report_to_dict(report: CheckReport) -> dict[str, Any]:
             "kind": f.kind,
             "diagnostics": [{"code": d.code, "name": d.name, "severity": d.severity,
                              "message": d.message, "line": d.line, "column": d.column,
-                             "element": d.element} for d in f.diagnostics],
+                             "element": d.element, "fix": d.fix.to_dict() if d.fix is not None else None}
+                            for d in f.diagnostics],
         })
-    return {"files": files, "summary": report.summary()}
+    summary = report.summary()
+    if report.fixed is not None:
+        summary["fixed"] = report.fixed
+    return {"files": files, "summary": summary}
 
 
 def format_json(report: CheckReport) -> str:

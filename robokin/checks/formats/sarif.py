@@ -4,7 +4,9 @@ One run whose ``tool.driver.rules`` lists every registered rule (id, name, short
 description, the documentation as ``help``, the default level) and whose ``results`` carry the
 rule id and index, the level (error, warning, note), the message and a location: the file as a
 URI relative to the working folder and, for URDF and DH files, the start line and column. A xacro
-finding's position is in the expansion, so it goes in the message, not in the region.
+finding's position is in the expansion, so it goes in the message, not in the region. A finding
+with a fix carries it as ``fixes``: its message and ``artifactChanges`` whose ``replacements``
+give the deleted region and the inserted text (a fix to make by hand has no changes and is left out).
 """
 
 from __future__ import annotations
@@ -75,6 +77,8 @@ def report_to_sarif(report: CheckReport) -> dict[str, Any]:
                                       "locations": [{"physicalLocation": location}]}
             if d.code in index:
                 result["ruleIndex"] = index[d.code]
+            if d.fix is not None and d.fix.edits:
+                result["fixes"] = [_sarif_fix(d.fix)]
             if d.element:
                 result["locations"][0]["logicalLocations"] = [
                     {"fullyQualifiedName": d.element, "kind": "element"}]
@@ -82,6 +86,18 @@ def report_to_sarif(report: CheckReport) -> dict[str, Any]:
     driver = {"name": "robokin", "version": __version__, "rules": [_rule_descriptor(r) for r in rules]}
     return {"$schema": SARIF_SCHEMA, "version": "2.1.0",
             "runs": [{"tool": {"driver": driver}, "columnKind": "unicodeCodePoints", "results": results}]}
+
+
+def _sarif_fix(fix: Any) -> dict[str, Any]:
+    """A SARIF ``fix``: one ``artifactChange`` per file, its ``replacements`` in order."""
+    changes: dict[str, list[dict[str, Any]]] = {}
+    for e in fix.edits:
+        region = {"startLine": e.start.line, "startColumn": e.start.column,
+                  "endLine": e.end.line, "endColumn": e.end.column}
+        changes.setdefault(e.path, []).append({"deletedRegion": region, "insertedContent": {"text": e.text}})
+    return {"description": {"text": fix.message + ("" if fix.safe else " (unsafe)")},
+            "artifactChanges": [{"artifactLocation": {"uri": _uri(p)}, "replacements": r}
+                                for p, r in changes.items()]}
 
 
 def format_sarif(report: CheckReport) -> str:

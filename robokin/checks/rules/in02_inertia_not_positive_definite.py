@@ -5,8 +5,9 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from .._geometry import drake_tolerance, principal_moments
+from ..fixes.inertial import geometry_fix, nearest_fix
 from ..rule import CheckContext, Finding, Rule
-from ._util import is_zero_inertia, massive_links, moments_text, q, span_of
+from ._util import is_zero_inertia, massive_links, moments_text, opt, q, span_of
 
 __all__ = ["InertiaNotPositiveDefinite"]
 
@@ -29,12 +30,26 @@ class InertiaNotPositiveDefinite(Rule):
     Passes:
         <inertial><mass value="1"/><inertia ixx="0.01" ixy="0.001" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
 
-    Options: none
+    Fix: when the tensor breaks the rule only by rounding (no principal moment moves by more
+    than ``fix_tolerance`` of the largest), the nearest valid tensor, safe: the principal moments
+    projected onto the valid set (the smallest change, in the Euclidean norm of the moments),
+    the principal axes kept. Otherwise, unsafe, inertia from the link's collision geometry (its visual geometry when it has
+    no collision geometry) at the link's mass: box, cylinder, sphere and capsule in closed form,
+    meshes through trimesh (the exact volume integral of a watertight mesh, else its convex hull;
+    the message says which), several shapes summed with the parallel-axis theorem, the
+    ``<inertial><origin>`` moved to their centre of mass (an existing rotation kept, the full tensor
+    written in that frame). Unsafe: it assumes a uniform density. None when a shape has no volume
+    (a mesh that is not found or cannot be read).
+
+    Options: fix_tolerance (float, 1e-3): the largest relative change of a principal moment that
+    the safe fix makes
     """
 
     code = "IN02"
     name = "inertia-not-positive-definite"
     severity = "error"
+    options = {"fix_tolerance": 1e-3}
+    fix_kinds = ("safe", "unsafe")
 
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
         if ctx.robot is None:
@@ -45,4 +60,6 @@ class InertiaNotPositiveDefinite(Rule):
             moments = principal_moments(I)
             if moments[0] < -drake_tolerance(I):
                 yield Finding(f"link {q(link.name)}: inertia is not positive semidefinite: principal moments "
-                              f"{moments_text(moments)}", span_of(link.inertial.inertia, link.inertial, link))
+                              f"{moments_text(moments)}", span_of(link.inertial.inertia, link.inertial, link),
+                              fix=nearest_fix(link, I, float(opt(self, ctx, "fix_tolerance")))
+                              or geometry_fix(ctx, link))

@@ -6,6 +6,7 @@ from collections.abc import Iterator
 
 import numpy as np
 
+from ..fixes.inertial import geometry_fix
 from ..rule import CheckContext, Finding, Rule
 from ._util import INERTIA_ZERO_FLOOR, is_zero_inertia, massive_links, num, q, span_of
 
@@ -32,6 +33,14 @@ class InertiaZeroWithMass(Rule):
     Passes:
         <inertial><mass value="2"/><inertia ixx="0.02" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.01"/></inertial>
 
+    Fix (unsafe): inertia from the link's collision geometry (its visual geometry when it has
+    no collision geometry) at the link's mass: box, cylinder, sphere and capsule in closed form,
+    meshes through trimesh (the exact volume integral of a watertight mesh, else its convex hull;
+    the message says which), several shapes summed with the parallel-axis theorem, the
+    ``<inertial><origin>`` moved to their centre of mass (an existing rotation kept, the full tensor
+    written in that frame). Unsafe: it assumes a uniform density. None when a shape has no volume
+    (a mesh that is not found or cannot be read).
+
     Options: none
     """
 
@@ -39,6 +48,7 @@ class InertiaZeroWithMass(Rule):
     name = "inertia-zero-with-mass"
     severity = "warning"
     target_severity = {"mujoco": "error", "gazebo": "error"}
+    fix_kinds = ("unsafe",)
 
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
         if ctx.robot is None:
@@ -46,8 +56,8 @@ class InertiaZeroWithMass(Rule):
         for link, mass, I in massive_links(ctx.robot):
             if not np.any(I):
                 yield Finding(f"link {q(link.name)}: mass {num(mass)} kg but the inertia tensor is all zero",
-                              span_of(link.inertial.inertia, link.inertial, link))
+                              span_of(link.inertial.inertia, link.inertial, link), fix=geometry_fix(ctx, link))
             elif is_zero_inertia(I):
                 yield Finding(f"link {q(link.name)}: mass {num(mass)} kg but the inertia tensor is numerically "
                               f"zero (every principal moment within {INERTIA_ZERO_FLOOR:g} kg m^2)",
-                              span_of(link.inertial.inertia, link.inertial, link))
+                              span_of(link.inertial.inertia, link.inertial, link), fix=geometry_fix(ctx, link))

@@ -7,6 +7,7 @@ from collections.abc import Iterator
 import numpy as np
 
 from .._geometry import bounding_solid
+from ..fixes.inertial import geometry_fix
 from ..rule import CheckContext, Finding, Rule
 from ._util import inertial_tensor, local_mesh_path, num, opt, q, span_of
 
@@ -43,6 +44,14 @@ class InertiaImplausibleForGeometry(Rule):
             <inertia ixx="0.008" ixy="0" ixz="0" iyy="0.008" iyz="0" izz="0.0017"/></inertial>
           <collision><geometry><box size="0.1 0.1 0.3"/></geometry></collision></link>
 
+    Fix (unsafe): inertia from the link's collision geometry (its visual geometry when it has
+    no collision geometry) at the link's mass: box, cylinder, sphere and capsule in closed form,
+    meshes through trimesh (the exact volume integral of a watertight mesh, else its convex hull;
+    the message says which), several shapes summed with the parallel-axis theorem, the
+    ``<inertial><origin>`` moved to their centre of mass (an existing rotation kept, the full tensor
+    written in that frame). Unsafe: it assumes a uniform density. None when a shape has no volume
+    (a mesh that is not found or cannot be read).
+
     Options: factor (float, 10.0): ratio (either way) from which a moment is implausible;
     meshes (bool, true): size mesh collision shapes by loading them with trimesh;
     min_mass (float, 0.05): links lighter than this [kg] are not judged (0: every link)
@@ -52,6 +61,7 @@ class InertiaImplausibleForGeometry(Rule):
     name = "inertia-implausible-for-geometry"
     severity = "warning"
     options = {"factor": 10.0, "meshes": True, "min_mass": 0.05}
+    fix_kinds = ("unsafe",)
 
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
         if ctx.robot is None:
@@ -103,4 +113,4 @@ class InertiaImplausibleForGeometry(Rule):
             how = f"{worst_ratio:.3g}x" if worst_ratio >= 1 else f"1/{1 / worst_ratio:.3g}"
             yield Finding(f"link {q(link.name)}: {_AXES[worst]} {got_diag[worst]:.4g} kg m^2 is {how} the "
                           f"{exp_diag[worst]:.4g} kg m^2 of a {solid.description} at {num(mass)} kg",
-                          span_of(link.inertial.inertia, link.inertial, link))
+                          span_of(link.inertial.inertia, link.inertial, link), fix=geometry_fix(ctx, link))

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
+from ..fixes.model import FixProposal, SetAttr, number
 from ..rule import CheckContext, Finding, Rule
 from ._util import is_finite, iter_limits, joint_units, num, q, span_of
 from ._version import urdf_version
@@ -25,12 +26,16 @@ class JointLimitsInverted(Rule):
     Passes:
         <joint name="elbow" type="revolute">...<limit lower="0.5" upper="1.2" effort="10" velocity="1"/></joint>
 
+    Fix (unsafe): lower and upper are swapped. Review it: the values may have been right and
+    the sign lost, or the joint axis flipped.
+
     Options: none
     """
 
     code = "JL02"
     name = "joint-limits-inverted"
     severity = "error"
+    fix_kinds = ("unsafe",)
 
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
         if ctx.robot is None:
@@ -48,5 +53,10 @@ class JointLimitsInverted(Rule):
             unit = joint_units(joint.type)[0]
             lo = num(lower) + ("" if limit.lower is not None else " (absent, default)")
             hi = num(upper) + ("" if limit.upper is not None else " (absent, default)")
+            fix = None
+            if limit.span is not None:
+                fix = FixProposal(False, f"swap the limits: lower {number(upper)}, upper {number(lower)}",
+                                  (SetAttr(limit.span, "lower", number(upper)),
+                                   SetAttr(limit.span, "upper", number(lower))))
             yield Finding(f"joint {q(joint.name)}: lower {lo} {unit} > upper {hi} {unit}",
-                          span_of(limit, joint))
+                          span_of(limit, joint), fix=fix)

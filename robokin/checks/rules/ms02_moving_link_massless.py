@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
+from ..fixes.inertial import geometry_fix
 from ..rule import CheckContext, Finding, Rule
 from ._util import q, span_of, topology
 
@@ -32,6 +33,14 @@ class MovingLinkMassless(Rule):
           <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.002"/></inertial></link>
         <joint name="elbow" type="revolute"><parent link="upper_arm"/><child link="forearm"/>...</joint>
 
+    Fix (unsafe), only with ``--density`` (kg/m^3; there is no default, since the file says nothing
+    of what the link is made of): mass = density x the volume of its geometry, and the box, cylinder, sphere and capsule in closed form,
+    meshes through trimesh (the exact volume integral of a watertight mesh, else its convex hull;
+    the message says which), several shapes summed with the parallel-axis theorem, the
+    ``<inertial><origin>`` moved to their centre of mass (an existing rotation kept, the full tensor
+    written in that frame). Unsafe: it assumes a uniform density. None when a shape has no volume
+    (a mesh that is not found or cannot be read).
+
     Options: none
     """
 
@@ -39,6 +48,7 @@ class MovingLinkMassless(Rule):
     name = "moving-link-massless"
     severity = "warning"
     target_severity = {"mujoco": "error", "gazebo": "error", "drake": "error"}
+    fix_kinds = ("unsafe",)
 
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
         if ctx.robot is None:
@@ -62,4 +72,5 @@ class MovingLinkMassless(Rule):
             yield Finding(f"link {q(name)} moves ({joint.type} joint {q(joint.name)}) but {what}{fixed_note}; "
                           "Gazebo drops it and every link below, MuJoCo refuses it",
                           span_of(link.inertial.mass_span if link.inertial is not None else None,
-                                  link.inertial, link))
+                                  link.inertial, link),
+                          fix=geometry_fix(ctx, link, density=ctx.density) if ctx.density is not None else None)

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
+from ..fixes.inertial import geometry_fix
+from ..fixes.model import FixProposal, SetAttr
 from ..rule import CheckContext, Finding, Rule
 from ._util import q, span_of
 
@@ -29,12 +31,23 @@ class InertialIncomplete(Rule):
         <inertial><mass value="1"/>
           <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
 
+    Fix: an ``<inertia>`` that lacks only products of inertia (ixy, ixz, iyz) gets them as 0,
+    safe: that is what every lenient reader assumes. No ``<inertia>``, or a missing moment:
+    unsafe, inertia from the link's collision geometry (its visual geometry when it has
+    no collision geometry) at the link's mass: box, cylinder, sphere and capsule in closed form,
+    meshes through trimesh (the exact volume integral of a watertight mesh, else its convex hull;
+    the message says which), several shapes summed with the parallel-axis theorem, the
+    ``<inertial><origin>`` moved to their centre of mass (an existing rotation kept, the full tensor
+    written in that frame). Unsafe: it assumes a uniform density. None when a shape has no volume
+    (a mesh that is not found or cannot be read). No fix for a missing mass (see MS02 and ``--density``).
+
     Options: none
     """
 
     code = "SC11"
     name = "inertial-incomplete"
     severity = "error"
+    fix_kinds = ("safe", "unsafe")
 
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
         if ctx.robot is None:
@@ -47,9 +60,19 @@ class InertialIncomplete(Rule):
                 yield Finding(f"link {q(link.name)}: <inertial> has no <mass value>",
                               span_of(inertial.mass_span, inertial, link))
             if inertial.inertia is None:
-                yield Finding(f"link {q(link.name)}: <inertial> has no <inertia>", span_of(inertial, link))
+                yield Finding(f"link {q(link.name)}: <inertial> has no <inertia>", span_of(inertial, link),
+                              fix=geometry_fix(ctx, link))
                 continue
             missing = [a for a in _MOMENTS if getattr(inertial.inertia, a) is None]
             if missing:
                 yield Finding(f"link {q(link.name)}: <inertia> lacks {', '.join(missing)}",
-                              span_of(inertial.inertia, inertial, link))
+                              span_of(inertial.inertia, inertial, link), fix=_fix(ctx, link, missing))
+
+
+def _fix(ctx: CheckContext, link, missing: list[str]) -> FixProposal | None:  # type: ignore[no-untyped-def]
+    """Zeros for missing products of inertia (safe); the tensor from geometry for a missing moment."""
+    span = link.inertial.inertia.span
+    if span is not None and all(a in ("ixy", "ixz", "iyz") for a in missing):
+        return FixProposal(True, f"write {', '.join(f'{a}=0' for a in missing)} (what lenient readers assume)",
+                           tuple(SetAttr(span, a, "0") for a in missing))
+    return geometry_fix(ctx, link)
