@@ -64,11 +64,11 @@ def check(
         help="Apply the configuration's exclude to files named on the command line too (pre-commit).",
         show_default=False)] = None,
     fix: Annotated[bool, typer.Option(
-        "--fix", help="Apply the safe fixes in place (atomic writes; a file changed since it was read is not written).")] = False,
+        "--fix", help="Apply the safe fixes in place (atomic; a file changed since it was read is not written).")] = False,
     unsafe_fixes: Annotated[bool, typer.Option(
         "--unsafe-fixes", help="With --fix or --diff: apply the unsafe fixes too (review them).")] = False,
     diff: Annotated[bool, typer.Option(
-        "--diff", help="Print what --fix would change as a unified diff and write nothing (exit 1 on a change).")] = False,
+        "--diff", help="Print what --fix would change as a unified diff; write nothing (exit 1 on a change).")] = False,
     density: Annotated[float | None, typer.Option(
         "--density", help="[kg/m^3] for fixes that give a massless link a mass from its geometry (no default).",
         show_default=False)] = None,

@@ -110,7 +110,7 @@ def write_fixes(plan: FixPlan) -> tuple[list[str], list[str]]:
     from ...io.atomic import atomic_write_bytes
 
     written, refused = [], []
-    for real, (shown, before, after) in sorted(plan.texts.items(), key=lambda kv: kv[1][0]):
+    for shown, before, after in sorted(plan.texts.values()):
         if os.path.islink(shown):
             refused.append(f"{shown}: not fixed: it is a symbolic link (to {os.readlink(shown)}); "
                            "fix the file it points to")

@@ -12,7 +12,7 @@ Anything else makes the whole fix one to make by hand: no edits, and the message
 from __future__ import annotations
 
 import os
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -105,7 +105,19 @@ def resolve(proposal: FixProposal | None, ctx: Any, fctx: FixContext) -> Fix | N
             by_hand.append(str(exc))
     if by_hand:
         return Fix(proposal.safe, f"{proposal.message}; fix by hand: {'; '.join(dict.fromkeys(by_hand))}")
-    return Fix(proposal.safe, proposal.message, tuple(sorted(edits, key=lambda e: e.offsets)))
+    return Fix(proposal.safe, proposal.message, _merge_insertions(edits))
+
+
+def _merge_insertions(edits: list[Edit]) -> tuple[Edit, ...]:
+    """The edits in order, insertions at one place joined into one (in the order proposed)."""
+    out: list[Edit] = []
+    for e in sorted(edits, key=lambda e: e.offsets):  # stable: proposal order within a place
+        last = out[-1] if out else None
+        if last is not None and last.path == e.path and last.offsets == e.offsets and e.offsets[0] == e.offsets[1]:
+            out[-1] = Edit(e.path, e.start, e.end, last.text + e.text, e.offsets)
+        else:
+            out.append(e)
+    return tuple(out)
 
 
 # --- one file ----------------------------------------------------------------------------------
@@ -242,8 +254,3 @@ def _literal_equal(source: str, expanded: str) -> bool:
         return False
     return a == b
 
-
-def resolve_all(proposals: Sequence[tuple[Any, FixProposal | None]], ctx: Any, fctx: FixContext
-                ) -> list[Fix | None]:
-    """:func:`resolve` of each (finding, proposal) pair."""
-    return [resolve(p, ctx, fctx) for _, p in proposals]

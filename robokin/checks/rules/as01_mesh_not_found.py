@@ -28,6 +28,8 @@ class MeshFileNotFound(Rule):
     Passes:
         <visual><geometry><mesh filename="meshes/base.stl"/></geometry></visual>   (the file exists)
 
+    Fix: none: which file was meant is not in the description.
+
     Options: none
     """
 

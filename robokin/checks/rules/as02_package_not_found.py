@@ -29,6 +29,8 @@ class PackageNotFound(Rule):
         <visual><geometry><mesh filename="package://my_robot/meshes/a.stl"/></geometry></visual>
         (with my_robot found above the file or through --package-path)
 
+    Fix: none: where the package lies is a fact of the machine, not of the file (--package-path).
+
     Options: none
     """
 

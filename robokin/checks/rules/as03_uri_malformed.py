@@ -27,6 +27,8 @@ class UriMalformed(Rule):
     Passes:
         <visual><geometry><mesh filename="package://my_robot/meshes/a.stl"/></geometry></visual>
 
+    Fix: none: the URI that was meant cannot be told from a malformed one.
+
     Options: none
     """
 

@@ -38,6 +38,8 @@ class MeshFileUnreadable(Rule):
     Passes:
         <collision><geometry><mesh filename="meshes/cube.stl"/></geometry></collision>
 
+    Fix: none: the mesh itself is broken; no edit of the description repairs it.
+
     Options: visual (bool, false): load the visual meshes too
     """
 

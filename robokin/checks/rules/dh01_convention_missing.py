@@ -29,6 +29,8 @@ class DHConventionMissing(Rule):
         joints:
           - {type: revolute, a: 0.3, alpha: 0, d: 0, theta: 0}
 
+    Fix: none: the convention is what the table's author used; guessing it changes the kinematics.
+
     Options: none
     """
 

@@ -32,6 +32,8 @@ class DHUnitsMissing(Rule):
         joints:
           - {type: revolute, a: 0, alpha: 90, d: 0.2, theta: 0}
 
+    Fix: none: the units are the author's; guessing them scales the robot.
+
     Options: none
     """
 

@@ -28,6 +28,8 @@ class DHRowInvalid(Rule):
     Passes:
         - {type: prismatic, a: 0, alpha: 0, d: 0, theta: 0}
 
+    Fix: none: what the row should hold is not in the table.
+
     Options: none
     """
 

@@ -23,6 +23,8 @@ class DHUnknownKey(Rule):
     Passes:
         - {type: revolute, a: 0.3, alpha: 0, d: 0, theta: 0.1}
 
+    Fix: none: an unknown key may be a typo of several keys; renaming it is a guess.
+
     Options: none
     """
 

@@ -29,6 +29,8 @@ class DHTableInvalid(Rule):
         joints:
           - {type: revolute, a: 0.3, alpha: 0, d: 0, theta: 0}
 
+    Fix: none: the reader's refusal names no single value to change.
+
     Options: none
     """
 

@@ -23,6 +23,9 @@ class DHRowLimits(Rule):
     Passes:
         - {type: revolute, a: 0, alpha: 0, d: 0, theta: 0, lower: -1.5, upper: 1.5}
 
+    Fix: none: a DH table is YAML, TOML or CSV, and robokin places edits only in XML; swap the
+    limits by hand.
+
     Options: none
     """
 

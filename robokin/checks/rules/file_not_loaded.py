@@ -25,6 +25,8 @@ class FileNotLoaded(Rule):
 
         <robot name="r"><link name="base"/></robot>
 
+    Fix: none: the file could not be read, so nothing in it can be placed.
+
     Options: none.
     """
 

@@ -30,6 +30,9 @@ class GeometrySizeNotPositive(Rule):
     Passes:
         <collision><geometry><box size="0.1 0.02 0.3"/></geometry></collision>
 
+    Fix: none: the size that was meant is not in the file (a negative size is not surely a lost
+    sign).
+
     Options: none
     """
 

@@ -24,6 +24,8 @@ class MeshScaleZero(Rule):
     Passes:
         <visual><geometry><mesh filename="meshes/arm.stl" scale="0.001 0.001 0.001"/></geometry></visual>
 
+    Fix: none: the scale that was meant is not in the file.
+
     Options: none
     """
 

@@ -25,6 +25,9 @@ class VisualWithoutCollision(Rule):
         <link name="arm"><visual><geometry><box size="0.1 0.1 0.5"/></geometry></visual>
           <collision><geometry><box size="0.1 0.1 0.5"/></geometry></collision></link>
 
+    Fix: none: a collision shape is a modelling decision (the visual mesh is often far too
+    detailed).
+
     Options: none
     """
 

@@ -30,16 +30,16 @@ class InertiaNotPositiveDefinite(Rule):
     Passes:
         <inertial><mass value="1"/><inertia ixx="0.01" ixy="0.001" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
 
-    Fix: when the tensor breaks the rule only by rounding (no principal moment moves by more
-    than ``fix_tolerance`` of the largest), the nearest valid tensor, safe: the principal moments
-    projected onto the valid set (the smallest change, in the Euclidean norm of the moments),
-    the principal axes kept. Otherwise, unsafe, inertia from the link's collision geometry (its visual geometry when it has
-    no collision geometry) at the link's mass: box, cylinder, sphere and capsule in closed form,
-    meshes through trimesh (the exact volume integral of a watertight mesh, else its convex hull;
-    the message says which), several shapes summed with the parallel-axis theorem, the
-    ``<inertial><origin>`` moved to their centre of mass (an existing rotation kept, the full tensor
-    written in that frame). Unsafe: it assumes a uniform density. None when a shape has no volume
-    (a mesh that is not found or cannot be read).
+    Fix: when the tensor breaks the rule only by rounding (no principal moment moves by more than
+    ``fix_tolerance`` of the largest), the nearest valid tensor, safe: the principal moments
+    projected onto the valid set (the smallest change, in the Euclidean norm of the moments), the
+    principal axes kept. Otherwise, unsafe, inertia from the link's collision geometry (its visual
+    geometry when it has no collision geometry) at the link's mass: box, cylinder, sphere and
+    capsule in closed form, meshes through trimesh (the exact volume integral of a watertight mesh,
+    else its convex hull; the message says which), several shapes summed with the parallel-axis
+    theorem, the ``<inertial><origin>`` moved to their centre of mass (an existing rotation kept,
+    the full tensor written in that frame). Unsafe: it assumes a uniform density. None when a shape
+    has no volume (a mesh that is not found or cannot be read).
 
     Options: fix_tolerance (float, 1e-3): the largest relative change of a principal moment that
     the safe fix makes

@@ -27,6 +27,9 @@ class InertiaIllConditioned(Rule):
     Passes:
         <inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="0.01"/></inertial>
 
+    Fix: none: an ill-conditioned tensor may be right (a thin rod); changing it is a modelling
+    decision.
+
     Options: max_ratio (float, 1e6): largest allowed ratio of largest to smallest principal moment
     """
 

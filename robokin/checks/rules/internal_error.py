@@ -24,6 +24,8 @@ class InternalError(Rule):
 
     Passing: every rule runs to the end.
 
+    Fix: none: an internal error is robokin's to fix.
+
     Options: none. The engine reports it; it cannot be turned off.
     """
 

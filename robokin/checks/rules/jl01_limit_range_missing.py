@@ -30,6 +30,8 @@ class JointLimitRangeMissing(Rule):
     Passes:
         <joint name="elbow" type="revolute">...<limit lower="-2" upper="2" effort="5" velocity="1"/></joint>
 
+    Fix: none: the missing bound is not in the file.
+
     Options: none
     """
 

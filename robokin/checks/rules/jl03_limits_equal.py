@@ -23,6 +23,8 @@ class JointLimitsEqual(Rule):
     Passes:
         <joint name="wrist" type="fixed">...</joint>
 
+    Fix: none: which bound is wrong is not in the file; a fixed joint may have been meant.
+
     Options: none
     """
 

@@ -24,6 +24,8 @@ class JointEffortNegative(Rule):
     Passes:
         <limit lower="-1" upper="1" effort="10" velocity="1"/>
 
+    Fix: none: a negative effort is not surely a lost sign; the effort limit is the actuator's.
+
     Options: none
     """
 

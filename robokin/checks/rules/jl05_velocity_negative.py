@@ -23,6 +23,8 @@ class JointVelocityNegative(Rule):
     Passes:
         <limit lower="-1" upper="1" effort="10" velocity="2"/>
 
+    Fix: none: a negative velocity is not surely a lost sign; the limit is the actuator's.
+
     Options: none
     """
 

@@ -23,6 +23,8 @@ class JointVelocityZero(Rule):
     Passes:
         <joint name="elbow" type="revolute">...<limit lower="-1" upper="1" effort="10" velocity="1.5"/></joint>
 
+    Fix: none: the velocity limit is the actuator's, not in the file.
+
     Options: none
     """
 

@@ -23,6 +23,8 @@ class ContinuousJointLimits(Rule):
     Passes:
         <joint name="wheel" type="continuous">...<limit effort="5" velocity="10"/></joint>
 
+    Fix: none: whether the joint is continuous or the limits are right is not in the file.
+
     Options: none
     """
 

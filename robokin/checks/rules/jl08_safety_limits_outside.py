@@ -28,6 +28,8 @@ class SafetyLimitsOutside(Rule):
         <limit lower="-1" upper="1" effort="10" velocity="1"/>
         <safety_controller soft_lower_limit="-0.9" soft_upper_limit="0.9" k_position="10" k_velocity="1"/>
 
+    Fix: none: which of the soft and hard limits is wrong is not in the file.
+
     Options: none
     """
 

@@ -29,6 +29,8 @@ class JointAccelerationNegative(Rule):
         <robot name="r" version="1.2">...
           <limit lower="-1" upper="1" effort="10" velocity="2" acceleration="5" jerk="100"/>...</robot>
 
+    Fix: none: the limit is the actuator's, not in the file.
+
     Options: none
     """
 

@@ -45,6 +45,8 @@ class JointAxisZero(Rule):
     Passes:
         <joint name="elbow" type="revolute">...<axis xyz="0 0 1"/></joint>
 
+    Fix: none: the axis that was meant is not in the file.
+
     Options: none
     """
 

@@ -31,6 +31,9 @@ class RpyGimbalLock(Rule):
         <origin xyz="0 0 0" rpy="0.3 1.2 0.2"/>
         <origin xyz="0 0 0" rpy="0 1.5707963 0"/>
 
+    Fix: none: the same rotation in another form changes nothing for consumers; rewriting it is a
+    matter of taste.
+
     Options: tolerance (float, 1e-3): distance from +-pi/2 [rad] that counts as near
     """
 

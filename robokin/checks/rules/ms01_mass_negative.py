@@ -23,6 +23,8 @@ class MassNegative(Rule):
     Passes:
         <inertial><mass value="1.5"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
 
+    Fix: none: a negative mass is not surely a lost sign; the mass is the part's.
+
     Options: none
     """
 

@@ -34,12 +34,12 @@ class MovingLinkMassless(Rule):
         <joint name="elbow" type="revolute"><parent link="upper_arm"/><child link="forearm"/>...</joint>
 
     Fix (unsafe), only with ``--density`` (kg/m^3; there is no default, since the file says nothing
-    of what the link is made of): mass = density x the volume of its geometry, and the box, cylinder, sphere and capsule in closed form,
-    meshes through trimesh (the exact volume integral of a watertight mesh, else its convex hull;
-    the message says which), several shapes summed with the parallel-axis theorem, the
-    ``<inertial><origin>`` moved to their centre of mass (an existing rotation kept, the full tensor
-    written in that frame). Unsafe: it assumes a uniform density. None when a shape has no volume
-    (a mesh that is not found or cannot be read).
+    of what the link is made of): mass = density x the volume of its geometry, and the box,
+    cylinder, sphere and capsule in closed form, meshes through trimesh (the exact volume integral
+    of a watertight mesh, else its convex hull; the message says which), several shapes summed with
+    the parallel-axis theorem, the ``<inertial><origin>`` moved to their centre of mass (an existing
+    rotation kept, the full tensor written in that frame). Unsafe: it assumes a uniform density.
+    None when a shape has no volume (a mesh that is not found or cannot be read).
 
     Options: none
     """

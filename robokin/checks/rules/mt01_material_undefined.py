@@ -28,6 +28,8 @@ class MaterialUndefined(Rule):
           <link name="base"><visual><geometry><box size="1 1 1"/></geometry>
           <material name="steel"/></visual></link></robot>
 
+    Fix: none: the colour that was meant is not in the file.
+
     Options: none
     """
 

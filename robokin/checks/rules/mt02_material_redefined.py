@@ -32,6 +32,8 @@ class MaterialRedefined(Rule):
         <material name="blue"><color rgba="0 0 1 1"/></material>
         <link name="a"><visual>...<material name="red"><color rgba="1 0 0 1"/></material></visual></link>
 
+    Fix: none: which colour is meant is not in the file.
+
     Options: none
     """
 

@@ -24,6 +24,8 @@ class RobotNameMissing(Rule):
     Passes:
         <robot name="arm"><link name="base"/></robot>
 
+    Fix: none: the robot's name is the author's.
+
     Options: none
     """
 

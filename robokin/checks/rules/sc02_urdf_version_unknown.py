@@ -31,6 +31,8 @@ class UrdfVersionUnknown(Rule):
     Passes:
         <robot name="r" version="1.2"><link name="base"/></robot>
 
+    Fix: none: the version that was meant is not in the file.
+
     Options: none
     """
 

@@ -42,6 +42,8 @@ class UrdfVersionLacksFeature(Rule):
             <origin quat_xyzw="0 0 0.7071068 0.7071068"/></joint>
         </robot>
 
+    Fix: none: whether the feature or the version is wrong is not in the file.
+
     Options: none
     """
 

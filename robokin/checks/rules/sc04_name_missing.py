@@ -22,6 +22,8 @@ class NameMissing(Rule):
     Passes:
         <robot name="r"><link name="base"/></robot>
 
+    Fix: none: a name is the author's, and other files (SRDF, controllers) refer to it.
+
     Options: none
     """
 

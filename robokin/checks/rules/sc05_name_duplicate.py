@@ -22,6 +22,8 @@ class NameDuplicate(Rule):
     Passes:
         <robot name="r"><link name="base"/><link name="tool"/></robot>
 
+    Fix: none: a name is the author's, and other files (SRDF, controllers) refer to it.
+
     Options: none
     """
 

@@ -32,6 +32,8 @@ class NumberInvalid(Rule):
     Passes:
         <inertial><mass value="1.5"/></inertial>
 
+    Fix: none: the number that was meant cannot be told from a malformed one.
+
     Options: none
     """
 

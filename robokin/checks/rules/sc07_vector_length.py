@@ -25,6 +25,8 @@ class VectorWrongLength(Rule):
     Passes:
         <origin xyz="0 0.1 0" rpy="0 0 0"/>
 
+    Fix: none: the missing or extra component cannot be told.
+
     Options: none
     """
 

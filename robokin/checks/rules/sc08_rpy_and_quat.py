@@ -22,6 +22,8 @@ class OriginRpyAndQuat(Rule):
     Passes:
         <origin xyz="0 0 0" quat_xyzw="0 0 0.7071068 0.7071068"/>
 
+    Fix: none: which of rpy and quat_xyzw is right is not in the file.
+
     Options: none
     """
 

@@ -25,6 +25,8 @@ class JointTypeUnknown(Rule):
     Passes:
         <joint name="j" type="fixed"><parent link="a"/><child link="b"/></joint>
 
+    Fix: none: the joint type is the author's.
+
     Options: none
     """
 

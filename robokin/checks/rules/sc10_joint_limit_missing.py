@@ -33,6 +33,8 @@ class JointLimitMissing(Rule):
         <joint name="elbow" type="revolute"><parent link="a"/><child link="b"/>
           <limit lower="-1" upper="1" effort="10" velocity="2"/></joint>
 
+    Fix: none: the effort and velocity limits are the actuator's, not in the file.
+
     Options: none
     """
 

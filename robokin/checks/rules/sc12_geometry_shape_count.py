@@ -25,6 +25,8 @@ class GeometryShapeCount(Rule):
     Passes:
         <collision><geometry><box size="1 1 1"/></geometry></collision>
 
+    Fix: none: which shape is meant is not in the file.
+
     Options: none
     """
 

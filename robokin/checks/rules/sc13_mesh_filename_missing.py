@@ -22,6 +22,8 @@ class MeshFilenameMissing(Rule):
     Passes:
         <visual><geometry><mesh filename="meshes/base.stl"/></geometry></visual>
 
+    Fix: none: which file was meant is not in the description.
+
     Options: none
     """
 

@@ -26,6 +26,8 @@ class JointLinkMissing(Rule):
           <joint name="j" type="fixed"><parent link="base"/><child link="tool"/></joint>
         </robot>
 
+    Fix: none: which link was meant is not in the file.
+
     Options: none
     """
 

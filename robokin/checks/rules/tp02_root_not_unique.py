@@ -30,6 +30,8 @@ class RootNotUnique(Rule):
           <joint name="mount" type="fixed"><parent link="base"/><child link="camera"/></joint>
         </robot>
 
+    Fix: none: how the trees join is not in the file.
+
     Options: none
     """
 

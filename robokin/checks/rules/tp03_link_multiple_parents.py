@@ -25,6 +25,8 @@ class LinkMultipleParents(Rule):
         <joint name="a" type="fixed"><parent link="base"/><child link="tool"/></joint>
         <joint name="b" type="fixed"><parent link="arm"/><child link="tool2"/></joint>
 
+    Fix: none: which joint is the link's parent is not in the file.
+
     Options: none
     """
 

@@ -22,6 +22,8 @@ class JointParentIsChild(Rule):
     Passes:
         <joint name="j" type="revolute"><parent link="base"/><child link="arm"/>...</joint>
 
+    Fix: none: which link was meant is not in the file.
+
     Options: none
     """
 

@@ -64,6 +64,8 @@ class KinematicCycle(Rule):
     Passes:
         <joint name="a" type="fixed"><parent link="l1"/><child link="l2"/></joint>
 
+    Fix: none: which joint closes the loop is not in the file.
+
     Options: none
     """
 

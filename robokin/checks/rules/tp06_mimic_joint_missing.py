@@ -23,6 +23,8 @@ class MimicJointMissing(Rule):
     Passes:
         <joint name="finger2" type="prismatic">...<mimic joint="finger1"/></joint>
 
+    Fix: none: which joint was meant is not in the file.
+
     Options: none
     """
 

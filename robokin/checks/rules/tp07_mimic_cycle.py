@@ -24,6 +24,8 @@ class MimicCycle(Rule):
         <joint name="a" .../>
         <joint name="b" ...><mimic joint="a"/></joint>
 
+    Fix: none: which joint leads is not in the file.
+
     Options: none
     """
 

@@ -30,6 +30,8 @@ class MimicTypeMismatch(Rule):
         <joint name="wrist" type="revolute">...<mimic joint="elbow"/></joint>
         <joint name="elbow" type="revolute">...</joint>
 
+    Fix: none: whether the type or the mimic is wrong is not in the file.
+
     Options: none
     """
 

@@ -25,6 +25,9 @@ class MimicOfMimic(Rule):
         <joint name="b" ...><mimic joint="a"/></joint>
         <joint name="c" ...><mimic joint="a" multiplier="..."/></joint>
 
+    Fix: none: whether to follow the leader directly changes the multiplier and offset; a modelling
+    decision.
+
     Options: none
     """
 

@@ -26,6 +26,8 @@ class SuppressionUnknownCode(Rule):
         <!-- robokin: disable=IN02 -->
         <link name="base"> ... </link>
 
+    Fix: none: the rule that was meant cannot be told.
+
     Options: none.
     """
 

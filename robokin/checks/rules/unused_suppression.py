@@ -32,6 +32,8 @@ class UnusedSuppression(Rule):
           ...
         </joint>
 
+    Fix: none: a stale suppression may be meant for a rule that is off; remove it by hand.
+
     Options: none.
     """
 

@@ -48,6 +48,8 @@ class XmlNotWellFormed(Rule):
           <link name="base"/>
         </robot>
 
+    Fix: none: the file cannot be read, so nothing in it can be placed.
+
     Options: none
     """
 

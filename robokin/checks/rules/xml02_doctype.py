@@ -25,6 +25,8 @@ class XmlDoctype(Rule):
     Passes:
         <robot name="r"><link name="base"/></robot>
 
+    Fix: none: what the DOCTYPE's entities stood for is the author's; remove it by hand.
+
     Options: none
     """
 

@@ -26,6 +26,8 @@ class XmlSizeLimit(Rule):
     Passes:
         <robot name="r"><link name="base"/></robot>
 
+    Fix: none: the file is too large to read, so nothing in it can be placed.
+
     Options: max_size_mb (float, 10.0): files larger than this many megabytes are reported
     """
 

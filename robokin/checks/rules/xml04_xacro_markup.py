@@ -28,6 +28,8 @@ class XacroMarkupInUrdf(Rule):
           <link name="base"><visual><geometry><box size="0.1 0.1 0.1"/></geometry></visual></link>
         </robot>
 
+    Fix: none: expanding xacro markup is xacro's job: rename the file .urdf.xacro, or expand it.
+
     Options: none
     """
 

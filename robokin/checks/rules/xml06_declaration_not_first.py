@@ -28,6 +28,9 @@ class XmlDeclarationNotFirst(Rule):
         <?xml version="1.0"?>
         <robot name="r"><link name="base"/></robot>
 
+    Fix: none: moving the declaration may move comments that belong to the file header; do it by
+    hand.
+
     Options: none
     """
 

@@ -32,6 +32,8 @@ class NamespacePrefixUndeclared(Rule):
           <link name="base"><collision><drake:proximity_properties/></collision></link>
         </robot>
 
+    Fix: none: the URI a prefix stands for is the author's.
+
     Options: none
     """
 

@@ -1,0 +1,9 @@
+<?xml version="1.0"?>
+<robot name="r">
+  <link name="base"/>
+  <link name="l"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <joint name="elbow" type="revolute">
+    <parent link="base"/><child link="l"/><axis xyz="0 0 1"/>
+    <limit effort="10" velocity="1" lower="-0.5" upper="1.2"/> <!-- swapped -->
+  </joint>
+</robot>

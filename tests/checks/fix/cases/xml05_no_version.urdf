@@ -1,0 +1,4 @@
+<?xml encoding="utf-8"?>
+<robot name="r">
+  <link name="base"/>
+</robot>

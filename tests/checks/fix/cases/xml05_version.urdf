@@ -1,0 +1,4 @@
+<?xml version="0.0" ?>
+<robot name="r">
+  <link name="base"/>
+</robot>
