@@ -26,7 +26,8 @@ def _plural(n: int, word: str) -> str:
 def render_text(report: CheckReport, console: Console) -> None:
     """Print each file with findings (its robot name; for xacro a note that positions are in the
     expansion, for a fragment the files it was checked through), one finding a line as
-    ``line:col  severity  CODE  message  [name]``, then the count of each rule's findings and the
+    ``line:col  severity  CODE  message  [name]`` (``[*]``/``[-]`` before the message: a safe /
+    unsafe fix; a fix to make by hand on the next line), then the count of each rule's findings and the
     totals. Paths, names and messages have their control characters escaped."""
     for f in report.files:
         if not f.diagnostics:
@@ -53,6 +54,8 @@ def render_text(report: CheckReport, console: Console) -> None:
             line.append(printable(d.message))
             line.append(f"  [{printable(d.name)}]", style="dim")
             console.print(line)
+            if d.fix is not None and not d.fix.edits:  # a fix to make by hand: where and what to write
+                console.print(Text(f"  {' ' * width}  {printable(d.fix.message)}", style="dim"))
         console.print()
     _render_rule_counts(report, console)
     s = report.summary()

@@ -64,7 +64,8 @@ def check(
         help="Apply the configuration's exclude to files named on the command line too (pre-commit).",
         show_default=False)] = None,
     fix: Annotated[bool, typer.Option(
-        "--fix", help="Apply the safe fixes in place (atomic; a file changed since it was read is not written).")] = False,
+        "--fix",
+        help="Apply the safe fixes in place (atomic; a file changed since it was read is not written).")] = False,
     unsafe_fixes: Annotated[bool, typer.Option(
         "--unsafe-fixes", help="With --fix or --diff: apply the unsafe fixes too (review them).")] = False,
     diff: Annotated[bool, typer.Option(
@@ -99,7 +100,7 @@ def check(
 
         outcome = diff_run(run, unsafe=unsafe_fixes)
         for note in outcome.report.notes:
-            typer.echo(f"robokin: warning: {note}", err=True)
+            typer.echo(f"robokin: warning: {printable(note)}", err=True)
         sys.stdout.write(outcome.diff)
         sys.stdout.flush()
         n = outcome.report.fixed or 0
@@ -111,7 +112,7 @@ def check(
         outcome = fix_run(run, unsafe=unsafe_fixes)
         report = outcome.report
         for line in outcome.refused:
-            typer.echo(f"robokin: warning: {line}", err=True)
+            typer.echo(f"robokin: warning: {printable(line)}", err=True)
     else:
         report = run()
     for note in report.notes:

@@ -1,5 +1,5 @@
-"""The inertia fixes as edits of a link's ``<inertial>``: from geometry (unsafe), and the nearest
-valid tensor (safe).
+"""The inertia fixes as edits of a link's ``<inertial>``: from geometry (unsafe), the nearest
+valid tensor (safe within rounding, else unsafe), and a floor for a numerically zero moment (unsafe).
 
 Only the values that change are edited: an attribute whose written value reads back as the
 number already there is left alone, so that a second ``--fix`` changes nothing. The tensor is
@@ -17,7 +17,7 @@ import numpy as np
 from .inertia import MassProperties, combine, is_valid_tensor, link_solids, nearest_valid_tensor
 from .model import FixProposal, InsertChild, SetAttr, number, vector
 
-__all__ = ["geometry_fix", "nearest_fix", "NEAREST_TOLERANCE", "INERTIA_ATTRS"]
+__all__ = ["geometry_fix", "nearest_fix", "conditioned_fix", "NEAREST_TOLERANCE", "INERTIA_ATTRS"]
 
 INERTIA_ATTRS = ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")
 _INDEX = {"ixx": (0, 0), "ixy": (0, 1), "ixz": (0, 2), "iyy": (1, 1), "iyz": (1, 2), "izz": (2, 2)}
@@ -129,9 +129,11 @@ def geometry_fix(ctx: Any, link: Any, *, density: float | None = None) -> FixPro
     return _proposal_for(link, props, set_mass=not has_mass, message=message)
 
 
-def nearest_fix(link: Any, I: np.ndarray, tolerance: float = NEAREST_TOLERANCE) -> FixProposal | None:
-    """The nearest valid tensor (safe) when it moves no principal moment by more than ``tolerance``
-    of the largest; None otherwise (not a rounding matter)."""
+def nearest_fix(link: Any, I: np.ndarray, tolerance: float = NEAREST_TOLERANCE, *, safe: bool = True
+                ) -> FixProposal | None:
+    """The nearest valid tensor when it moves no principal moment by more than ``tolerance`` of the
+    largest; None otherwise (not a rounding matter). ``safe=False`` (with ``tolerance=inf``): the
+    last resort of a link whose geometry gives no volume, to review."""
     if link.inertial is None or link.inertial.inertia is None or link.inertial.inertia.span is None:
         return None
     lam = np.linalg.eigvalsh(0.5 * (I + I.T))
@@ -147,5 +149,37 @@ def nearest_fix(link: Any, I: np.ndarray, tolerance: float = NEAREST_TOLERANCE) 
     if not changes:
         return None
     moments = ", ".join(f"{x:.6g}" for x in np.linalg.eigvalsh(new))
-    return FixProposal(True, f"the nearest valid tensor: principal moments {moments} kg m^2 (each moved at most "
-                             f"{change:.2g} of the largest)", tuple(changes))
+    message = (f"the nearest valid tensor: principal moments {moments} kg m^2 (each moved at most {change:.2g} "
+               "of the largest)")
+    if not safe:
+        message += " (review it: more than rounding, and the link's geometry gives no volume to compute it from)"
+    return FixProposal(safe, message, tuple(changes))
+
+
+def conditioned_fix(link: Any, I: np.ndarray, max_ratio: float) -> FixProposal | None:
+    """For a tensor whose smallest principal moment is numerically zero (within Drake's tolerance,
+    which no real body has), that moment raised to the largest / ``max_ratio`` [kg m^2], the
+    principal axes kept; unsafe: the value is a floor, not a measurement. None otherwise."""
+    from .._geometry import drake_tolerance
+
+    if link.inertial is None or link.inertial.inertia is None or link.inertial.inertia.span is None:
+        return None
+    I = 0.5 * (np.asarray(I, dtype=float) + np.asarray(I, dtype=float).T)
+    lam, V = np.linalg.eigh(I)
+    if lam[0] > drake_tolerance(I) or lam[2] <= 0 or not np.isfinite(max_ratio) or max_ratio <= 1:
+        return None
+    floor = float(lam[2]) / max_ratio
+    new = V @ np.diag(np.maximum(lam, 1.01 * floor)) @ V.T
+    for digits in (6, 9, 12, 17):  # enough digits that the written tensor keeps the ratio
+        values = _tensor_values(new, digits)
+        e = np.linalg.eigvalsh(_matrix(values))
+        if e[0] > 0 and e[2] / e[0] <= max_ratio and is_valid_tensor(_matrix(values)):
+            break
+    else:
+        return None
+    changes = _inertia_changes(link, values)
+    if not changes:
+        return None
+    return FixProposal(False, f"raise the smallest principal moment {lam[0]:.3g} kg m^2 to {e[0]:.3g} kg m^2 "
+                              f"(the largest / {max_ratio:g}; review it: a floor, not a measurement)",
+                       tuple(changes))

@@ -38,8 +38,8 @@ class InertiaTriangleInequality(Rule):
     capsule in closed form, meshes through trimesh (the exact volume integral of a watertight mesh,
     else its convex hull; the message says which), several shapes summed with the parallel-axis
     theorem, the ``<inertial><origin>`` moved to their centre of mass (an existing rotation kept,
-    the full tensor written in that frame). Unsafe: it assumes a uniform density. None when a shape
-    has no volume (a mesh that is not found or cannot be read).
+    the full tensor written in that frame). Unsafe: it assumes a uniform density. When a shape has
+    no volume (a mesh that is not found or cannot be read): the nearest valid tensor, unsafe.
 
     Options: fix_tolerance (float, 1e-3): the largest relative change of a principal moment that
     the safe fix makes
@@ -66,4 +66,5 @@ class InertiaTriangleInequality(Rule):
                               f"triangle inequality ({a:.4g} + {b:.4g} < {c:.4g})",
                               span_of(link.inertial.inertia, link.inertial, link),
                               fix=nearest_fix(link, I, float(opt(self, ctx, "fix_tolerance")))
-                              or geometry_fix(ctx, link))
+                              or geometry_fix(ctx, link)
+                              or nearest_fix(link, I, float("inf"), safe=False))

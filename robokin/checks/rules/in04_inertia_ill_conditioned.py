@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from .._geometry import drake_tolerance, principal_moments
+from ..fixes.inertial import conditioned_fix
 from ..rule import CheckContext, Finding, Rule
 from ._util import is_zero_inertia, massive_links, moments_text, opt, q, span_of
 
@@ -27,8 +28,10 @@ class InertiaIllConditioned(Rule):
     Passes:
         <inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="0.01"/></inertial>
 
-    Fix: none: an ill-conditioned tensor may be right (a thin rod); changing it is a modelling
-    decision.
+    Fix (unsafe), only for a smallest principal moment that is numerically zero (within Drake's
+    tolerance: 1e-17 next to 0.2, as in pybullet_data's cube_no_rotation; MuJoCo refuses the file):
+    that moment raised to the largest / ``max_ratio``, the principal axes kept. Otherwise none: an
+    ill-conditioned tensor may be right (a thin rod); changing it is a modelling decision.
 
     Options: max_ratio (float, 1e6): largest allowed ratio of largest to smallest principal moment
     """
@@ -37,6 +40,7 @@ class InertiaIllConditioned(Rule):
     name = "inertia-ill-conditioned"
     severity = "info"
     options = {"max_ratio": 1e6}
+    fix_kinds = ("unsafe",)
     target_severity = {"mujoco": "warning", "gazebo": "warning", "drake": "warning"}
 
     def check(self, ctx: CheckContext) -> Iterator[Finding]:
@@ -54,4 +58,5 @@ class InertiaIllConditioned(Rule):
                 ratio = "infinite" if a <= 0 else f"{c / a:.3g}"
                 yield Finding(f"link {q(link.name)}: inertia is ill-conditioned: principal moments "
                               f"{moments_text((a, b, c))}, ratio {ratio} > {max_ratio:g}",
-                              span_of(link.inertial.inertia, link.inertial, link))
+                              span_of(link.inertial.inertia, link.inertial, link),
+                              fix=conditioned_fix(link, I, max_ratio))

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterator
 
+from ...text import excerpt
 from ..fixes.locate import LineIndex, declaration_version_at
 from ..fixes.model import FixProposal, TextEdit
 from ..rule import CheckContext, Finding, Rule
@@ -30,7 +32,9 @@ class XmlDeclarationVersion(Rule):
         <robot name="r"><link name="base"/></robot>
 
     Fix (safe): the declaration's version is written as 1.0 (added when there is none); every
-    other byte of the file stays. In a URDF only: a xacro file's declaration is not in its expansion.
+    other byte of the file stays. A declaration libxml2 would still refuse (``<?xml vertsion="1.0"?>``)
+    is rewritten whole as ``<?xml version="1.0"?>``, with the encoding and standalone it gave. In a
+    URDF only: a xacro file's declaration is not in its expansion.
 
     Options: none
     """
@@ -48,7 +52,9 @@ class XmlDeclarationVersion(Rule):
 
 
 def _fix(ctx: CheckContext, span) -> FixProposal | None:  # type: ignore[no-untyped-def]
-    """``version="1.0"`` in the declaration at ``span``, or None when it cannot be found."""
+    """``version="1.0"`` in the declaration at ``span``, or None when it cannot be found. When the
+    declaration would still be refused (``vertsion="1.0"``: libxml2 knows only version, encoding
+    and standalone), it is rewritten whole, keeping the encoding and standalone it gives."""
     if ctx.kind != "urdf" or not ctx.text or not span.line:
         return None
     offset = LineIndex(ctx.text).offset(span.line, span.column or 1)
@@ -57,4 +63,26 @@ def _fix(ctx: CheckContext, span) -> FixProposal | None:  # type: ignore[no-unty
         return None
     start, end = found
     text = "1.0" if end > start or ctx.text[start - 1:start] in "\"'" else ' version="1.0"'
-    return FixProposal(True, 'write the XML declaration\'s version as "1.0"', (TextEdit(start, end, text),))
+    close = ctx.text.find("?>", offset) + 2
+    old = ctx.text[offset:close]
+    if _accepted(old[:start - offset] + text + old[end - offset:]):
+        return FixProposal(True, 'write the XML declaration\'s version as "1.0"', (TextEdit(start, end, text),))
+    kept = "".join(f' {m.group(1)}="{m.group(3)}"' for m in _KEPT.finditer(old))
+    new = f'<?xml version="1.0"{kept}?>'
+    if not _accepted(new):
+        new = '<?xml version="1.0"?>'
+    return FixProposal(True, f"rewrite the XML declaration {excerpt(old)} as {new}", (TextEdit(offset, close, new),))
+
+
+_KEPT = re.compile(r"""\b(encoding|standalone)\s*=\s*(["'])([^"'?<>]*)\2""")
+
+
+def _accepted(declaration: str) -> bool:
+    """Whether libxml2 (lxml) reads ``declaration`` followed by an element."""
+    from lxml import etree
+
+    try:
+        etree.fromstring((declaration + "<r/>").encode("utf-8"), etree.XMLParser(resolve_entities=False))
+    except etree.XMLSyntaxError:
+        return False
+    return True

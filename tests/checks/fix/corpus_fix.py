@@ -3,14 +3,13 @@ tests.checks.fix.corpus_fix`` for the counts).
 
 For every corpus file that the fixes change (one pass, on a copy): the fixed file still loads,
 no longer has the fixed findings, has the same FK on every link at random configurations, still
-parses with urdfdom's ``check_urdf`` (where the original did), and differs from the original only
-inside the spans of the applied edits (found by difflib on the two texts, not by trusting the
-edits).
+parses with urdfdom's ``check_urdf`` and still reads in Pinocchio (where the original did), and differs from the original only
+inside the spans of the applied edits (the text between the spans is found unchanged and in order;
+the edits' replacement texts are not trusted).
 """
 
 from __future__ import annotations
 
-import difflib
 import os
 import shutil
 import subprocess
@@ -22,6 +21,7 @@ import numpy as np
 
 from robokin.checks.engine import check_paths
 from robokin.checks.fixes.apply import plan_fixes, write_fixes
+from robokin.errors import RobokinError
 
 CORPUS = Path(__file__).resolve().parents[2] / "corpus"
 
@@ -31,24 +31,59 @@ class FileVerdict:
     path: str
     fixed: Counter = field(default_factory=Counter)
     problems: list[str] = field(default_factory=list)
+    findings_before: int = 0
+    findings_after: int = 0
 
 
-def changed_ranges(before: str, after: str) -> list[tuple[int, int]]:
-    """[start, end) ranges of ``before`` that differ in ``after`` (an insertion: start == end)."""
-    sm = difflib.SequenceMatcher(None, before, after, autojunk=False)
-    return [(i1, i2) for tag, i1, i2, _, _ in sm.get_opcodes() if tag != "equal"]
+def only_spans_changed(before: str, after: str, spans: list[tuple[int, int]]) -> bool:
+    """Whether ``after`` is ``before`` with only the ``[start, end)`` spans of ``before`` replaced
+    (by anything): the text between the spans is found in ``after`` whole and in order, the
+    first piece at its start and the last at its end (glob matching, which needs no edit text)."""
+    merged: list[list[int]] = []
+    for s, e in sorted(spans):
+        if merged and s <= merged[-1][1]:
+            merged[-1][1] = max(merged[-1][1], e)
+        else:
+            merged.append([s, e])
+    cuts = [0] + [x for m in merged for x in m] + [len(before)]
+    pieces = [before[cuts[i]:cuts[i + 1]] for i in range(0, len(cuts), 2)]
+    if len(pieces) == 1:
+        return after == before
+    first, *middle, last = pieces
+    if not (after.startswith(first) and after.endswith(last) and len(first) + len(last) <= len(after)):
+        return False
+    at, end = len(first), len(after) - len(last)
+    for piece in middle:
+        at = after.find(piece, at, end)
+        if at < 0:
+            return False
+        at += len(piece)
+    return True
 
 
-def _inside(r: tuple[int, int], spans: list[tuple[int, int]]) -> bool:
-    return any(s <= r[0] and r[1] <= e for s, e in spans)
+def _fk_difference(old, new, rng) -> str | None:  # type: ignore[no-untyped-def]
+    """What differs in FK between two loads at 20 random configurations within the limits, or None
+    (also None when neither has kinematics: a file with no single root link fails alike)."""
+    try:
+        dof = old.dof
+        lo = np.nan_to_num(old.compiled.lower, nan=-1.0, posinf=1.0, neginf=-1.0)
+        hi = np.nan_to_num(old.compiled.upper, nan=1.0, posinf=1.0, neginf=-1.0)
+    except RobokinError as exc:
+        try:
+            _ = new.compiled
+        except RobokinError as again:
+            return None if str(again) == str(exc) else f"kinematics fail differently: {again}"
+        return f"kinematics changed: the original failed ({exc}), the fixed one does not"
+    q = rng.uniform(np.minimum(lo, hi), np.maximum(lo, hi), (20, dof)) if dof else np.zeros((1, 0))
+    a, b = old.fk(q), new.fk(q)
+    if set(a) != set(b) or any(not np.allclose(a[k], b[k], atol=1e-12, rtol=0) for k in a):
+        return "FK differs"
+    return None
 
 
-def _fk(robot, q):  # type: ignore[no-untyped-def]
-    return robot.fk(q)
-
-
-def verify_corpus(work: Path, check_urdf: str | None) -> list[FileVerdict]:
-    """Copy the corpus to ``work``, apply one pass of every fix there, verify each changed file."""
+def verify_corpus(work: Path, check_urdf: str | None, pinocchio=None) -> list[FileVerdict]:  # type: ignore[no-untyped-def]
+    """Copy the corpus to ``work``, apply one pass of every fix there, verify each changed file
+    (with urdfdom's ``check_urdf`` executable and the ``pinocchio`` module where given)."""
     import robokin
 
     dst = work / "corpus"
@@ -63,43 +98,48 @@ def verify_corpus(work: Path, check_urdf: str | None) -> list[FileVerdict]:
             edits.setdefault(os.path.realpath(e.path), []).append(e.offsets)
         fixed.setdefault(os.path.realpath(d.path), []).append(d)
     urdfdom_ok = {real: _parses(check_urdf, real) for real in originals} if check_urdf else {}
+    pinocchio_ok = {real: _pinocchio_reads(pinocchio, real) for real in originals} if pinocchio else {}
     old_robots = {real: robokin.load(real, problems=[]) for real in originals}
     written, refused = write_fixes(plan)
     assert not refused, refused
     out = []
     rng = np.random.default_rng(0)
+    after_report = check_paths(sorted(originals), target="mujoco")
+    remaining = {(os.path.realpath(d.path), d.code, d.element) for d in after_report.diagnostics}
     for real, before in sorted(originals.items()):
         v = FileVerdict(os.path.relpath(real, dst))
         v.fixed.update(d.code for d in fixed.get(real, ()))
+        v.findings_before = sum(os.path.realpath(d.path) == real for d in report.diagnostics)
+        v.findings_after = sum(os.path.realpath(d.path) == real for d in after_report.diagnostics)
         after = Path(real).read_text(encoding="utf-8")
-        outside = [r for r in changed_ranges(before, after) if not _inside(r, edits.get(real, []))]
-        if outside:
-            v.problems.append(f"changed outside the fixed spans at offsets {outside[:3]}")
+        if not only_spans_changed(before, after, edits.get(real, [])):
+            v.problems.append("changed outside the fixed spans")
         try:
             new = robokin.load(real, problems=[])
         except Exception as exc:  # noqa: BLE001 - the verdict names it
             v.problems.append(f"no longer loads: {exc}")
             out.append(v)
             continue
-        old = old_robots[real]
-        if old.dof:
-            lo = np.nan_to_num(old.compiled.lower, nan=-1.0, posinf=1.0, neginf=-1.0)
-            hi = np.nan_to_num(old.compiled.upper, nan=1.0, posinf=1.0, neginf=-1.0)
-            q = rng.uniform(np.minimum(lo, hi), np.maximum(lo, hi), (20, old.dof))
-        else:
-            q = np.zeros((1, 0))
-        a, b = _fk(old, q), _fk(new, q)
-        if set(a) != set(b) or any(not np.allclose(a[k], b[k], atol=1e-12, rtol=0) for k in a):
-            v.problems.append("FK differs")
-        after_report = check_paths([real], target="mujoco")
-        remaining = {(d.code, d.element) for d in after_report.diagnostics}
-        again = [d.code for d in fixed.get(real, ()) if (d.code, d.element) in remaining]
+        fk = _fk_difference(old_robots[real], new, rng)
+        if fk:
+            v.problems.append(fk)
+        again = [d.code for d in fixed.get(real, ()) if (real, d.code, d.element) in remaining]
         if again:
             v.problems.append(f"still has fixed findings {sorted(set(again))}")
         if urdfdom_ok.get(real) and not _parses(check_urdf, real):
             v.problems.append("check_urdf no longer parses it")
+        if pinocchio_ok.get(real) and not _pinocchio_reads(pinocchio, real):
+            v.problems.append("Pinocchio no longer reads it")
         out.append(v)
     return out
+
+
+def _pinocchio_reads(pinocchio, path: str) -> bool:  # type: ignore[no-untyped-def]
+    try:
+        pinocchio.buildModelFromUrdf(path)
+    except Exception:  # noqa: BLE001 - Pinocchio raises ValueError or RuntimeError
+        return False
+    return True
 
 
 def _parses(check_urdf: str, path: str) -> bool:
@@ -112,11 +152,15 @@ if __name__ == "__main__":
 
     exe = shutil.which("check_urdf") or str(Path(sys.executable).parent / "check_urdf")
     with tempfile.TemporaryDirectory() as tmp:
-        verdicts = verify_corpus(Path(tmp), exe)
+        import pinocchio
+
+        verdicts = verify_corpus(Path(tmp), exe, pinocchio)
     total = Counter()
     for v in verdicts:
         total.update(v.fixed)
         for p in v.problems:
             print(v.path, p)
     print(f"{len(verdicts)} files changed, {sum(total.values())} findings fixed: {dict(sorted(total.items()))}; "
-          f"{sum(1 for v in verdicts if not v.problems)} pass every check")
+          f"{sum(1 for v in verdicts if not v.problems)} pass every check; findings in these files "
+          f"(--target mujoco) {sum(v.findings_before for v in verdicts)} before, "
+          f"{sum(v.findings_after for v in verdicts)} after")

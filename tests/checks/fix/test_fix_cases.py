@@ -13,12 +13,17 @@ CASES = {
     "kn02_axis_diagonal": ((), "KN02"),
     "xml05_version": ((), "XML05"),
     "xml05_no_version": ((), "XML05"),
+    "xml05_misspelt": ((), "XML05"),  # from mit-underactuated one_d_hopper.urdf, CRLF kept
     "in01_rounding": ((), "IN01"),
     "sc11_products": ((), "SC11"),
     "jl02_swap": (("--unsafe-fixes",), "JL02"),
     "in03_box": (("--unsafe-fixes",), "IN03"),
     "in02_cylinder": (("--unsafe-fixes",), "IN02"),
     "in05_sphere": (("--unsafe-fixes",), "IN05"),
+    # no volume to compute from: the projection (0.02, 0.02, 0.04), 2e-7 inside the valid set
+    "in01_no_geometry": (("--unsafe-fixes",), "IN01"),
+    # the zero moment raised to the largest / max_ratio (0.1 / 1e6), 1% above it
+    "in04_zero_moment": (("--unsafe-fixes",), "IN04"),
     "ms02_density": (("--unsafe-fixes", "--density", "1000"), "MS02"),
 }
 
@@ -42,7 +47,7 @@ def test_fix_writes_the_fixed_text_and_a_second_run_changes_nothing(name, case, 
     assert "Fixed 0 findings" in again.stdout
 
 
-@pytest.mark.parametrize("name", ["jl02_swap", "in03_box", "in05_sphere"])
+@pytest.mark.parametrize("name", ["jl02_swap", "in03_box", "in05_sphere", "in01_no_geometry", "in04_zero_moment"])
 def test_an_unsafe_fix_needs_unsafe_fixes(name, case, robokin_cli):
     path, _ = case(name)
     before = path.read_bytes()

@@ -1,13 +1,11 @@
 """Inertia from geometry against independent answers: the closed forms (written here, in their
 textbook form), trimesh's ``moment_inertia`` for watertight meshes, and MuJoCo's
-``inertiafromgeom`` (exact mesh inertia, the same density) on the real meshes of the
-example-robot-data wheel."""
+``inertiafromgeom`` (exact mesh inertia, the same density) on 17 real Panda and UR5 collision meshes
+of example-robot-data (copied to ``meshes/``, see its README)."""
 
 from __future__ import annotations
 
-import glob
 import math
-import site
 from pathlib import Path
 
 import numpy as np
@@ -15,6 +13,9 @@ import pytest
 
 from robokin.checks.fixes.inertia import combine, link_solids, nearest_valid_moments, solid_of
 from robokin.model import Box, Capsule, Collision, Cylinder, Geometry, Link, Mesh, Pose, Sphere
+from tests.references import require_module
+
+MESHES = Path(__file__).parent / "meshes"
 
 
 def _props(shape, mass=None, density=None, xyz=(0, 0, 0), rpy=(0, 0, 0), mesh_path=None):
@@ -56,7 +57,9 @@ def test_an_origin_moves_and_turns_the_tensor():
 
 
 def _trimesh():
-    return pytest.importorskip("trimesh")
+    import trimesh
+
+    return trimesh
 
 
 def test_a_watertight_mesh_equals_trimesh_moment_inertia_with_its_scale(tmp_path):
@@ -126,22 +129,10 @@ def test_the_nearest_valid_moments_are_the_euclidean_projection():
 
 # --- MuJoCo on real meshes -------------------------------------------------------------------------
 
-def _wheel_meshes() -> list[str]:
-    for root in site.getsitepackages():
-        found = sorted(glob.glob(f"{root}/cmeel.prefix/share/example-robot-data/robots/panda_description/"
-                                 "meshes/collision/*.stl"))
-        found += sorted(glob.glob(f"{root}/cmeel.prefix/share/example-robot-data/robots/ur_description/"
-                                  "meshes/ur5/collision/*.stl"))
-        if found:
-            return found
-    return []
-
-
-def test_mesh_inertia_equals_mujoco_inertiafromgeom_exact_on_real_meshes():
-    mujoco = pytest.importorskip("mujoco")
-    meshes = _wheel_meshes()
-    if not meshes:
-        pytest.skip("the example-robot-data wheel (test extra) is not installed")
+def test_mesh_inertia_equals_mujoco_inertiafromgeom_exact_on_real_meshes(tmp_path, monkeypatch):
+    mujoco = require_module("mujoco", "mujoco", "MuJoCo")
+    monkeypatch.chdir(tmp_path)  # MuJoCo writes MUJOCO_LOG.TXT to the working folder on a warning
+    meshes = sorted(str(p) for p in MESHES.glob("*/*.stl"))
     density = 1000.0
     for path in meshes:
         xml = f"""<mujoco><compiler inertiafromgeom="true"/>
@@ -153,4 +144,5 @@ def test_mesh_inertia_equals_mujoco_inertiafromgeom_exact_on_real_meshes():
         assert p.mass == pytest.approx(model.body_mass[1], rel=1e-6), path
         assert np.allclose(np.linalg.eigvalsh(p.inertia), np.sort(model.body_inertia[1]), rtol=1e-5), path
         assert np.allclose(p.com, model.body_ipos[1], atol=1e-9), path
-    assert len(meshes) >= 10
+    assert len(meshes) == 17
+    assert not (tmp_path / "MUJOCO_LOG.TXT").exists()

@@ -85,7 +85,8 @@ def test_xacro_a_literal_is_fixed_in_its_source_a_computed_value_is_left_by_hand
     assert len(computed) == 1
     assert f"fix by hand: at {folder / 'arm.urdf.xacro'}:15: write xyz=\"0 1 0\" in <axis> (there it is " \
            "'0 ${two} 0')" in computed[0]["message"]
-    robokin_cli("check", folder, "--fix")
+    text = robokin_cli("check", folder, "--fix").stdout
+    assert f"fix by hand: at {folder / 'arm.urdf.xacro'}:15: write xyz=\"0 1 0\"" in text  # the text format too
     top = (folder / "arm.urdf.xacro").read_text()
     assert '<axis xyz="0 0 1"/>' in top and '<axis xyz="0 ${two} 0"/>' in top
     assert '<axis xyz="1 0 0"/>' in (folder / "parts.xacro").read_text()  # the macro's literal, once
