@@ -32,7 +32,7 @@ def report(zz, tmp_path):
 
 
 # The contract's JSON, transcribed as a schema: these keys, these types.
-_DIAG = {"type": "object", "required": ["code", "name", "severity", "message", "line", "column", "element"],
+_DIAG = {"type": "object", "required": ["code", "name", "severity", "message", "line", "column", "element", "fix"],
          "properties": {"code": {"type": "string", "pattern": "^[A-Z]{2,4}[0-9]{2,3}$"},
                         "name": {"type": "string", "pattern": "^[a-z0-9-]+$"},
                         "severity": {"enum": ["error", "warning", "info"]},
@@ -63,8 +63,8 @@ def test_json_matches_the_contract(report):
     bad = next(d for d in first["diagnostics"] if d["code"] == "ZZ01")
     assert bad == {"code": "ZZ01", "name": "test-bad-link", "severity": "error",
                    "message": "link 'bad1' is bad", "line": 8, "column": 3,
-                   "element": "link[@name='bad1']"}
-    assert list(bad) == ["code", "name", "severity", "message", "line", "column", "element"]
+                   "element": "link[@name='bad1']", "fix": None}  # the contract: null without a fix
+    assert list(bad) == ["code", "name", "severity", "message", "line", "column", "element", "fix"]
     assert data["summary"] == {"files": 2, "errors": 2, "warnings": 2, "infos": 0}
 
 
