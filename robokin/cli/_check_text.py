@@ -26,7 +26,8 @@ def _plural(n: int, word: str) -> str:
 def render_text(report: CheckReport, console: Console) -> None:
     """Print each file with findings (its robot name; for xacro a note that positions are in the
     expansion, for a fragment the files it was checked through), one finding a line as
-    ``line:col  severity  CODE  message  [name]``, then the count of each rule's findings and the
+    ``line:col  severity  CODE  message  [name]`` (``[*]``/``[-]`` before the message: a safe /
+    unsafe fix; a fix to make by hand on the next line), then the count of each rule's findings and the
     totals. Paths, names and messages have their control characters escaped."""
     for f in report.files:
         if not f.diagnostics:
@@ -48,9 +49,13 @@ def render_text(report: CheckReport, console: Console) -> None:
             line.append(" ")
             line.append(d.code.ljust(5), style="bold")
             line.append(" ")
+            if d.fix is not None and d.fix.edits:
+                line.append("[*] " if d.fix.safe else "[-] ", style="cyan")
             line.append(printable(d.message))
             line.append(f"  [{printable(d.name)}]", style="dim")
             console.print(line)
+            if d.fix is not None and not d.fix.edits:  # a fix to make by hand: where and what to write
+                console.print(Text(f"  {' ' * width}  {printable(d.fix.message)}", style="dim"))
         console.print()
     _render_rule_counts(report, console)
     s = report.summary()
@@ -62,6 +67,15 @@ def render_text(report: CheckReport, console: Console) -> None:
     if fragments:
         files += f" ({_plural(fragments, 'xacro fragment')} among them, checked through the files that include them)"
     console.print(Text(f"Checked {files}: {verdict}", style=style))
+    remain = len(report.diagnostics)
+    if report.fixed is not None:
+        console.print(Text(f"Fixed {_plural(report.fixed, 'finding')}; {remain} remain.", style="bold"))
+    safe = sum(1 for d in report.diagnostics if d.fix is not None and d.fix.edits and d.fix.safe)
+    unsafe = sum(1 for d in report.diagnostics if d.fix is not None and d.fix.edits and not d.fix.safe)
+    if safe or unsafe:
+        more = f" ({unsafe} more with --fix --unsafe-fixes)" if unsafe else ""
+        console.print(Text(f"[*] {safe} fixable with --fix{more}; [-] marks an unsafe fix; "
+                           "--diff shows the changes.", style="dim"))
 
 
 def _through(includers: list[str]) -> str:
