@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import weakref
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -150,7 +151,15 @@ class IKProblem:
         bound, so the answer is one even if the minimiser stops early. Prismatic joints: see
         :func:`_reach_bound`; inf for an unbounded one.
         """
-        return _reach_bound(self.chain, self.lower, self.upper)
+        key = (self.lower.tobytes(), self.upper.tobytes())
+        known = _REACH.setdefault(self.chain, {})
+        if key not in known:   # one minimisation per chain and limits, not per failed target
+            known[key] = _reach_bound(self.chain, self.lower, self.upper)
+        return known[key]
+
+
+#: reach bounds by chain, then by limits (see IKProblem.reach)
+_REACH: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 
 #: prismatic motions up to this many are bounded at every corner of their ranges; beyond, by their spans

@@ -45,3 +45,21 @@ def test_an_unreachable_target_quotes_a_tight_reach() -> None:
     assert not res.success
     quoted = float(res.reason.split("reach of at most ")[1].split(" m")[0])
     assert _farthest(robot, "tool0") <= quoted <= 1.05
+
+
+def test_a_batch_of_failures_computes_the_reach_once(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Each failed target's reason quotes the reach; it is one minimisation per chain and limits
+    (once per target, a batch of 400 failures took 80 s)."""
+    import robokin.ik.problem as problem
+
+    calls = []
+    real = problem._reach_bound
+    monkeypatch.setattr(problem, "_reach_bound", lambda *a: calls.append(1) or real(*a))
+    robot = robokin.load(ROOT / "robots" / "ur5.urdf")
+    far = np.tile(np.eye(4), (30, 1, 1))
+    far[:, 0, 3] = np.linspace(3.0, 4.0, 30)   # beyond the UR5's ~1 m
+    res = robokin.ik(robot, far, tip="tool0", solver="lm", max_attempts=2)
+    assert not res.success.any() and all("reach of at most" in r for r in res.reason)
+    again = robokin.ik(robot, far[:5], tip="tool0", solver="lm", max_attempts=2)
+    assert not again.success.any()
+    assert len(calls) == 1
