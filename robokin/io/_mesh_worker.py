@@ -13,6 +13,9 @@ then each line asks for one mesh, and the worker answers each on stdout, in orde
                               "inertia": [[...] x3] | null,
                               "hull": {"volume", "center_mass", "inertia"} | null}}
       | {"ok": false, "kind": "unsupported|unreadable|empty|too-large|memory", "message": "..."}
+    {"path": REALPATH, "triangles": MAX_FACES}   (the merged triangles, for collision checking)
+    ->  {"ok": true, "geometry": {"vertices": BASE64, "faces": BASE64, "nv": n, "nf": m}}
+        (little-endian float64 (nv, 3) and int32 (nf, 3); over MAX_FACES triangles: "too-large")
 
     {"path": REALPATH, "geometry": true, "max_faces": N}      (the viewer's request: the triangles)
     ->  {"ok": true, "parts": [{"vertices": B64, "faces": B64, "color": [r, g, b, a] | null}, ...]}
@@ -238,9 +241,28 @@ def _parts(path: str, file_type: str, max_faces: int) -> dict:
     return {"ok": True, "parts": parts}
 
 
-def load(path: str, max_bytes: int, max_unzipped: int, max_faces: int | None = None) -> dict:
-    """The answer for one mesh (never raises but for MemoryError): its info, or with
-    ``max_faces`` its triangles (see the module docstring)."""
+def _geometry(mesh, max_faces: int) -> dict:  # type: ignore[no-untyped-def]
+    import base64
+
+    import numpy as np
+
+    vertices = np.ascontiguousarray(mesh.vertices, dtype="<f8")
+    faces = np.ascontiguousarray(mesh.faces, dtype="<i4")
+    if len(faces) > max_faces:
+        return {"ok": False, "kind": "too-large",
+                "message": f"{len(faces):,} triangles, more than the {max_faces:,} collision checking takes"}
+    if not np.all(np.isfinite(vertices)):
+        return {"ok": False, "kind": "unreadable", "message": "non-finite vertex coordinates"}
+    return {"ok": True, "geometry": {"vertices": base64.b64encode(vertices.tobytes()).decode("ascii"),
+                                     "faces": base64.b64encode(faces.tobytes()).decode("ascii"),
+                                     "nv": int(len(vertices)), "nf": int(len(faces))}}
+
+
+def load(path: str, max_bytes: int, max_unzipped: int, max_faces: int | None = None,
+         triangles: int | None = None) -> dict:
+    """The answer for one mesh (never raises but for MemoryError): its info, with ``max_faces``
+    its triangles in parts (the viewer), or with ``triangles`` its merged triangles, at most that
+    many (collision checking; see the module docstring)."""
     ext = os.path.basename(path).rsplit(".", 1)[-1].lower() if "." in os.path.basename(path) else ""
     file_type = SUPPORTED.get(ext)
     if file_type is None:
@@ -267,6 +289,8 @@ def load(path: str, max_bytes: int, max_unzipped: int, max_faces: int | None = N
         mesh = trimesh.load(path, file_type=file_type, force="mesh", process=True)
         if getattr(mesh, "faces", None) is None or len(mesh.faces) == 0:
             return {"ok": False, "kind": "empty", "message": "no triangles in it"}
+        if triangles is not None:
+            return _geometry(mesh, triangles)
         info = _info(mesh)
     except MemoryError:
         raise
@@ -300,12 +324,13 @@ def main() -> None:
             request = json.loads(line)
             path = os.path.realpath(str(request["path"]))
             max_faces = int(request["max_faces"]) if request.get("geometry") else None
+            triangles = None if request.get("triangles") is None else int(request["triangles"])
         except (ValueError, KeyError, TypeError, AttributeError):
             answer = {"ok": False, "kind": "unreadable", "message": "bad request"}
         else:
             state.update(folder=os.path.dirname(path), mesh=path)
             try:
-                answer = load(path, state["max_bytes"], max_unzipped, max_faces)
+                answer = load(path, state["max_bytes"], max_unzipped, max_faces, triangles)
             except MemoryError:
                 answer = {"ok": False, "kind": "memory", "message": "memory limit exceeded"}
         out.write(json.dumps(answer) + "\n")

@@ -1,0 +1,164 @@
+"""Self-collision queries: which link pairs collide at which configurations.
+
+:class:`SelfCollision` checks a chosen set of link pairs over a batch of configurations in two
+phases:
+
+1. **broad phase**, vectorised over the batch: robokin's FK gives every shape's pose, the 8 corners
+   of the box around each shape become a world-aligned box per configuration, and a pair of shapes
+   goes on only where their boxes overlap (coal's broad-phase managers hold one scene at a time,
+   and their Python binding cannot hand the pairs back without a Python callback per pair);
+2. **narrow phase**, exact, in coal (``coal.collide``: GJK/EPA on primitives, the OBB-RSS
+   hierarchy on meshes), for the remaining (configuration, shape pair), stopping at the first
+   contact of each link pair.
+
+Two links collide when any shape of one touches any shape of the other (penetration or contact;
+coal's ``security_margin`` widens that by a distance when asked).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ..kinematics.fk import as_configuration, fk
+from ..model import Robot
+from ._coal import coal
+from .adjacency import Pair, adjacent_pairs, pair
+from .geometry import CollisionGeometry
+
+__all__ = ["SelfCollision", "PAIR_CHUNK"]
+
+#: configurations per pass of the broad phase (bounds the memory of the poses)
+PAIR_CHUNK = 1024
+
+
+@dataclass(frozen=True, eq=False)
+class _ShapePairs:
+    """The shape index pairs (into the geometry's shapes) of each checked link pair."""
+
+    a: np.ndarray       # (S,) shape index on the first link
+    b: np.ndarray       # (S,) shape index on the second link
+    owner: np.ndarray   # (S,) index of the link pair
+
+
+class SelfCollision:
+    """Checks the link pairs ``pairs`` of ``robot`` for collision.
+
+    Args:
+        robot: the description.
+        geometry: its collision shapes (:func:`robokin.collision.collision_geometry`).
+        pairs: the link pairs to check (canonical, see :func:`robokin.collision.pair`); pairs
+            naming a link without shapes are dropped.
+        margin: report pairs closer than this distance [m] as colliding (0: touching).
+    """
+
+    def __init__(self, robot: Robot, geometry: CollisionGeometry, pairs: Iterable[Pair], *,
+                 margin: float = 0.0) -> None:
+        lib = coal()
+        self.robot = robot
+        self.geometry = geometry
+        solid = set(geometry.links)
+        self.pairs: tuple[Pair, ...] = tuple(sorted({pair(*p) for p in pairs if p[0] in solid and p[1] in solid
+                                                     and p[0] != p[1]}))
+        self.margin = float(margin)
+        shapes_of: dict[str, list[int]] = {}
+        for i, s in enumerate(geometry.shapes):
+            shapes_of.setdefault(s.link, []).append(i)
+        a, b, owner = [], [], []
+        for k, (l1, l2) in enumerate(self.pairs):
+            for i in shapes_of[l1]:
+                for j in shapes_of[l2]:
+                    a.append(i)
+                    b.append(j)
+                    owner.append(k)
+        self._sp = _ShapePairs(np.array(a, dtype=np.int64), np.array(b, dtype=np.int64),
+                               np.array(owner, dtype=np.int64))
+        self._used = sorted(set(a) | set(b))
+        self._links = sorted({geometry.shapes[i].link for i in self._used})
+        self._request = lib.CollisionRequest()
+        self._request.num_max_contacts = 1
+        self._request.enable_contact = False
+        self._request.security_margin = self.margin
+        self._result = lib.CollisionResult()
+        self._lib = lib
+
+    @classmethod
+    def all_pairs(cls, robot: Robot, geometry: CollisionGeometry, *, disabled: Iterable[Pair] = (),
+                  adjacent: bool = False, margin: float = 0.0) -> SelfCollision:
+        """Every pair of links with geometry, less ``disabled`` and (unless ``adjacent``) the adjacent ones."""
+        links = geometry.links
+        skip = {pair(*p) for p in disabled}
+        if not adjacent:
+            skip |= adjacent_pairs(robot, links)
+        candidates = (pair(x, y) for i, x in enumerate(links) for y in links[i + 1:])
+        return cls(robot, geometry, (p for p in candidates if p not in skip), margin=margin)
+
+    # -- queries ---------------------------------------------------------------------------------
+
+    def collisions(self, q: Any) -> np.ndarray:
+        """Which pairs collide: q (dof,) -> (P,) bool; q (N, dof) -> (N, P) bool, P = len(pairs)."""
+        cr = self.robot.compiled
+        Q = as_configuration(cr, q)
+        single = Q.ndim == 1
+        Q = np.atleast_2d(Q)
+        out = np.zeros((len(Q), len(self.pairs)), dtype=bool)
+        if self.pairs:
+            for start in range(0, len(Q), PAIR_CHUNK):
+                out[start:start + PAIR_CHUNK] = self._chunk(Q[start:start + PAIR_CHUNK])
+        return out[0] if single else out
+
+    def colliding_pairs(self, q: Any) -> list[Pair]:
+        """The pairs that collide at one configuration q (dof,), in the order of ``pairs``."""
+        hits = self.collisions(np.asarray(q, dtype=float).reshape(-1))
+        return [p for p, hit in zip(self.pairs, hits) if hit]
+
+    def is_free(self, q: Any) -> np.ndarray | bool:
+        """True where no checked pair collides: q (dof,) -> bool; (N, dof) -> (N,) bool."""
+        hits = self.collisions(q)
+        return bool(not hits.any()) if hits.ndim == 1 else ~hits.any(axis=1)
+
+    # -- the two phases --------------------------------------------------------------------------
+
+    def shape_poses(self, Q: np.ndarray) -> np.ndarray:
+        """T_root_shape of every shape, shape (N, S, 4, 4) (identity for shapes not checked)."""
+        poses = fk(self.robot, Q, link=None) if len(self._links) > 1 else {
+            self._links[0]: fk(self.robot, Q, link=self._links[0])} if self._links else {}
+        shapes = self.geometry.shapes
+        out = np.broadcast_to(np.eye(4), (len(Q), len(shapes), 4, 4)).copy()
+        for i in self._used:
+            s = shapes[i]
+            out[:, i] = poses[s.link] @ s.T_link_shape
+        return out
+
+    def _chunk(self, Q: np.ndarray) -> np.ndarray:
+        T = self.shape_poses(Q)
+        sp = self._sp
+        hit = np.zeros((len(Q), len(self.pairs)), dtype=bool)
+        lo, hi = self._boxes(T)
+        grow = self.margin
+        for k in range(len(sp.a)):
+            i, j, owner = sp.a[k], sp.b[k], sp.owner[k]
+            near = np.all((lo[:, i] <= hi[:, j] + grow) & (lo[:, j] <= hi[:, i] + grow), axis=1) & ~hit[:, owner]
+            for n in np.flatnonzero(near):
+                if self._narrow(i, T[n, i], j, T[n, j]):
+                    hit[n, owner] = True
+        return hit
+
+    def _boxes(self, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """World-aligned boxes (lo, hi) of every shape, shape (N, S, 3) each."""
+        corners = np.stack([s.corners for s in self.geometry.shapes])          # (S, 8, 3)
+        world = np.einsum("nsij,skj->nski", T[:, :, :3, :3], corners) + T[:, :, None, :3, 3]
+        return world.min(axis=2), world.max(axis=2)
+
+    def _narrow(self, i: int, Ti: np.ndarray, j: int, Tj: np.ndarray) -> bool:
+        lib, shapes = self._lib, self.geometry.shapes
+        self._result.clear()
+        return bool(lib.collide(shapes[i].geometry, _transform(lib, Ti), shapes[j].geometry, _transform(lib, Tj),
+                                self._request, self._result))
+
+
+def _transform(lib: Any, T: np.ndarray) -> Any:
+    return lib.Transform3s(np.ascontiguousarray(T[:3, :3]), np.ascontiguousarray(T[:3, 3]))
