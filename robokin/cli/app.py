@@ -30,7 +30,7 @@ app = typer.Typer(
 #: Command modules under robokin.cli, each with ``register(app)``; order is the --help order.
 COMMAND_MODULES = [
     "check", "rules", "tree", "info", "fk", "ik", "solvers", "convert", "dh2urdf", "urdf2dh", "dh",
-    "workspace", "plot", "diff", "view",
+    "workspace", "plot", "diff", "view", "srdf",
 ]
 
 

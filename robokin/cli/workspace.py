@@ -126,7 +126,7 @@ def workspace(
             raise UnknownNameError("link", name, cr.link_names)
     limits = parse_limits(limit, cr, deg)
     protect = [str(file)]
-    with open_client(dask, workers) as client, _progress() as progress:
+    with open_client(dask, workers) as client, progress_bar() as progress:
         ws = run(robot, tip, base=base, samples=n, voxel=voxel, random_state=random_state, limits=limits,
                  manipulability_share=manipulability_share, dexterous=dexterous, orientations=orientations,
                  solver=solver, ik_attempts=ik_attempts, client=client, progress=progress)
@@ -142,8 +142,9 @@ def workspace(
     _print_text(ws)
 
 
-class _progress:
-    """A transient progress bar on stderr when it is a terminal; the callback is None otherwise."""
+class progress_bar:
+    """A transient progress bar on stderr when it is a terminal; the callback ``(phase, done, total)``
+    is None otherwise."""
 
     def __enter__(self) -> Any:
         self._bar = None
@@ -166,6 +167,9 @@ class _progress:
     def __exit__(self, *exc: object) -> None:
         if self._bar is not None:
             self._bar.__exit__(*exc)
+
+
+_progress = progress_bar   # the name it had
 
 
 def _print_text(ws: Workspace) -> None:
