@@ -83,11 +83,12 @@ def _name_list(names: Iterable[str], limit: int = 20) -> str:
 class UnknownNameError(RobokinError, KeyError):
     """A link, joint or solver name that does not exist; the message lists the valid names."""
 
-    def __init__(self, kind: str, name: str, valid: Iterable[str]) -> None:
+    def __init__(self, kind: str, name: str, valid: Iterable[str], *, where: str | None = None) -> None:
         self.kind = kind
         self.name = name
         self.valid = tuple(valid)
-        super().__init__(f"unknown {kind} {name!r}; valid {kind}s: {_name_list(self.valid)}")
+        prefix = f"{where}: " if where else ""
+        super().__init__(f"{prefix}unknown {kind} {name!r}; valid {kind}s: {_name_list(self.valid) or '(none)'}")
 
     def __str__(self) -> str:  # KeyError would add quotes around the message
         return self.args[0]

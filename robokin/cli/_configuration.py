@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from enum import Enum
+from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
 import typer
@@ -21,6 +22,7 @@ if TYPE_CHECKING:
     import numpy as np
 
     from ..kinematics import CompiledRobot
+    from ..model import Robot
 
 
 class Default(str, Enum):
@@ -30,6 +32,25 @@ class Default(str, Enum):
 
 DefaultOpt = Annotated[Default | None, typer.Option(
     "--default", help="Fill the joints given no value: zero, or mid (the middle of the limits; 0 where unbounded).")]
+StateOpt = Annotated[str | None, typer.Option(
+    "--state", help="Start from this SRDF group state (--joint overrides its values).")]
+SrdfOpt = Annotated[Path | None, typer.Option(
+    "--srdf", help="The SRDF (default: ../srdf/NAME.srdf beside a URDF in a ROS package).")]
+
+
+def srdf_state(file: Path, srdf: Path | None, state: str | None, robot: Robot) -> dict[str, float] | None:
+    """The joint values of ``--state`` (None without it) from ``--srdf`` or the SRDF beside ``file``."""
+    if state is None:
+        return None
+    from ..io.srdf_groups import srdf_for, state_values
+
+    found = srdf_for(file, srdf, needed_for=f"--state {state}")
+    assert found is not None
+    values, lacking = state_values(found, robot, state)
+    if lacking:
+        typer.echo(f"robokin: warning: {found.path}: group state {state!r} names joints {file} does not have, "
+                   f"ignored: {', '.join(lacking)}", err=True)
+    return values
 
 
 def number(text: str, what: str) -> float:
@@ -63,11 +84,13 @@ def missing_error(cr: CompiledRobot, missing: list[str], given: int, how: str) -
 
 
 def configuration(cr: CompiledRobot, values: list[str], joints: list[str], deg: bool,
-                  default: Default | None = None, strict: bool = False) -> np.ndarray:
-    """The configuration (dof,) [rad, m] from positional values and ``--joint NAME=VALUE``.
+                  default: Default | None = None, strict: bool = False,
+                  state: dict[str, float] | None = None) -> np.ndarray:
+    """The configuration (dof,) [rad, m] from positional values, an SRDF group state and
+    ``--joint NAME=VALUE`` (which overrides the state).
 
-    ``--deg`` converts the given angles; defaults are radians and metres already. Warnings about the
-    values (limits, degrees taken as radians) go to stderr, or raise with ``strict``.
+    ``--deg`` converts the given angles; defaults and states are radians and metres already. Warnings
+    about the values (limits, degrees taken as radians) go to stderr, or raise with ``strict``.
 
     Raises:
         UsageError: too many values, a value that is not a number, too few without ``default``.
@@ -77,6 +100,9 @@ def configuration(cr: CompiledRobot, values: list[str], joints: list[str], deg: 
 
     from ..io.joint_values import configuration_notes
 
+    if state is not None and values:
+        raise UsageError("give joint values either as VALUEs or with --state, not both (--joint NAME=VALUE "
+                         "changes a state's value)")
     if len(values) > cr.dof:
         raise UsageError(f"{len(values)} joint values given; {cr.name} has {cr.dof} "
                          f"({', '.join(cr.joint_names)})")
@@ -85,6 +111,9 @@ def configuration(cr: CompiledRobot, values: list[str], joints: list[str], deg: 
     typed[: len(values)] = [number(v, "joint value") for v in values]
     given[: len(values)] = True
     index = {n: i for i, n in enumerate(cr.joint_names)}
+    preset = np.zeros(cr.dof, dtype=bool)
+    for name, value in (state or {}).items():
+        typed[index[name]], given[index[name]], preset[index[name]] = value, True, True
     for item in joints:
         name, sep, value = item.partition("=")
         if not sep:
@@ -94,12 +123,12 @@ def configuration(cr: CompiledRobot, values: list[str], joints: list[str], deg: 
 
             raise UnknownNameError("joint variable", name, cr.joint_names)
         typed[index[name]] = number(value, f"--joint {name}:")
-        given[index[name]] = True
+        given[index[name]], preset[index[name]] = True, False
     if given.any() and not given.all() and default is None:
         raise missing_error(cr, [n for n, g in zip(cr.joint_names, given) if not g], int(given.sum()),
                             "name them with --joint NAME=VALUE")
     if deg:
-        typed = np.where(cr.angular, np.radians(typed), typed)
+        typed = np.where(cr.angular & ~preset, np.radians(typed), typed)
     q = np.where(given, typed, defaults(cr, default))
     report_notes(configuration_notes(cr, q, deg=deg, given=given), strict=strict)
     return q

@@ -23,7 +23,7 @@ from ._common import (
     print_json,
     shown,
 )
-from ._configuration import DefaultOpt, configuration
+from ._configuration import DefaultOpt, SrdfOpt, StateOpt, configuration, srdf_state
 
 if TYPE_CHECKING:
     import numpy as np
@@ -61,6 +61,8 @@ def fk(
         show_default=False)] = None,
     joint: Annotated[list[str] | None, typer.Option("--joint", "-j", help="NAME=VALUE (repeatable).")] = None,
     default: DefaultOpt = None,
+    state: StateOpt = None,
+    srdf: SrdfOpt = None,
     deg: Annotated[bool, typer.Option("--deg", help=(
         "Angles in degrees: input joint angles (also in --input) and the text table's rpy (JSON and files stay "
         "radians)."))] = False,
@@ -94,7 +96,8 @@ def fk(
             raise UsageError("give joint values either on the command line or with --input, not both")
         run_batch(robot, input, output, links, base, deg, default=default, strict=strict)
         return
-    q = configuration(cr, list(values or []), list(joint or []), deg, default, strict)
+    q = configuration(cr, list(values or []), list(joint or []), deg, default, strict,
+                      state=srdf_state(file, srdf, state, robot))
     poses = poses_of(robot, q, links, base)
     if format is FkFormat.json:  # JSON is radians and metres whatever --deg says (CONTRACT.md, Units)
         print_json({"robot": robot.name, "base": base or cr.link_names[0],

@@ -17,7 +17,7 @@ from ._common import (
     XacroArgOpt,
     load_robot,
 )
-from ._configuration import DefaultOpt
+from ._configuration import DefaultOpt, SrdfOpt, StateOpt, srdf_state
 
 
 def parse_view(text: str) -> tuple[float, float]:
@@ -39,6 +39,8 @@ def plot(
                                          show_default=False)] = ...,  # type: ignore[assignment]
     joint: Annotated[list[str] | None, typer.Option("--joint", "-j", help="NAME=VALUE (repeatable).")] = None,
     default: DefaultOpt = None,
+    state: StateOpt = None,
+    srdf: SrdfOpt = None,
     deg: Annotated[bool, typer.Option("--deg", help="Joint angles in degrees.")] = False,
     strict: StrictOpt = False,
     base: Annotated[str | None, typer.Option("--base", help="Draw in this link's frame.")] = None,
@@ -66,7 +68,8 @@ def plot(
         from ..errors import UnknownNameError
 
         raise UnknownNameError("link", base, cr.link_names)
-    q = configuration(cr, list(values or []), list(joint or []), deg, default, strict)
+    q = configuration(cr, list(values or []), list(joint or []), deg, default, strict,
+                      state=srdf_state(file, srdf, state, robot))
     plot_skeleton(robot, q, output, base=base, frames=frames, view=azim_elev, labels=labels, protect=[str(file)])
 
 

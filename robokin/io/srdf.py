@@ -24,7 +24,7 @@ from pathlib import Path
 from ..errors import ParseError, UnknownNameError
 
 __all__ = ["Srdf", "SrdfGroup", "GroupState", "EndEffector", "DisabledPair", "read_srdf", "parse_srdf",
-           "find_srdf", "srdf_text", "REASONS", "MAX_SRDF_BYTES"]
+           "find_srdf", "srdf_candidate", "srdf_text", "REASONS", "MAX_SRDF_BYTES"]
 
 #: The largest SRDF robokin reads [bytes].
 MAX_SRDF_BYTES = 16 << 20
@@ -104,15 +104,14 @@ class Srdf:
         for g in self.groups:
             if g.name == name:
                 return g
-        raise UnknownNameError(f"SRDF group (in {self.path or 'the SRDF'})", name, [g.name for g in self.groups])
+        raise UnknownNameError("SRDF group", name, [g.name for g in self.groups], where=self.path)
 
     def state(self, name: str, group: str | None = None) -> GroupState:
         """The group state ``name`` (of ``group`` when given; states of several groups may share a
         name); UnknownNameError lists the states."""
         found = [s for s in self.group_states if s.name == name and (group is None or s.group == group)]
         if not found:
-            raise UnknownNameError(f"SRDF group state (in {self.path or 'the SRDF'})", name,
-                                   [f"{s.name}" for s in self.group_states])
+            raise UnknownNameError("SRDF group state", name, [s.name for s in self.group_states], where=self.path)
         return found[0]
 
     def disabled_pairs(self) -> dict[tuple[str, str], DisabledPair]:
@@ -199,17 +198,23 @@ def parse_srdf(data: bytes | str, path: str | None = None) -> Srdf:
 
 
 def find_srdf(description: str | os.PathLike[str]) -> str | None:
-    """The SRDF beside a description by the ROS layout: ``PKG/urdf/NAME.urdf`` ->
-    ``PKG/srdf/NAME.srdf`` (``../srdf/NAME.srdf`` from the description's folder; NAME without
-    ``.urdf``, ``.xacro`` or ``.urdf.xacro``), when it is a file; else None."""
-    p = Path(os.fspath(description))
+    """The SRDF beside a description by the ROS layout (:func:`srdf_candidate`) when it is a
+    file; else None."""
+    candidate = srdf_candidate(description)
+    return candidate if os.path.isfile(candidate) else None
+
+
+def srdf_candidate(description: str | os.PathLike[str]) -> str:
+    """Where the ROS layout puts a description's SRDF: ``PKG/urdf/NAME.urdf`` -> ``PKG/srdf/NAME.srdf``
+    (``../srdf/NAME.srdf`` from the description's folder; NAME without ``.urdf``, ``.xacro`` or
+    ``.urdf.xacro``)."""
+    p = Path(os.path.abspath(os.fspath(description)))
     name = p.name
     for suffix in (".urdf.xacro", ".xacro", ".urdf", ".xml"):
         if name.endswith(suffix):
             name = name[: -len(suffix)]
             break
-    candidate = p.parent.parent / "srdf" / f"{name}.srdf"
-    return str(candidate) if candidate.is_file() else None
+    return os.path.relpath(p.parent.parent / "srdf" / f"{name}.srdf")
 
 
 def _pair_element(link1: str, link2: str, reason: str) -> str:
