@@ -74,10 +74,17 @@ class SelfCollision:
                     a.append(i)
                     b.append(j)
                     owner.append(k)
-        self._sp = _ShapePairs(np.array(a, dtype=np.int64), np.array(b, dtype=np.int64),
-                               np.array(owner, dtype=np.int64))
-        self._used = sorted(set(a) | set(b))
-        self._links = sorted({geometry.shapes[i].link for i in self._used})
+        used = sorted(set(a) | set(b))                      # the shapes checked, by index into geometry.shapes
+        local = {i: u for u, i in enumerate(used)}
+        self._sp = _ShapePairs(np.array([local[i] for i in a], dtype=np.int64),
+                               np.array([local[j] for j in b], dtype=np.int64), np.array(owner, dtype=np.int64))
+        self._shapes = tuple(geometry.shapes[i] for i in used)
+        self._links = sorted({s.link for s in self._shapes})
+        self._link_of = np.array([self._links.index(s.link) for s in self._shapes], dtype=np.int64)
+        self._T_link_shape = np.stack([s.T_link_shape for s in self._shapes]) if used else np.zeros((0, 4, 4))
+        corners = np.stack([s.corners for s in self._shapes]) if used else np.zeros((0, 8, 3))
+        self._center = 0.5 * (corners.max(axis=1) + corners.min(axis=1))   # (U, 3) in each shape's frame
+        self._half = 0.5 * (corners.max(axis=1) - corners.min(axis=1))     # (U, 3)
         self._request = lib.CollisionRequest()
         self._request.num_max_contacts = 1
         self._request.enable_contact = False
@@ -123,15 +130,20 @@ class SelfCollision:
     # -- the two phases --------------------------------------------------------------------------
 
     def shape_poses(self, Q: np.ndarray) -> np.ndarray:
-        """T_root_shape of every shape, shape (N, S, 4, 4) (identity for shapes not checked)."""
-        poses = fk(self.robot, Q, link=None) if len(self._links) > 1 else {
-            self._links[0]: fk(self.robot, Q, link=self._links[0])} if self._links else {}
-        shapes = self.geometry.shapes
-        out = np.broadcast_to(np.eye(4), (len(Q), len(shapes), 4, 4)).copy()
-        for i in self._used:
-            s = shapes[i]
-            out[:, i] = poses[s.link] @ s.T_link_shape
-        return out
+        """T_root_shape of every checked shape, shape (N, U, 4, 4), in the order of ``shapes``."""
+        if not self._links:
+            return np.zeros((len(Q), 0, 4, 4))
+        single = len(Q) == 1   # one configuration: the single-configuration code (the batch code costs more)
+        q = Q[0] if single else Q
+        poses = fk(self.robot, q, link=None) if len(self._links) > 1 else {
+            self._links[0]: fk(self.robot, q, link=self._links[0])}
+        links = np.stack([poses[name] for name in self._links], axis=-3)       # (N, L, 4, 4) or (L, 4, 4)
+        return (links[..., self._link_of, :, :] @ self._T_link_shape).reshape(len(Q), -1, 4, 4)
+
+    @property
+    def shapes(self) -> tuple:
+        """The checked shapes (those of the links of ``pairs``)."""
+        return self._shapes
 
     def _chunk(self, Q: np.ndarray) -> np.ndarray:
         T = self.shape_poses(Q)
@@ -139,25 +151,28 @@ class SelfCollision:
         hit = np.zeros((len(Q), len(self.pairs)), dtype=bool)
         lo, hi = self._boxes(T)
         grow = self.margin
-        for k in range(len(sp.a)):
-            i, j, owner = sp.a[k], sp.b[k], sp.owner[k]
-            near = np.all((lo[:, i] <= hi[:, j] + grow) & (lo[:, j] <= hi[:, i] + grow), axis=1) & ~hit[:, owner]
-            for n in np.flatnonzero(near):
-                if self._narrow(i, T[n, i], j, T[n, j]):
-                    hit[n, owner] = True
+        near = np.all((lo[:, sp.a] <= hi[:, sp.b] + grow) & (lo[:, sp.b] <= hi[:, sp.a] + grow), axis=2)  # (N, S)
+        lib, shapes, request, result = self._lib, self._shapes, self._request, self._result
+        transforms: dict[tuple[int, int], Any] = {}
+        for n, k in zip(*np.nonzero(near)):
+            owner = sp.owner[k]
+            if hit[n, owner]:
+                continue
+            i, j = sp.a[k], sp.b[k]
+            ti = transforms.get((n, i)) or transforms.setdefault((n, i), _transform(lib, T[n, i]))
+            tj = transforms.get((n, j)) or transforms.setdefault((n, j), _transform(lib, T[n, j]))
+            result.clear()
+            if lib.collide(shapes[i].geometry, ti, shapes[j].geometry, tj, request, result):
+                hit[n, owner] = True
         return hit
 
     def _boxes(self, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """World-aligned boxes (lo, hi) of every shape, shape (N, S, 3) each."""
-        corners = np.stack([s.corners for s in self.geometry.shapes])          # (S, 8, 3)
-        world = np.einsum("nsij,skj->nski", T[:, :, :3, :3], corners) + T[:, :, None, :3, 3]
-        return world.min(axis=2), world.max(axis=2)
-
-    def _narrow(self, i: int, Ti: np.ndarray, j: int, Tj: np.ndarray) -> bool:
-        lib, shapes = self._lib, self.geometry.shapes
-        self._result.clear()
-        return bool(lib.collide(shapes[i].geometry, _transform(lib, Ti), shapes[j].geometry, _transform(lib, Tj),
-                                self._request, self._result))
+        """World-aligned boxes (lo, hi) of every shape, shape (N, S, 3) each: the box of the shape's
+        own box, centre R c + p and half extents |R| h."""
+        R = T[:, :, :3, :3]
+        center = np.einsum("nsij,sj->nsi", R, self._center) + T[:, :, :3, 3]
+        half = np.einsum("nsij,sj->nsi", np.abs(R), self._half)
+        return center - half, center + half
 
 
 def _transform(lib: Any, T: np.ndarray) -> Any:

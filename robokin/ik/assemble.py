@@ -52,10 +52,23 @@ def _reason(problem: IKProblem, i: int, any_candidate: bool, any_in_limits: bool
     return text
 
 
+def _collision_step(problem: IKProblem, x: np.ndarray, owner: np.ndarray, ok: np.ndarray
+                    ) -> tuple[np.ndarray, dict[int, str]]:
+    """``ok`` less the colliding candidates, and the reason of each target left with none
+    (:mod:`.collision_step`, run after the verification on the candidates that passed it)."""
+    from .collision_step import reason_of
+
+    ok, rejected = problem.collision.reject(problem, x, owner, ok)
+    return ok, {t: reason_of(r) for t, r in rejected.items()}
+
+
 def _assemble_single(problem: IKProblem, candidates: Candidates, solver: str, start: float) -> IKResult:
     """assemble() for one target whose candidates are all present: the same rules on 1-D arrays."""
     K = candidates.x.shape[1]
     x, in_limits, pos, rot, ok = verify(problem, candidates.x[0], np.zeros(K, dtype=np.int64))
+    collided: dict[int, str] = {}
+    if problem.collision is not None:
+        ok, collided = _collision_step(problem, x, np.zeros(K, dtype=np.int64), ok)
     seed = problem.seed_chain[0]
     idx = np.empty(K, dtype=np.int64)
     count, pick = problem.kernels.call(_CHOOSE, "choose_one", x, ok, in_limits, pos, rot, seed,
@@ -73,7 +86,7 @@ def _assemble_single(problem: IKProblem, candidates: Candidates, solver: str, st
         chosen = (float(p0[0]), float(r0[0]))
     reason = None if success else _reason(problem, 0, True, bool(in_limits.any()), chosen[0], chosen[1],
                                           int(candidates.restarts[0]),
-                                          candidates.notes[0] if candidates.notes else None)
+                                          collided.get(0) or (candidates.notes[0] if candidates.notes else None))
     sols = np.repeat(problem.seed[:1], count, axis=0)
     sols[:, problem.chain.variables] = x[idx]
     labels = tuple(candidates.branches[0, idx].tolist()) if candidates.branches is not None else ()
@@ -99,11 +112,15 @@ def assemble(problem: IKProblem, candidates: Candidates, solver: str, start: flo
     pos = np.full(N * K, np.inf)
     rot = np.full(N * K, np.inf)
     ok = np.zeros(N * K, dtype=bool)
+    owner = np.repeat(np.arange(N), K)
     if np.all(present):
-        x, in_limits, pos, rot, ok = verify(problem, flat, np.repeat(np.arange(N), K))
+        x, in_limits, pos, rot, ok = verify(problem, flat, owner)
     elif np.any(present):
         x[present], in_limits[present], pos[present], rot[present], ok[present] = verify(
-            problem, flat[present], np.repeat(np.arange(N), K)[present])
+            problem, flat[present], owner[present])
+    collided: dict[int, str] = {}
+    if problem.collision is not None:
+        ok, collided = _collision_step(problem, x, owner, ok)
     x, in_limits, pos, rot, ok, present = (a.reshape(N, K, *a.shape[1:])
                                            for a in (x, in_limits, pos, rot, ok, present))
     seeds = problem.seed_chain
@@ -128,7 +145,7 @@ def assemble(problem: IKProblem, candidates: Candidates, solver: str, start: flo
     for i in np.flatnonzero(~success):
         reasons[i] = _reason(problem, int(i), bool(present[i].any()), bool(in_limits[i].any()),
                              float(chosen_pos[i]), float(chosen_rot[i]), int(candidates.restarts[i]),
-                             candidates.notes[i] if candidates.notes else None)
+                             collided.get(int(i)) or (candidates.notes[i] if candidates.notes else None))
     q = problem.seed.copy()
     q[:, problem.chain.variables] = chosen_x
     # the kept solutions, packed to the front of each row

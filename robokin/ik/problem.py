@@ -67,6 +67,8 @@ class IKProblem:
             ``max_iterations``); a backend may choose its own defaults for the others.
         kernels: the form of the kernels this problem runs (see :func:`kernel_form`) and the
             time spent loading them, which the result's ``time_s`` leaves out.
+        collision: with ``collision_free=True``, the self-collision step that rejects colliding
+            solutions after the verification (:class:`robokin.ik.collision_step.CollisionStep`).
     """
 
     robot: Robot
@@ -89,6 +91,7 @@ class IKProblem:
     options: Mapping[str, Any] = field(default_factory=dict)
     explicit: frozenset[str] = frozenset()
     kernels: KernelRun = field(default_factory=lambda: KernelRun(True))
+    collision: Any = None
 
     @property
     def base(self) -> str:
@@ -332,7 +335,8 @@ def build_problem(robot: Robot, target: Any, *, tip: str, base: str | None = Non
                   tol_pos: float = DEFAULTS["tol_pos"], tol_rot: float = DEFAULTS["tol_rot"],
                   timeout: float | None = None, max_attempts: int | None = None,
                   max_iterations: int | None = None, random_state: int | None = 0,
-                  all_solutions: bool = False, compiled: bool | None = None, **options: Any) -> IKProblem:
+                  all_solutions: bool = False, compiled: bool | None = None, collision: Any = None,
+                  **options: Any) -> IKProblem:
     """Validate the inputs and build an :class:`IKProblem`.
 
     Args:
@@ -346,6 +350,7 @@ def build_problem(robot: Robot, target: Any, *, tip: str, base: str | None = Non
         random_state: an int >= 0 (None: 0); the restarts depend on it and nothing else.
         compiled: run the compiled kernels (True), the interpreted ones (False), or choose
             (None, see :func:`kernel_form`). Both give the same answer to the bit.
+        collision: the self-collision step (:func:`robokin.ik.collision_step.collision_step`), or None.
 
     Raises:
         UnknownNameError: tip, base or a limits name that does not exist (lists the valid names).
@@ -375,6 +380,7 @@ def build_problem(robot: Robot, target: Any, *, tip: str, base: str | None = Non
         tol_pos=float(tol_pos), tol_rot=float(tol_rot), timeout=float(timeout), max_attempts=int(max_attempts),
         max_iterations=int(max_iterations), random_state=state, all_solutions=bool(all_solutions),
         options=dict(options), explicit=explicit, kernels=KernelRun(kernel_form(compiled, R.shape[0], chain.n)),
+        collision=collision,
     )
 
 

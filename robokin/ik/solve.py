@@ -53,7 +53,8 @@ def select_backend(solver: str, problem: IKProblem) -> tuple[str, Backend]:
 
 def ik(robot: Robot, target: Any = None, *, tip: str | None = None, base: str | None = None,
        solver: str = "auto", seed: Any = None, all_solutions: bool = False, position_only: bool = False,
-       goals: Any = None, **options: Any) -> IKResult | IKBatchResult:
+       goals: Any = None, collision_free: Any = False, srdf: Any = None, package_paths: Any = (),
+       **options: Any) -> IKResult | IKBatchResult:
     """Inverse kinematics of the chain base -> tip.
 
     Args:
@@ -66,6 +67,12 @@ def ik(robot: Robot, target: Any = None, *, tip: str | None = None, base: str | 
             ``valid``), ordered nearest the seed first.
         position_only: ignore the orientation.
         goals: several goals over the tree (``robokin.ik.goals``), for a backend with ``goals``.
+        collision_free: reject solutions whose links collide (needs ``robokin[collision]``); the
+            pairs checked leave out the adjacent ones and those ``srdf`` disables (an Srdf, a path,
+            or None: the SRDF beside the robot's file by the ROS layout); ``package_paths`` find
+            its meshes. A numeric backend restarts from new seeds when its answer collides. A
+            :class:`~robokin.ik.collision_step.CollisionStep` built once (``collision_step(robot)``)
+            may be passed instead of True, so that many calls load the geometry once.
         **options: ``weights``, ``limits``, ``tol_pos``, ``tol_rot``, ``timeout``,
             ``max_attempts``, ``max_iterations``, ``random_state``, and backend options.
 
@@ -85,8 +92,18 @@ def ik(robot: Robot, target: Any = None, *, tip: str | None = None, base: str | 
         raise ModelError("ik needs the tip link (tip=...)")
     if target is None:
         raise ModelError("ik needs a target: a pose (4, 4), poses (N, 4, 4) or positions (3,) / (N, 3)")
+    step = None
+    if collision_free is not False and collision_free is not None:
+        from .collision_step import CollisionStep, collision_step
+
+        step = collision_free if isinstance(collision_free, CollisionStep) else \
+            collision_step(robot, srdf=srdf, package_paths=package_paths)
     problem = build_problem(robot, target, tip=tip, base=base, seed=seed, position_only=position_only,
-                            all_solutions=all_solutions, **options)
+                            all_solutions=all_solutions, collision=step, **options)
     name, backend = select_backend(solver, problem)
     candidates = backend.solve(problem)
+    if step is not None:
+        from .collision_step import restart_colliding
+
+        candidates = restart_colliding(problem, backend, candidates)
     return assemble(problem, candidates, name, start)

@@ -1,0 +1,186 @@
+"""Collision-free IK (``collision_free=True``): a step after the verification, and the restarts.
+
+The verification (:mod:`.verify`, compiled) decides whether a candidate is a solution by the
+limits and the tolerances; this step then rejects, among the candidates that passed, those whose
+links collide (the full robot configuration: the candidate on the chain, the seed elsewhere),
+checked with coal (:mod:`robokin.collision`). The pairs checked are every pair of links with
+collision geometry less the adjacent ones and the pairs the SRDF disables; without an SRDF, less
+the pairs already in collision at the default configuration (the Setup Assistant's "Default"),
+which are part of the design rather than a collision.
+
+A numeric backend returns the first attempt that converged; when that answer collides,
+:func:`restart_colliding` runs the backend again for those targets only, from new seeds (random
+configurations within the limits, drawn from the target's key and the round), up to
+:data:`ROUNDS` times, and adds what it finds to the candidates. Verdicts are kept per candidate,
+so the final assembly checks nothing twice.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+import time
+from collections.abc import Iterable
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from ..collision import Pair, SelfCollision
+    from ..model import Robot
+    from .backend import Backend, Candidates
+    from .problem import IKProblem
+
+__all__ = ["CollisionStep", "collision_step", "restart_colliding", "ROUNDS"]
+
+#: restart rounds after a colliding answer (each runs the backend once for the targets left)
+ROUNDS = 16
+
+
+class CollisionStep:
+    """Self-collision verdicts of full configurations, remembered per configuration.
+
+    Args:
+        checker: the pairs to check (:class:`robokin.collision.SelfCollision`).
+    """
+
+    def __init__(self, checker: SelfCollision) -> None:
+        self.checker = checker
+        self._memo: dict[bytes, Pair | None] = {}
+        self.checked = 0
+
+    def first_pair(self, Q: np.ndarray) -> list[Pair | None]:
+        """The first colliding pair (or None) of each full configuration Q (M, dof)."""
+        keys = [row.tobytes() for row in np.ascontiguousarray(Q, dtype=float)]
+        todo = [k for k, key in enumerate(keys) if key not in self._memo]
+        if todo:
+            hits = self.checker.collisions(Q[todo])
+            self.checked += len(todo)
+            for k, row in zip(todo, hits):
+                first = int(np.argmax(row)) if row.any() else -1
+                self._memo[keys[k]] = self.checker.pairs[first] if first >= 0 else None
+        return [self._memo[key] for key in keys]
+
+    def reject(self, problem: IKProblem, x: np.ndarray, target_index: np.ndarray, ok: np.ndarray
+               ) -> tuple[np.ndarray, dict[int, tuple[Pair, int]]]:
+        """``ok`` less the candidates that collide, and per target whose solutions all collided the
+        first pair met and how many solutions were rejected.
+
+        Args:
+            x: candidates, verified and wrapped, shape (M, n); target_index (M,); ok (M,).
+        """
+        ok = ok.copy()
+        passed = np.flatnonzero(ok)
+        if not len(passed):
+            return ok, {}
+        Q = problem.seed[target_index[passed]].copy()
+        Q[:, problem.chain.variables] = x[passed]
+        rejected: dict[int, tuple[Pair, int]] = {}
+        for k, hit in zip(passed, self.first_pair(Q)):
+            if hit is not None:
+                ok[k] = False
+                t = int(target_index[k])
+                first, count = rejected.get(t, (hit, 0))
+                rejected[t] = (first, count + 1)
+        still = set(target_index[ok].tolist())
+        return ok, {t: v for t, v in rejected.items() if t not in still}
+
+
+def reason_of(rejected: tuple[Pair, int]) -> str:
+    """The reason for a target whose every solution collides."""
+    (a, b), count = rejected
+    many = f"all {count} solutions found collide" if count > 1 else "the solution found collides"
+    return f"{many} with the robot itself: link {a!r} with link {b!r} (the first pair met)"
+
+
+def collision_step(robot: Robot, *, srdf: Any = None, package_paths: Iterable[str | os.PathLike[str]] = (),
+                   margin: float = 0.0) -> CollisionStep:
+    """The step for ``robot``: its collision geometry, the pairs to check, and the SRDF's exclusions.
+
+    Args:
+        srdf: an :class:`robokin.io.srdf.Srdf`, a path to one, or None (the SRDF beside the robot's
+            file by the ROS layout, if there is one).
+        package_paths: roots for ``package://`` meshes.
+        margin: pairs closer than this [m] count as colliding.
+
+    Raises:
+        MissingDependencyError: coal is not installed.
+    """
+    from ..collision import SelfCollision, collision_geometry, default_configuration
+    from ..io.srdf import Srdf, read_srdf
+    from ..io.srdf_groups import srdf_for
+
+    if srdf is not None and not isinstance(srdf, Srdf):
+        srdf = read_srdf(srdf)
+    elif srdf is None and robot.source:
+        srdf = srdf_for(robot.source)
+    geometry = collision_geometry(robot, package_paths=[os.fspath(p) for p in package_paths])
+    disabled = set(srdf.disabled_pairs()) if srdf is not None else set()
+    checker = SelfCollision.all_pairs(robot, geometry, disabled=disabled, margin=margin)
+    if srdf is None:
+        at_default = checker.colliding_pairs(default_configuration(robot.compiled))
+        if at_default:
+            checker = SelfCollision(robot, geometry, [p for p in checker.pairs if p not in set(at_default)],
+                                    margin=margin)
+    return CollisionStep(checker)
+
+
+def _verdicts(problem: IKProblem, candidates: Candidates) -> tuple[np.ndarray, np.ndarray]:
+    """(some candidate is a collision-free solution, some solution collides), shape (N,) each."""
+    from .verify import verify
+
+    N, K, n = candidates.x.shape
+    flat = candidates.x.reshape(N * K, n)
+    present = ~np.any(np.isnan(flat), axis=1) if n else np.ones(N * K, dtype=bool)
+    owner = np.repeat(np.arange(N), K)
+    free = np.zeros(N, dtype=bool)
+    collided = np.zeros(N, dtype=bool)
+    if not present.any():
+        return free, collided
+    x, _, _, _, ok = verify(problem, flat[present], owner[present])
+    kept, rejected = problem.collision.reject(problem, x, owner[present], ok)
+    free[np.unique(owner[present][kept])] = True
+    collided[list(rejected)] = True
+    return free, collided
+
+
+def _round_seeds(problem: IKProblem, targets: np.ndarray, round_: int) -> np.ndarray:
+    """Full seeds for a restart round: the chain at a random point within the limits (from the
+    target's key, the random state and the round), the rest as the original seed."""
+    lo, hi = problem.sample_bounds()
+    seeds = problem.seed[targets].copy()
+    keys = problem.target_keys[targets]
+    for row, key in enumerate(keys.tolist()):
+        rng = np.random.default_rng([problem.random_state, round_, int(key) & ((1 << 63) - 1)])
+        u = rng.random(problem.chain.n)
+        seeds[row, problem.chain.variables] = np.where(lo < hi, lo + (hi - lo) * u,
+                                                       seeds[row, problem.chain.variables])
+    return seeds
+
+
+def restart_colliding(problem: IKProblem, backend: Backend, candidates: Candidates) -> Candidates:
+    """Run ``backend`` again for the targets whose answers all collide (see the module)."""
+    from .backend import Candidates
+
+    if problem.all_solutions or backend.kind != "numeric":
+        return candidates
+    deadline = time.perf_counter() + problem.timeout * max(1, problem.n_targets / 2)
+    for round_ in range(1, ROUNDS + 1):
+        free, collided = _verdicts(problem, candidates)
+        need = np.flatnonzero(collided & ~free)
+        if not len(need) or time.perf_counter() > deadline:
+            break
+        sub = dataclasses.replace(
+            problem, R_target=problem.R_target[need], p_target=problem.p_target[need],
+            seed=_round_seeds(problem, need, round_), batched=len(need) > 1 or problem.batched,
+            random_state=(problem.random_state * 1_000_003 + round_) % (1 << 62))
+        found = backend.solve(sub)
+        N, K, n = candidates.x.shape
+        x = np.full((N, K + found.x.shape[1], n), np.nan)
+        x[:, :K] = candidates.x
+        x[need, K:] = found.x
+        iterations, restarts = candidates.iterations.copy(), candidates.restarts.copy()
+        iterations[need] += found.iterations
+        restarts[need] += found.restarts + 1
+        candidates = Candidates(x, iterations, restarts, None, candidates.notes)
+    return candidates
