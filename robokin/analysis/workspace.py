@@ -33,6 +33,7 @@ from .workspace_sampling import (
     pilot,
     reach_bound,
     run_chunks,
+    run_free_chunks,
     sampling_ranges,
 )
 
@@ -115,6 +116,7 @@ class Workspace:
     dexterous: Measure | None
     reach_bound: float
     notes: tuple[str, ...] = ()
+    colliding_samples: int | None = None
 
     @property
     def voxel(self) -> float:
@@ -179,7 +181,7 @@ def workspace(robot: Robot, tip: str, *, base: str | None = None, samples: int |
               limits: Mapping[str, tuple[float, float]] | None = None,
               manipulability_share: float = 0.125, dexterous: bool = False, orientations: int = 50,
               solver: str = "auto", ik_attempts: int = 50, ik: IKFunction | None = None, client: Any = None,
-              progress: Progress | None = None) -> Workspace:
+              progress: Progress | None = None, collision_free: Any = None) -> Workspace:
     """Sample the workspace of ``tip`` relative to ``base``.
 
     Args:
@@ -202,6 +204,9 @@ def workspace(robot: Robot, tip: str, *, base: str | None = None, samples: int |
         ik: replaces ``robokin.ik`` for the map: ``ik(robot, T (N, 4, 4), tip, base) -> (N,) bool``.
         client: a ``distributed.Client`` to run the chunks on; None runs them here.
         progress: called as ``progress(phase, done, total)`` after every task.
+        collision_free: a self-collision step (:func:`robokin.ik.collision_step.collision_step`):
+            samples in which the robot collides with itself are dropped (counted in
+            ``colliding_samples``).
 
     Raises:
         RobokinError: an unknown link, no variable moving the tip, a length variable without
@@ -252,13 +257,20 @@ def workspace(robot: Robot, tip: str, *, base: str | None = None, samples: int |
                          chunk_size_for(cr.dof, CHUNK_SIZE), random_state, grid, manipulability_share)
 
     total = Accumulator(grid)
-    shared = (robot, spec)
-    for part in map_ordered(run_chunks, _tasks(chunk_count(samples, spec.chunk_size)), client=client, shared=shared):
+    tasks = _tasks(chunk_count(samples, spec.chunk_size))
+    parts = map_ordered(run_chunks, tasks, client=client, shared=(robot, spec)) if collision_free is None else \
+        map_ordered(run_free_chunks, tasks, client=client, shared=(robot, spec, collision_free))
+    drawn = 0
+    for task, part in zip(tasks, parts):
         total.merge(part)
+        drawn = min(samples, drawn + len(task) * spec.chunk_size)
         if progress is not None:
-            progress("samples", total.samples, samples)
+            progress("samples", drawn, samples)
 
     occupied = total.counts > 0
+    colliding = None if collision_free is None else samples - int(total.samples)
+    if colliding:
+        notes.append(f"{colliding:,} of {samples:,} samples collide with the robot itself and were left out")
     dim = min(grid.dimension, shape.position_rank)
     if dim < grid.dimension:
         reachable = Measure(dim, 0.0, 0.0, int(occupied.sum()), 0, 0.0, grid.cell)
@@ -282,7 +294,7 @@ def workspace(robot: Robot, tip: str, *, base: str | None = None, samples: int |
         bounds_max=total.hi.copy(), reach_min=math.sqrt(max(total.r2_min, 0.0)),
         reach_max=math.sqrt(max(total.r2_max, 0.0)), reachable=reachable, position_rank=shape.position_rank,
         rotation_rank=shape.rotation_rank, share=share, orientations=oris, dexterous=dex, reach_bound=bound,
-        notes=tuple(notes))
+        notes=tuple(notes), colliding_samples=colliding)
 
 
 def _dexterous(robot: Robot, spec: WorkspaceSpec, occupied: np.ndarray, orientations: np.ndarray,

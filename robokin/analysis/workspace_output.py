@@ -43,6 +43,8 @@ def summary_dict(ws: Workspace) -> dict[str, Any]:
         "random_state": ws.random_state,
         "dimension": ws.dimension,
     }
+    if ws.colliding_samples is not None:
+        out["colliding_samples"] = ws.colliding_samples
     m = ws.reachable
     unit = "area" if ws.area is not None else "volume"
     if ws.area is not None:

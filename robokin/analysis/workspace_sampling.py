@@ -18,7 +18,7 @@ import math
 import threading
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -30,7 +30,7 @@ if TYPE_CHECKING:
     from ..model import Robot
 
 __all__ = ["WorkspaceSpec", "chain_variables", "sampling_ranges", "reach_bound", "chunk_count", "chunk_size_for",
-           "chunk_configurations", "run_chunks", "Pilot", "pilot", "path_motions"]
+           "chunk_configurations", "run_chunks", "run_free_chunks", "Pilot", "pilot", "path_motions"]
 
 #: the stream of the pilot sample (flatness, ranks); chunk streams are [random_state, i], i < 2**63
 _PILOT_STREAM = 2**64 - 1
@@ -199,8 +199,10 @@ def _scratch_accumulator(grid: VoxelGrid) -> Accumulator:
     return acc
 
 
-def run_chunks(robot: Robot, spec: WorkspaceSpec, chunks: Sequence[int]) -> Partial:
+def run_chunks(robot: Robot, spec: WorkspaceSpec, chunks: Sequence[int], collision: Any = None) -> Partial:
     """Sample ``chunks``, run batched FK of the tip and count the voxels: the task a worker runs.
+    With ``collision`` (a :class:`robokin.ik.collision_step.CollisionStep`) the samples in which the
+    robot collides with itself are dropped first.
 
     Returns:
         The voxels these chunks touched, with their counts and manipulability sums.
@@ -211,6 +213,10 @@ def run_chunks(robot: Robot, spec: WorkspaceSpec, chunks: Sequence[int]) -> Part
     per_chunk = max(1, _MANIPULABILITY_COLUMNS // max(1, len(spec.variables)))
     for index in chunks:
         Q = chunk_configurations(spec, index)
+        if collision is not None:
+            Q = np.ascontiguousarray(Q[collision.checker.is_free(Q)])
+            if not len(Q):
+                continue
         # always the compiled kernel: the fastest, and the same arithmetic in every process (the
         # default picks by what the process has loaded, and a cluster's grid must equal the local one)
         T = robot.fk(Q, link=spec.tip, base=spec.base, compiled=True)
@@ -227,6 +233,11 @@ def _singular_values(J: np.ndarray) -> np.ndarray:
     if J.shape[-1] > 3:
         J = np.swapaxes(np.linalg.qr(np.swapaxes(J, 1, 2), mode="r"), 1, 2)
     return np.linalg.svd(J, compute_uv=False)
+
+
+def run_free_chunks(robot: Robot, spec: WorkspaceSpec, collision: Any, chunks: Sequence[int]) -> Partial:
+    """:func:`run_chunks` dropping the samples that collide (the shared objects come first)."""
+    return run_chunks(robot, spec, chunks, collision)
 
 
 @dataclass(frozen=True)

@@ -29,6 +29,7 @@ from ._common import (
     print_json,
     report_notes,
 )
+from ._configuration import SrdfOpt
 
 if TYPE_CHECKING:
     from ..ik import IKResult
@@ -94,6 +95,12 @@ def ik(
                        ] = None,
     goals: Annotated[Path | None, typer.Option(
         "--goals", help="A goal file (YAML): several goals at once, any links of the tree (bio backend).")] = None,
+    collision_free: Annotated[bool, typer.Option(
+        "--collision-free", help="Keep only solutions without self-collision (pairs the SRDF disables, and "
+                                 "adjacent links, are not checked); needs robokin[collision].")] = False,
+    group: Annotated[str | None, typer.Option(
+        "--group", help="Take --base and --tip from this SRDF group (its chain, or the chain of its joints).")] = None,
+    srdf: SrdfOpt = None,
     format: Annotated[IkFormat, typer.Option("--format", "-f")] = IkFormat.text,
     package_path: PackagePathOpt = None,
     arg: XacroArgOpt = None,
@@ -108,12 +115,17 @@ def ik(
 
     robot = load_robot(file, package_path, arg, allow_eval)
     if goals is not None:
+        if collision_free or group is not None:
+            raise UsageError("--collision-free and --group go with --tip; in a goal file, add the goal "
+                             "{type: avoid_self_collision, margin: 0.01}")
         from ._ik_goals import run_from_cli
 
         run_from_cli(robot, goals, solver, seed, deg, timeout, random_state, format is IkFormat.json, strict)
         return
+    if group is not None:
+        base, tip = _group_chain(file, srdf, group, robot, base, tip)
     if tip is None:
-        raise UsageError("--tip LINK is required: the link to place")
+        raise UsageError("--tip LINK is required: the link to place (or --group NAME from an SRDF)")
     cr = robot.compiled
     chain = cr.chain(base, tip)
     given = {"--pose": _vector(pose, "--pose"), "--matrix": _vector(matrix, "--matrix"),
@@ -134,6 +146,12 @@ def ik(
         options["free_joint"] = free_joint
     if free_step is not None:
         options["free_step"] = math.radians(free_step) if deg else free_step
+    if collision_free:
+        from ..ik.collision_step import collision_step
+        from ..io.srdf_groups import srdf_for
+
+        options["collision_free"] = collision_step(robot, srdf=srdf_for(file, srdf),
+                                                   package_paths=[str(p) for p in package_path or ()])
     import robokin
 
     if input is not None or output is not None:
@@ -163,6 +181,20 @@ def ik(
     if not res.success:
         typer.echo(printable(f"robokin ik: no solution: {res.reason}"), err=True)
         raise typer.Exit(1)
+
+
+def _group_chain(file: Path, srdf: Path | None, group: str, robot: Any, base: str | None,
+                 tip: str | None) -> tuple[str, str]:
+    """(base, tip) of ``--group``; a --base or --tip given too must agree with it."""
+    from ..io.srdf_groups import group_chain, srdf_for
+
+    found = srdf_for(file, srdf, needed_for=f"--group {group}")
+    assert found is not None
+    group_base, group_tip = group_chain(found, robot, group)
+    for flag, given, implied in (("--base", base, group_base), ("--tip", tip, group_tip)):
+        if given is not None and given != implied:
+            raise UsageError(f"{flag} {given} disagrees with --group {group} ({flag} {implied}); give one or the other")
+    return group_base, group_tip
 
 
 def result_json(robot, res: IKResult, picked: tuple | None = None) -> dict:  # type: ignore[no-untyped-def]

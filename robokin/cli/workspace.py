@@ -103,6 +103,11 @@ def workspace(
         "--color", help="Colour of --plot: share (with --dexterous), manipulability or sample count.")] = ColorBy.auto,
     dask: Annotated[str | None, typer.Option("--dask", help="Run on the Dask scheduler at this address.")] = None,
     workers: Annotated[int | None, typer.Option("--workers", help="Run on a local Dask cluster of N workers.")] = None,
+    collision_free: Annotated[bool, typer.Option(
+        "--collision-free", help="Drop the samples in which the robot collides with itself (pairs the SRDF "
+                                 "disables, and adjacent links, are not checked); needs robokin[collision].")] = False,
+    srdf: Annotated[Path | None, typer.Option(
+        "--srdf", help="The SRDF for --collision-free (default: ../srdf/NAME.srdf beside a URDF).")] = None,
     package_path: PackagePathOpt = None,
     arg: XacroArgOpt = None,
     allow_eval: AllowEvalOpt = False,
@@ -126,10 +131,16 @@ def workspace(
             raise UnknownNameError("link", name, cr.link_names)
     limits = parse_limits(limit, cr, deg)
     protect = [str(file)]
+    step = None
+    if collision_free:
+        from ..ik.collision_step import collision_step
+        from ..io.srdf_groups import srdf_for
+
+        step = collision_step(robot, srdf=srdf_for(file, srdf), package_paths=[str(p) for p in package_path or ()])
     with open_client(dask, workers) as client, progress_bar() as progress:
         ws = run(robot, tip, base=base, samples=n, voxel=voxel, random_state=random_state, limits=limits,
                  manipulability_share=manipulability_share, dexterous=dexterous, orientations=orientations,
-                 solver=solver, ik_attempts=ik_attempts, client=client, progress=progress)
+                 solver=solver, ik_attempts=ik_attempts, client=client, progress=progress, collision_free=step)
     if output is not None:
         ws.save(str(output), protect=tuple(protect))
     if plot is not None:

@@ -42,12 +42,28 @@ class CollisionStep:
 
     Args:
         checker: the pairs to check (:class:`robokin.collision.SelfCollision`).
+        package_paths: where its meshes were found (a copy sent to another process, a Dask worker,
+            loads the geometry again from them: coal's objects do not travel).
     """
 
-    def __init__(self, checker: SelfCollision) -> None:
-        self.checker = checker
+    def __init__(self, checker: SelfCollision, package_paths: Iterable[str] = ()) -> None:
+        self._checker: SelfCollision | None = checker
+        self._spec = (checker.robot, checker.pairs, tuple(package_paths), checker.margin)
         self._memo: dict[bytes, Pair | None] = {}
         self.checked = 0
+
+    @property
+    def checker(self) -> SelfCollision:
+        if self._checker is None:
+            from ..collision import SelfCollision, collision_geometry
+
+            robot, pairs, roots, margin = self._spec
+            geometry = collision_geometry(robot, package_paths=roots, links=sorted({n for p in pairs for n in p}))
+            self._checker = SelfCollision(robot, geometry, pairs, margin=margin)
+        return self._checker
+
+    def __getstate__(self) -> dict[str, Any]:
+        return {"_checker": None, "_spec": self._spec, "_memo": {}, "checked": 0}
 
     def first_pair(self, Q: np.ndarray) -> list[Pair | None]:
         """The first colliding pair (or None) of each full configuration Q (M, dof)."""
@@ -114,7 +130,8 @@ def collision_step(robot: Robot, *, srdf: Any = None, package_paths: Iterable[st
         srdf = read_srdf(srdf)
     elif srdf is None and robot.source:
         srdf = srdf_for(robot.source)
-    geometry = collision_geometry(robot, package_paths=[os.fspath(p) for p in package_paths])
+    roots = [os.fspath(p) for p in package_paths]
+    geometry = collision_geometry(robot, package_paths=roots)
     disabled = set(srdf.disabled_pairs()) if srdf is not None else set()
     checker = SelfCollision.all_pairs(robot, geometry, disabled=disabled, margin=margin)
     if srdf is None:
@@ -122,7 +139,7 @@ def collision_step(robot: Robot, *, srdf: Any = None, package_paths: Iterable[st
         if at_default:
             checker = SelfCollision(robot, geometry, [p for p in checker.pairs if p not in set(at_default)],
                                     margin=margin)
-    return CollisionStep(checker)
+    return CollisionStep(checker, roots)
 
 
 def _verdicts(problem: IKProblem, candidates: Candidates) -> tuple[np.ndarray, np.ndarray]:
