@@ -431,6 +431,8 @@
     <axis xyz="1 0 0"/>
     <limit lower="-0.2" upper="1" effort="2" velocity="3"/>
   </joint>
+  <!-- the thumb's base sits in the palm's box at rest: the palm and the thumb touch by design -->
+  <!-- robokin: disable=CO01 -->
   <link name="thumb_metacarpal">
     <inertial>
       <origin xyz="0 0 0.0225" rpy="0 0 0"/>
@@ -453,6 +455,8 @@
     <axis xyz="0 1 0"/>
     <limit lower="-0.1" upper="1" effort="2" velocity="3"/>
   </joint>
+  <!-- the thumb's base sits in the palm's box at rest: the palm and the thumb touch by design -->
+  <!-- robokin: disable=CO01 -->
   <link name="thumb_proximal">
     <inertial>
       <origin xyz="0 0 0.016" rpy="0 0 0"/>

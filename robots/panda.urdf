@@ -238,6 +238,8 @@
     <limit lower="-2.8973" upper="2.8973" effort="12.0" velocity="2.61"/>
   </joint>
 
+  <!-- panda_link7 touches panda_link5 at the zero configuration, as Franka's own SRDF says (reason Default) -->
+  <!-- robokin: disable=CO01 -->
   <link name="panda_link7">
     <inertial>
       <origin xyz="0 0 0.05" rpy="0 0 0"/>

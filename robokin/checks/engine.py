@@ -244,7 +244,8 @@ _Loaded = tuple[Any, list[Any], Exception | None]
 
 def _check_file(path: str, settings: _Settings, all_: Sequence[type[Rule]], package_paths: Sequence[str],
                 xacro_args: Mapping[str, str] | None, loaded: _Loaded | None = None,
-                name: Any = None, fctx: FixContext | None = None, density: float | None = None
+                name: Any = None, fctx: FixContext | None = None, density: float | None = None,
+                srdf: str | None = None
                 ) -> tuple[FileResult, dict[str, list[Diagnostic]]]:
     """The file's findings, and those that belong to files its xacro expansion came from."""
     kind = kind_of(path)
@@ -255,7 +256,7 @@ def _check_file(path: str, settings: _Settings, all_: Sequence[type[Rule]], pack
     ctx = CheckContext(path=path, kind=kind, robot=robot, text=text,
                        dh_table=(getattr(robot, "metadata", None) or {}).get("dh_table"),
                        error=error, problems=problems, package_paths=tuple(package_paths),
-                       target=settings.target, density=density)
+                       target=settings.target, density=density, srdf=srdf)
     enabled = {r.code for r in settings.rules}
     # A file that could not be read: every rule looks (cheap, there is no model) so that the
     # fallback RK03 fires only when no rule at all explains the failure.
@@ -299,7 +300,8 @@ def check_paths(paths: Iterable[str | os.PathLike[str]], *, select: Sequence[str
                 target: str | None = None, package_paths: Sequence[str | os.PathLike[str]] = (),
                 xacro_args: Mapping[str, str] | None = None,
                 config: str | os.PathLike[str] | None = None,
-                force_exclude: bool | None = None, density: float | None = None) -> CheckReport:
+                force_exclude: bool | None = None, density: float | None = None,
+                srdf: str | os.PathLike[str] | None = None) -> CheckReport:
     """Check files and folders; every problem of every file in one pass.
 
     Args:
@@ -315,6 +317,8 @@ def check_paths(paths: Iterable[str | os.PathLike[str]], *, select: Sequence[str
         force_exclude: apply ``exclude`` to files named in ``paths`` too (None: as configured).
         density: [kg/m^3] for the fixes that give a massless link a mass from its geometry
             (None: those links get no such fix).
+        srdf: the SRDF of the self-collision rules (CO01, CO04) for every file (None: each file's
+            own by the ROS layout, ``../srdf/NAME.srdf``).
 
     Raises:
         ConfigError: a path that does not exist or has nothing to check, an unknown selector or
@@ -362,7 +366,7 @@ def check_paths(paths: Iterable[str | os.PathLike[str]], *, select: Sequence[str
             if isinstance(pre, BaseException):
                 raise pre
             results[path], elsewhere = _check_file(path, settings_of[path], rules, pkgs, xacro_args, pre, name,
-                                                   fctx, density)
+                                                   fctx, density, None if srdf is None else os.fspath(srdf))
         except Exception as exc:  # noqa: BLE001 - never a traceback: the file gets RK00
             results[path], elsewhere = _internal(path, exc), {}
         for where, found in elsewhere.items():

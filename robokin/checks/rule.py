@@ -46,6 +46,8 @@ class CheckContext:
         options: the rule's options (defaults merged with configuration).
         target: the consumer whose severities apply (``mujoco``, ``gazebo``, ...) or None.
         density: ``--density`` [kg/m^3] for fixes that must invent a mass (None: not given).
+        srdf: the SRDF given with ``--srdf`` (None: the self-collision rules look for one by the
+            ROS layout, ``../srdf/NAME.srdf``).
     """
 
     path: str
@@ -59,6 +61,7 @@ class CheckContext:
     options: dict[str, Any] = field(default_factory=dict)
     target: str | None = None
     density: float | None = None
+    srdf: str | None = None
 
 
 class Rule:

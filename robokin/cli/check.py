@@ -73,6 +73,9 @@ def check(
     density: Annotated[float | None, typer.Option(
         "--density", help="[kg/m^3] for fixes that give a massless link a mass from its geometry (no default).",
         show_default=False)] = None,
+    srdf: Annotated[Path | None, typer.Option(
+        "--srdf", help="The SRDF of the self-collision rules CO01 and CO04 (default: ../srdf/NAME.srdf beside "
+                       "each URDF).")] = None,
 ) -> None:
     """Check robot descriptions: every problem of every file in one pass.
 
@@ -93,7 +96,8 @@ def check(
             [str(p) for p in paths], select=_codes(select), ignore=_codes(ignore), strict=strict,
             target=target.value if target else None,
             package_paths=tuple(str(p) for p in package_path or ()),
-            xacro_args=parse_xacro_args(arg), config=config, force_exclude=force_exclude, density=density)
+            xacro_args=parse_xacro_args(arg), config=config, force_exclude=force_exclude, density=density,
+            srdf=None if srdf is None else str(srdf))
 
     if diff:
         from ..checks.fixes.run import diff_run
@@ -117,6 +121,7 @@ def check(
         report = run()
     for note in report.notes:
         typer.echo(f"robokin: warning: {printable(note)}", err=True)
+    _collision_note(_codes(select))
     fmt = _auto_format(format)
     if fmt is CheckFormat.text:
         from ._check_text import render_text
@@ -127,6 +132,21 @@ def check(
         sys.stdout.write(format_report(report, fmt.value))
         sys.stdout.flush()
     raise typer.Exit(report.exit_code)
+
+
+def _collision_note(select: list[str] | None) -> None:
+    """A self-collision rule skipped for want of coal: an error when --select named it, else a note."""
+    from ..checks.rules._collision import missing_extra_note
+
+    note = missing_extra_note()
+    if note is None:
+        return
+    if any(c.upper() in ("CO", "CO01", "CO04", "COLLISION-AT-DEFAULT", "SRDF-DISABLED-PAIR-COLLIDES")
+           for c in select or ()):
+        from ..errors import MissingDependencyError
+
+        raise MissingDependencyError("coal", "collision", "--select " + ",".join(select or ()))
+    typer.echo(f"robokin: note: {note}", err=True)
 
 
 def register(app: typer.Typer) -> None:
