@@ -122,6 +122,23 @@ class SelfCollision:
         hits = self.collisions(np.asarray(q, dtype=float).reshape(-1))
         return [p for p, hit in zip(self.pairs, hits) if hit]
 
+    def clearances(self, q: Any) -> np.ndarray:
+        """The distance between the links of each pair at one configuration q (dof,), shape (P,) [m]
+        (coal's exact distance between their closest shapes; 0 or less where they touch)."""
+        lib = self._lib
+        Q = np.atleast_2d(as_configuration(self.robot.compiled, q))[:1]
+        T = self.shape_poses(Q)[0]
+        sp, shapes = self._sp, self._shapes
+        out = np.full(len(self.pairs), np.inf)
+        request, result = lib.DistanceRequest(), lib.DistanceResult()
+        for k in range(len(sp.a)):
+            i, j = sp.a[k], sp.b[k]
+            result.clear()
+            d = lib.distance(shapes[i].geometry, _transform(lib, T[i]), shapes[j].geometry, _transform(lib, T[j]),
+                             request, result)
+            out[sp.owner[k]] = min(out[sp.owner[k]], float(d))
+        return out
+
     def is_free(self, q: Any) -> np.ndarray | bool:
         """True where no checked pair collides: q (dof,) -> bool; (N, dof) -> (N,) bool."""
         hits = self.collisions(q)

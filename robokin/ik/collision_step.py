@@ -201,3 +201,35 @@ def restart_colliding(problem: IKProblem, backend: Backend, candidates: Candidat
         restarts[need] += found.restarts + 1
         candidates = Candidates(x, iterations, restarts, None, candidates.notes)
     return candidates
+
+
+def search_without_collision(robot: Robot, avoid: list[Any], search: Any, found: Any, key: int, q_seed: np.ndarray,
+                             variables: np.ndarray, bounds: tuple[np.ndarray, np.ndarray], deadline: float
+                             ) -> tuple[Any, Any]:
+    """The bio backend's ``avoid_self_collision``: run ``search(key, start)`` again, from a random
+    start within ``bounds`` and a new key, while its answer has a checked pair closer than the
+    largest margin asked (up to :data:`ROUNDS` times, and while time is left); return (the answer
+    kept, a function q -> shortfall [m])."""
+    goal = max(avoid, key=lambda g: g.margin)
+    step = collision_step(robot, srdf=goal.srdf, package_paths=goal.package_paths, margin=goal.margin)
+
+    def shortfall(q: np.ndarray) -> float:
+        clear = step.checker.clearances(q)
+        return float(max(0.0, goal.margin - clear.min())) if len(clear) else 0.0
+
+    def full(x: Any) -> np.ndarray:
+        q = q_seed.copy()
+        q[variables] = np.asarray(x, dtype=float)
+        return q
+
+    best, best_short = found, shortfall(full(found.x))
+    for round_ in range(1, ROUNDS + 1):
+        if (best.feasible and best_short <= 0.0) or time.perf_counter() > deadline:
+            break
+        rng = np.random.default_rng([int(key) & ((1 << 63) - 1), round_])
+        lo, hi = bounds
+        again = search((key * 1_000_003 + round_) % (1 << 62), lo + (hi - lo) * rng.random(len(lo)))
+        short = shortfall(full(again.x))
+        if (again.feasible, -short) > (best.feasible, -best_short):
+            best, best_short = again, short
+    return best, shortfall

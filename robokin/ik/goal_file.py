@@ -59,6 +59,7 @@ GOAL_KEYS = {
     "look_at": {*_COMMON, "axis", "target", "tol_rot"},
     "minimal_displacement": {"weight", "reference"},
     "joint_centre": {"weight"},
+    "avoid_self_collision": {"margin"},
     "manipulability": {*_COMMON},
 }
 _NEEDS = {"pose": ("link", "xyz"), "position": ("link", "xyz"), "orientation": ("link",),
@@ -204,6 +205,8 @@ def _goal(item: Any, r: _Reader, cr: CompiledRobot | None) -> Goal:
             return G.MinimalDisplacement(_reference(item.get("reference"), r, cr), **common)
         if kind == "joint_centre":
             return G.JointCentre(**common)
+        if kind == "avoid_self_collision":
+            return G.AvoidSelfCollision(r.number(item["margin"], "margin") if "margin" in item else 0.0)
         return G.Manipulability(link, **common)  # type: ignore[arg-type]
     except ModelError as exc:
         raise r.fail(str(exc)) from None

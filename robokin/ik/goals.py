@@ -18,6 +18,11 @@ Joint-space goals (over the problem's variables):
     MinimalDisplacement(reference)     stay near a reference configuration (default: the seed);
     JointCentre()                      stay away from the limits: (q - centre) / half range;
     Manipulability(link)               stay away from singular configurations of ``link``'s chain.
+
+Whole-robot goals:
+
+    AvoidSelfCollision(margin)         no two links (bar the adjacent ones and those the SRDF
+                                       disables) closer than ``margin`` [m]; needs robokin[collision].
 """
 
 from __future__ import annotations
@@ -31,7 +36,7 @@ import numpy as np
 from ..errors import ModelError
 
 __all__ = ["Goal", "Pose", "Position", "Orientation", "Direction", "LookAt", "MinimalDisplacement", "JointCentre",
-           "Manipulability", "SPATIAL", "DEFAULT_TOL_POS", "DEFAULT_TOL_ROT"]
+           "Manipulability", "AvoidSelfCollision", "SPATIAL", "DEFAULT_TOL_POS", "DEFAULT_TOL_ROT"]
 
 #: default tolerances of the spatial goals [m], [rad]
 DEFAULT_TOL_POS = 1e-6
@@ -250,6 +255,39 @@ class Manipulability(Goal):
         object.__setattr__(self, "link", link)
         object.__setattr__(self, "weight", _check_weight(weight))
         object.__setattr__(self, "base", base)
+
+
+@dataclass(frozen=True, eq=False, init=False)
+class AvoidSelfCollision(Goal):
+    """No self-collision: every checked link pair at least ``margin`` [m] apart (0: not touching).
+
+    A hard goal: ``success`` needs it, and its error (the position entry of ``goal_errors``) is by
+    how much the closest checked pair falls short of the margin [m] (0 when it is met). The search
+    runs on the other goals; an answer that collides is searched again from new random starts (up
+    to :data:`robokin.ik.collision_step.ROUNDS` times). The pairs checked leave out the adjacent
+    ones and those ``srdf`` (an Srdf, a path, or None: the SRDF beside the robot's file) disables.
+    """
+
+    kind = "avoid_self_collision"
+    margin: float = 0.0
+    srdf: Any = None
+    package_paths: tuple[str, ...] = ()
+
+    def __init__(self, margin: float = 0.0, *, srdf: Any = None, package_paths: Any = ()) -> None:
+        m = float(margin)
+        if not (np.isfinite(m) and m >= 0):
+            raise ModelError(f"AvoidSelfCollision: margin must be a finite number >= 0 [m], not {margin!r}")
+        object.__setattr__(self, "margin", m)
+        object.__setattr__(self, "srdf", srdf)
+        object.__setattr__(self, "package_paths", tuple(str(p) for p in package_paths))
+        object.__setattr__(self, "weight", 1.0)
+
+    @property
+    def has_tolerance(self) -> bool:
+        return True
+
+    def tolerances(self) -> tuple[float | None, float | None]:
+        return 0.0, None
 
 
 #: goals about a link's pose

@@ -123,6 +123,11 @@ def solve_goals(robot: Robot, goals: Sequence[Any], *, solver: str = "auto", see
         raise ModelError(f"random_state must be >= 0, not {random_state}")
     limits = options.pop("limits", None)
     q_seed = _seed(robot, seed)
+    avoid = [g for g in goals if isinstance(g, G.AvoidSelfCollision)]
+    searched = [g for g in goals if not isinstance(g, G.AvoidSelfCollision)]
+    if not searched:
+        raise ModelError("avoid_self_collision needs another goal to search for (a pose, a position, ...)")
+    all_goals, goals = goals, searched
     variables = problem_variables(robot, goals)
     lower, upper = _bounds(robot, goals, variables, limits)
     model = GoalModel(robot, goals, variables, q_seed, lower, upper)
@@ -138,6 +143,13 @@ def solve_goals(robot: Robot, goals: Sequence[Any], *, solver: str = "auto", see
         raise ModelError(f"timeout must be a positive number, not {settings['timeout']!r}")
     found = backend.solve_goals(model, lower, upper, q_seed[variables], lo_s, hi_s, random_state=random_state,
                                 key=_key(goals, q_seed), **settings)
+    if avoid:
+        from .collision_step import search_without_collision
+
+        found, shortfall = search_without_collision(
+            robot, avoid, lambda key, start_x: backend.solve_goals(model, lower, upper, start_x, lo_s, hi_s,
+                                                                   random_state=random_state, key=key, **settings),
+            found, _key(goals, q_seed), q_seed, variables, (lo_s, hi_s), time.perf_counter() + settings["timeout"])
     # verification: wrap, limits, errors recomputed by robokin's FK
     continuous = angular & ~np.isfinite(lower) & ~np.isfinite(upper)
     x = wrap_near(np.asarray(found.x, dtype=float), q_seed[variables], continuous)
@@ -147,12 +159,18 @@ def solve_goals(robot: Robot, goals: Sequence[Any], *, solver: str = "auto", see
     q[variables] = x
     errors = model.errors(q)
     met = model.met(errors)
+    if avoid:
+        errors, met = _with_collision_goal(all_goals, goals, errors, met, shortfall(q))
+        goals = all_goals
     success = in_limits and all(m is None or m for m in met)
     r, _ = model.residuals(x[None, :])
     costs, row = [], 0
     for size in model.sizes:
         costs.append(float(np.sum(r[0, row:row + size] ** 2)))
         row += size
+    if avoid:
+        searched_costs = iter(costs)
+        costs = [0.0 if isinstance(g, G.AvoidSelfCollision) else next(searched_costs) for g in goals]
     reason = None
     if not success:
         reason = _reason(goals, errors, met, in_limits, found.generations)
@@ -160,6 +178,24 @@ def solve_goals(robot: Robot, goals: Sequence[Any], *, solver: str = "auto", see
                          time_s=time.perf_counter() - start, reason=reason, goals=tuple(goals), met=tuple(met),
                          goal_costs=np.array(costs), joint_names=cr.joint_names,
                          variables=tuple(cr.joint_names[v] for v in variables), generations=int(found.generations))
+
+
+def _with_collision_goal(all_goals: list[Any], searched: list[Any], errors: np.ndarray, met: Any,
+                        shortfall: float) -> tuple[np.ndarray, list[Any]]:
+    """Errors and verdicts of every goal, in the caller's order: the searched goals' as computed,
+    each AvoidSelfCollision goal's (shortfall [m], NaN) and whether it is 0."""
+    from .goals import AvoidSelfCollision
+
+    by_goal = {id(g): k for k, g in enumerate(searched)}
+    out_errors, out_met = np.empty((len(all_goals), 2)), []
+    for k, g in enumerate(all_goals):
+        if isinstance(g, AvoidSelfCollision):
+            out_errors[k] = (shortfall, np.nan)
+            out_met.append(shortfall <= 0.0)
+        else:
+            out_errors[k] = errors[by_goal[id(g)]]
+            out_met.append(met[by_goal[id(g)]])
+    return out_errors, out_met
 
 
 def _reason(goals: list[Any], errors: np.ndarray, met: np.ndarray, in_limits: bool, generations: int) -> str:
@@ -171,7 +207,9 @@ def _reason(goals: list[Any], errors: np.ndarray, met: np.ndarray, in_limits: bo
             pos, rot = errors[g]
             tp, tr = goal.tolerances()
             parts = []
-            if tp is not None and np.isfinite(pos) and pos > tp:
+            if goal.kind == "avoid_self_collision":
+                parts.append(f"the closest checked pair is {pos:.3g} m short of the {goal.margin:g} m margin")
+            elif tp is not None and np.isfinite(pos) and pos > tp:
                 parts.append(f"{pos:.3g} m > {tp:g} m")
             if tr is not None and np.isfinite(rot) and rot > tr:
                 parts.append(f"{rot:.3g} rad > {tr:g} rad")
