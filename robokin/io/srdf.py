@@ -162,6 +162,9 @@ def parse_srdf(data: bytes | str, path: str | None = None) -> Srdf:
 
     doc = parse_xml(data, path, max_bytes=MAX_SRDF_BYTES)
     root = doc.root
+    if doc.doctype is not None:
+        raise ParseError("the SRDF declares a DOCTYPE: robokin reads no DTD and expands no entities (remove it)",
+                         path, 1, kind="doctype")
     if root.tag != "robot":
         line, column = doc.position(root)
         raise ParseError(f"the root element is <{root.tag}>, not <robot>: not an SRDF", path, line, column, kind="root")
