@@ -86,10 +86,13 @@ def check(
     """
     from ..checks.engine import check_paths
     from ..checks.formats import format_report
+    from ..checks.rules._collision import missing_extra_note
 
     if density is not None and not (density > 0 and density < float("inf")):
         typer.echo(f"robokin: error: --density must be a positive number of kg/m^3, got {density:g}", err=True)
         raise typer.Exit(2)
+
+    missing_extra_note()   # forget what an earlier run in this process skipped
 
     def run():  # type: ignore[no-untyped-def]
         return check_paths(

@@ -22,3 +22,6 @@ def panda_meshes():
 
     robot = robokin.load(PANDA_URDF)
     return robot, collision_geometry(robot, package_paths=[DATA])
+
+
+from tests.cli.conftest import run  # noqa: E402,F401 - the CLI runner fixture

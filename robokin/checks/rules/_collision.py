@@ -23,11 +23,15 @@ class CollisionFacts:
 
 
 def missing_extra_note() -> str | None:
-    """The note for ``robokin check`` when a collision rule was skipped for want of coal, once."""
+    """The note for ``robokin check`` when a collision rule was skipped for want of coal since the
+    last call (which it forgets)."""
     if not _MISSING:
         return None
-    return (f"{', '.join(sorted(set(_MISSING)))} skipped: self-collision needs the collision extra, "
-            'pip install "robokin[collision]"')
+    codes = ", ".join(sorted(set(_MISSING)))
+    _MISSING.clear()
+    return f'{codes} skipped: self-collision needs the collision extra, pip install "robokin[collision]"'
+
+
 
 
 def collision_facts(ctx: Any, code: str) -> CollisionFacts | None:
