@@ -92,7 +92,7 @@ def _summary(m: CollisionMatrix, seconds: float, target: Path | None) -> dict[st
             "counts": {r: m.count(r) for r in ("Adjacent", "Default", "Always", "Never")},
             "disabled": [{"link1": e.link1, "link2": e.link2, "reason": e.reason, "collisions": e.collisions}
                          for e in m.disabled],
-            "enabled": [{"link1": a, "link2": b, "collisions": c} for (a, b), c in m.enabled],
+            "enabled": [{"link1": a, "link2": b, "collisions": c, "checked": k} for (a, b), c, k in m.enabled],
             "output": None if target is None else str(target), "time_s": seconds}
 
 

@@ -43,6 +43,8 @@ class CollisionShape:
             shape (8, 3) [m] (the broad phase transforms them).
         triangles: the mesh's triangle count (0 for a primitive).
         label: for messages, e.g. ``"mesh link3.stl"`` or ``"box 0.1x0.1x0.3 m"``.
+        hull: a mesh's convex hull (coal's ``ConvexBase``, qhull), or None: the mesh lies inside
+            it, so two shapes whose hulls do not touch do not touch (the checker's cheap first test).
     """
 
     link: str
@@ -53,6 +55,7 @@ class CollisionShape:
     corners: np.ndarray
     triangles: int
     label: str
+    hull: Any = None
 
 
 @dataclass(frozen=True)
@@ -131,6 +134,10 @@ def _mesh(shape: Mesh, base_dir: str, package_paths: Sequence[str], lib: Any
     bvh.addVertices(vertices)
     bvh.addTriangles(np.ascontiguousarray(loaded.faces))
     bvh.endModel()
+    try:
+        bvh.buildConvexHull(False, "Qt")
+    except Exception:  # noqa: BLE001 - a flat or degenerate mesh has no hull: the mesh test alone
+        pass
     lo, hi = vertices.min(axis=0), vertices.max(axis=0)
     corners = (lo + hi) / 2.0 + _CORNERS * (hi - lo) / 2.0
     return bvh, corners, len(loaded.faces), f"mesh {name}"
@@ -172,7 +179,8 @@ def collision_geometry(robot: Robot, *, package_paths: Sequence[str | os.PathLik
                     skipped.append(SkippedShape(link.name, index, built))
                     continue
                 bvh, corners, triangles, label = built
-                shapes.append(CollisionShape(link.name, index, "mesh", T, bvh, corners, triangles, label))
+                shapes.append(CollisionShape(link.name, index, "mesh", T, bvh, corners, triangles, label,
+                                             getattr(bvh, "convex", None)))
                 continue
             made = _primitive(shape, lib)
             if isinstance(made, str):

@@ -13,14 +13,18 @@ The other pairs collide sometimes: they are the ones a planner must check. The S
 finds "Always" pairs with rounds of 200 samples before its "Never" pass; here one pass over the
 ``samples`` configurations counts every pair's collisions, so both verdicts rest on all of them.
 
-The samples come in chunks of :data:`~robokin.collision.configurations.CHUNK`, each drawn from its
-own seeded stream, so the matrix depends on ``random_state`` and ``samples`` only, never on how
-many processes (``client``, a Dask cluster) drew them.
+A pair is settled once it has collided at least once and missed in more than ``1 - always`` of
+all the samples: it can then be neither Never nor Always, and is checked no more. The samples come
+in chunks of :data:`~robokin.collision.configurations.CHUNK`, each drawn from its own seeded
+stream, and pairs are settled between rounds of :data:`ROUND_CHUNKS` chunks, so the matrix (and
+every count) depends on ``random_state`` and ``samples`` only, never on how many processes
+(``client``, a Dask cluster) drew them.
 """
 
 from __future__ import annotations
 
 import os
+import uuid
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -37,6 +41,8 @@ __all__ = ["MatrixEntry", "CollisionMatrix", "collision_matrix", "ALWAYS"]
 
 #: the share of samples in collision from which a pair is "Always" in collision
 ALWAYS = 0.95
+#: chunks between two settlements of the pairs
+ROUND_CHUNKS = 2
 
 
 @dataclass(frozen=True)
@@ -58,7 +64,8 @@ class CollisionMatrix:
         robot: the robot's name.
         links: the links with collision geometry.
         disabled: the pairs that need no check, sorted by (link1, link2).
-        enabled: the pairs that collide sometimes, with their collision counts, sorted.
+        enabled: the pairs that collide sometimes: (pair, collisions, samples checked) sorted; a pair
+            is checked until it is settled (see the module), so its count is over those samples.
         samples, random_state: the sampling.
         skipped: collision shapes that could not be built (left out).
     """
@@ -66,7 +73,7 @@ class CollisionMatrix:
     robot: str
     links: tuple[str, ...]
     disabled: tuple[MatrixEntry, ...]
-    enabled: tuple[tuple[Pair, int], ...]
+    enabled: tuple[tuple[Pair, int, int], ...]
     samples: int
     random_state: int
     skipped: tuple[SkippedShape, ...] = ()
@@ -81,42 +88,43 @@ class CollisionMatrix:
 
 @dataclass(eq=False)
 class _Job:
-    """What a process needs to count collisions in chunks (the checker is rebuilt in a new process)."""
+    """What a process needs to count collisions in chunks (coal's objects do not travel: a new
+    process loads the geometry once per job, keyed on ``key``)."""
 
+    key: str
     robot: Robot
     package_paths: tuple[str, ...]
     base_dir: str | None
     pairs: tuple[Pair, ...]
     samples: int
     random_state: int
-    checker: SelfCollision | None = None
-
-    def __getstate__(self) -> dict[str, Any]:
-        state = dict(self.__dict__)
-        state["checker"] = None   # coal objects do not travel; a worker loads the geometry once
-        return state
-
-    def get_checker(self) -> SelfCollision:
-        if self.checker is None:
-            geometry = collision_geometry(self.robot, package_paths=self.package_paths, base_dir=self.base_dir,
-                                          links=sorted({name for p in self.pairs for name in p}))
-            self.checker = SelfCollision(self.robot, geometry, self.pairs)
-        return self.checker
 
 
-def _count_chunk(job: _Job, chunk: int) -> np.ndarray:
-    """Collisions per pair of ``job.pairs`` in sample chunk ``chunk``, shape (P,) int64."""
+#: per process: job key -> the checker of all its pairs (the geometry loaded once)
+_CHECKERS: dict[str, SelfCollision] = {}
+
+
+def _checker_of(job: _Job) -> SelfCollision:
+    found = _CHECKERS.get(job.key)
+    if found is None:
+        geometry = collision_geometry(job.robot, package_paths=job.package_paths, base_dir=job.base_dir,
+                                      links=sorted({name for p in job.pairs for name in p}))
+        found = _CHECKERS[job.key] = SelfCollision(job.robot, geometry, job.pairs)
+        while len(_CHECKERS) > 4:
+            _CHECKERS.pop(next(iter(_CHECKERS)))
+    return found
+
+
+def _count_chunk(job: _Job, task: tuple[int, tuple[int, ...]]) -> np.ndarray:
+    """Collisions of the pairs ``job.pairs[k]`` for k in ``active`` in sample chunk ``chunk``, shape
+    (len(active),) int64 in that order."""
+    chunk, active = task
     count = min(CHUNK, job.samples - chunk * CHUNK)
     Q = random_configurations(job.robot.compiled, chunk, count, job.random_state)
-    checker = job.get_checker()
-    hits = checker.collisions(Q)
-    # the checker keeps its pairs sorted: map back to the job's order
-    index = {p: k for k, p in enumerate(checker.pairs)}
-    out = np.zeros(len(job.pairs), dtype=np.int64)
-    for k, p in enumerate(job.pairs):
-        if p in index:
-            out[k] = int(hits[:, index[p]].sum())
-    return out
+    checker = _checker_of(job).subset([job.pairs[k] for k in active])
+    hits = checker.collisions(Q).sum(axis=0)
+    index = {p: k for k, p in enumerate(checker.pairs)}   # the checker keeps its pairs sorted
+    return np.array([hits[index[job.pairs[k]]] for k in active], dtype=np.int64)
 
 
 def collision_matrix(robot: Robot, *, geometry: CollisionGeometry | None = None, samples: int = 10_000,
@@ -157,26 +165,31 @@ def collision_matrix(robot: Robot, *, geometry: CollisionGeometry | None = None,
     for p in at_default:
         reasons[p] = MatrixEntry(*p, "Default")
     sampled = tuple(p for p in rest if p not in reasons)
-    job = _Job(robot, roots, base_dir, sampled, int(samples), int(random_state),
-               SelfCollision(robot, geometry, sampled))
+    job = _Job(uuid.uuid4().hex, robot, roots, base_dir, sampled, int(samples), int(random_state))
+    _CHECKERS[job.key] = SelfCollision(robot, geometry, sampled)
     counts = np.zeros(len(sampled), dtype=np.int64)
+    checked = np.zeros(len(sampled), dtype=np.int64)
     chunks = -(-int(samples) // CHUNK)
-    done = 0
-    if sampled:
-        for k, part in enumerate(map_ordered(_count_chunk, range(chunks), client=client, shared=(job,))):
-            counts += part
-            done = min(int(samples), (k + 1) * CHUNK)
+    active = tuple(range(len(sampled)))
+    try:
+        for first in range(0, chunks, ROUND_CHUNKS):
+            tasks = [(c, active) for c in range(first, min(chunks, first + ROUND_CHUNKS))] if active else []
+            for (chunk, _), part in zip(tasks, map_ordered(_count_chunk, tasks, client=client, shared=(job,))):
+                counts[list(active)] += part
+                checked[list(active)] += min(CHUNK, int(samples) - chunk * CHUNK)
+            misses = checked - counts
+            active = tuple(k for k in active if not (counts[k] > 0 and misses[k] > (1.0 - always) * samples))
             if progress is not None:
-                progress(done, int(samples))
-    elif progress is not None:
-        progress(int(samples), int(samples))
+                progress(min(int(samples), (first + ROUND_CHUNKS) * CHUNK), int(samples))
+    finally:
+        _CHECKERS.pop(job.key, None)
     enabled = []
-    for p, n in zip(sampled, counts.tolist()):
+    for p, n, m in zip(sampled, counts.tolist(), checked.tolist()):
         if n == 0:
             reasons[p] = MatrixEntry(*p, "Never", 0)
         elif n >= always * samples:
             reasons[p] = MatrixEntry(*p, "Always", n)
         else:
-            enabled.append((p, n))
+            enabled.append((p, n, m))
     return CollisionMatrix(robot.name or "", links, tuple(reasons[p] for p in sorted(reasons)), tuple(enabled),
                            int(samples), int(random_state), geometry.skipped)

@@ -57,8 +57,9 @@ def test_reasons_on_a_robot_built_for_them(crafted):
     assert reasons[("hand", "roof")] == "Default"
     assert reasons[("bead", "walls")] == "Always"
     assert reasons[("far", "hand")] == "Never" and reasons[("arm", "roof")] == "Never"
-    enabled = dict(m.enabled)
-    assert ("hand", "post") in enabled and 0 < enabled[("hand", "post")] < 0.95 * 2000
+    enabled = {p: (n, k) for p, n, k in m.enabled}
+    n, k = enabled[("hand", "post")]
+    assert 0 < n < k and k - n > 0.05 * 2000   # settled: checked until it could be neither Never nor Always
 
 
 def test_always_from_the_share_of_samples(crafted):
@@ -67,7 +68,7 @@ def test_always_from_the_share_of_samples(crafted):
     m = collision_matrix(crafted, samples=1000, random_state=0, always=0.01)
     assert m.reasons()[("hand", "post")] == "Always"
     strict = collision_matrix(crafted, samples=1000, random_state=0, always=0.99)
-    assert ("bead", "walls") in dict(strict.enabled)
+    assert ("bead", "walls") in {p for p, _, _ in strict.enabled}
 
 
 def test_reproducible_and_seeded(crafted):
@@ -75,7 +76,7 @@ def test_reproducible_and_seeded(crafted):
     b = collision_matrix(crafted, samples=1500, random_state=5)
     c = collision_matrix(crafted, samples=1500, random_state=6)
     assert a == b
-    assert dict(a.enabled) != dict(c.enabled)   # other samples: other counts
+    assert a.enabled != c.enabled   # other samples: other counts
 
 
 def test_bad_counts_are_refused(crafted):
