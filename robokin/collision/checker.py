@@ -111,8 +111,10 @@ class SelfCollision:
 
     # -- queries ---------------------------------------------------------------------------------
 
-    def collisions(self, q: Any) -> np.ndarray:
-        """Which pairs collide: q (dof,) -> (P,) bool; q (N, dof) -> (N, P) bool, P = len(pairs)."""
+    def collisions(self, q: Any, *, first: bool = False) -> np.ndarray:
+        """Which pairs collide: q (dof,) -> (P,) bool; q (N, dof) -> (N, P) bool, P = len(pairs).
+        With ``first``, a configuration's check stops at its first colliding pair (in the order of
+        ``pairs``): a row then holds at most one True."""
         cr = self.robot.compiled
         Q = as_configuration(cr, q)
         single = Q.ndim == 1
@@ -120,7 +122,7 @@ class SelfCollision:
         out = np.zeros((len(Q), len(self.pairs)), dtype=bool)
         if self.pairs:
             for start in range(0, len(Q), PAIR_CHUNK):
-                out[start:start + PAIR_CHUNK] = self._chunk(Q[start:start + PAIR_CHUNK])
+                out[start:start + PAIR_CHUNK] = self._chunk(Q[start:start + PAIR_CHUNK], first)
         return out[0] if single else out
 
     def colliding_pairs(self, q: Any) -> list[Pair]:
@@ -168,7 +170,7 @@ class SelfCollision:
         """The checked shapes (those of the links of ``pairs``)."""
         return self._shapes
 
-    def _chunk(self, Q: np.ndarray) -> np.ndarray:
+    def _chunk(self, Q: np.ndarray, first: bool = False) -> np.ndarray:
         T = self.shape_poses(Q)
         sp = self._sp
         hit = np.zeros((len(Q), len(self.pairs)), dtype=bool)
@@ -177,9 +179,10 @@ class SelfCollision:
         near = np.all((lo[:, sp.a] <= hi[:, sp.b] + grow) & (lo[:, sp.b] <= hi[:, sp.a] + grow), axis=2)  # (N, S)
         lib, shapes, request, result = self._lib, self._shapes, self._request, self._result
         transforms: dict[tuple[int, int], Any] = {}
+        done = np.zeros(len(Q), dtype=bool)
         for n, k in zip(*np.nonzero(near)):
             owner = sp.owner[k]
-            if hit[n, owner]:
+            if hit[n, owner] or done[n]:
                 continue
             i, j = sp.a[k], sp.b[k]
             ti = transforms.get((n, i)) or transforms.setdefault((n, i), _transform(lib, T[n, i]))
@@ -192,6 +195,7 @@ class SelfCollision:
             result.clear()
             if lib.collide(si.geometry, ti, sj.geometry, tj, request, result):
                 hit[n, owner] = True
+                done[n] = first
         return hit
 
     def _boxes(self, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

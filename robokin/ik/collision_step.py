@@ -70,7 +70,7 @@ class CollisionStep:
         keys = [row.tobytes() for row in np.ascontiguousarray(Q, dtype=float)]
         todo = [k for k, key in enumerate(keys) if key not in self._memo]
         if todo:
-            hits = self.checker.collisions(Q[todo])
+            hits = self.checker.collisions(Q[todo], first=True)
             self.checked += len(todo)
             for k, row in zip(todo, hits):
                 first = int(np.argmax(row)) if row.any() else -1
