@@ -62,7 +62,8 @@ def _collision_step(problem: IKProblem, x: np.ndarray, owner: np.ndarray, ok: np
     return ok, {t: reason_of(r) for t, r in rejected.items()}
 
 
-def _assemble_single(problem: IKProblem, candidates: Candidates, solver: str, start: float) -> IKResult:
+def _assemble_single(problem: IKProblem, candidates: Candidates, solver: str, start: float,
+                     explain: bool = True) -> IKResult:
     """assemble() for one target whose candidates are all present: the same rules on 1-D arrays."""
     K = candidates.x.shape[1]
     x, in_limits, pos, rot, ok = verify(problem, candidates.x[0], np.zeros(K, dtype=np.int64))
@@ -84,7 +85,7 @@ def _assemble_single(problem: IKProblem, candidates: Candidates, solver: str, st
         q[problem.chain.variables] = np.clip(seed, problem.lower, problem.upper)
         _, _, p0, r0, _ = verify(problem, q[problem.chain.variables][None, :], np.zeros(1, dtype=np.int64))
         chosen = (float(p0[0]), float(r0[0]))
-    reason = None if success else _reason(problem, 0, True, bool(in_limits.any()), chosen[0], chosen[1],
+    reason = None if success or not explain else _reason(problem, 0, True, bool(in_limits.any()), chosen[0], chosen[1],
                                           int(candidates.restarts[0]),
                                           collided.get(0) or (candidates.notes[0] if candidates.notes else None))
     sols = np.repeat(problem.seed[:1], count, axis=0)
@@ -100,11 +101,13 @@ def _assemble_single(problem: IKProblem, candidates: Candidates, solver: str, st
                     position_only=problem.position_only)
 
 
-def assemble(problem: IKProblem, candidates: Candidates, solver: str, start: float) -> IKResult | IKBatchResult:
-    """Verify the candidates (robokin's FK, limits, tolerances) and build the result."""
+def assemble(problem: IKProblem, candidates: Candidates, solver: str, start: float, explain: bool = True
+             ) -> IKResult | IKBatchResult:
+    """Verify the candidates (robokin's FK, limits, tolerances) and build the result; without
+    ``explain`` a failed target's ``reason`` is left None (the collision step assembles again)."""
     N, K, n = candidates.x.shape
     if N == 1 and not problem.batched and not np.isnan(candidates.x).any():
-        return _assemble_single(problem, candidates, solver, start)
+        return _assemble_single(problem, candidates, solver, start, explain)
     flat = candidates.x.reshape(N * K, n)
     present = ~np.any(np.isnan(flat), axis=1) if n else np.ones(N * K, dtype=bool)
     x = np.zeros((N * K, n))
@@ -142,7 +145,7 @@ def assemble(problem: IKProblem, candidates: Candidates, solver: str, start: flo
         missing = np.flatnonzero(~has)
         _, _, chosen_pos[missing], chosen_rot[missing], _ = verify(problem, chosen_x[missing], missing)
     reasons: list[str | None] = [None] * N
-    for i in np.flatnonzero(~success):
+    for i in np.flatnonzero(~success) if explain else ():
         reasons[i] = _reason(problem, int(i), bool(present[i].any()), bool(in_limits[i].any()),
                              float(chosen_pos[i]), float(chosen_rot[i]), int(candidates.restarts[i]),
                              collided.get(int(i)) or (candidates.notes[i] if candidates.notes else None))

@@ -8,11 +8,12 @@ collision geometry less the adjacent ones and the pairs the SRDF disables; witho
 the pairs already in collision at the default configuration (the Setup Assistant's "Default"),
 which are part of the design rather than a collision.
 
-A numeric backend returns the first attempt that converged; when that answer collides,
-:func:`restart_colliding` runs the backend again for those targets only, from new seeds (random
-configurations within the limits, drawn from the target's key and the round), up to
-:data:`ROUNDS` times, and adds what it finds to the candidates. Verdicts are kept per candidate,
-so the final assembly checks nothing twice.
+A numeric backend returns the first attempt that converged; when the result has targets without a
+solution whose answers collided, :func:`restart_colliding` runs the backend again for those
+targets only, from new seeds (random configurations within the limits, drawn from the target's key
+and the round), up to :data:`ROUNDS` times, adds what it finds to the candidates, and the result
+is assembled again. A target whose answer is free costs one check; verdicts are kept per
+configuration, so no configuration is checked twice.
 """
 
 from __future__ import annotations
@@ -142,49 +143,59 @@ def collision_step(robot: Robot, *, srdf: Any = None, package_paths: Iterable[st
     return CollisionStep(checker, roots)
 
 
-def _verdicts(problem: IKProblem, candidates: Candidates) -> tuple[np.ndarray, np.ndarray]:
-    """(some candidate is a collision-free solution, some solution collides), shape (N,) each."""
+def _verdicts(problem: IKProblem, candidates: Candidates, targets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """For the targets ``targets``: (some candidate is a collision-free solution, some solution
+    collides), shape (len(targets),) each."""
     from .verify import verify
 
-    N, K, n = candidates.x.shape
-    flat = candidates.x.reshape(N * K, n)
-    present = ~np.any(np.isnan(flat), axis=1) if n else np.ones(N * K, dtype=bool)
-    owner = np.repeat(np.arange(N), K)
-    free = np.zeros(N, dtype=bool)
-    collided = np.zeros(N, dtype=bool)
-    if not present.any():
-        return free, collided
-    x, _, _, _, ok = verify(problem, flat[present], owner[present])
-    kept, rejected = problem.collision.reject(problem, x, owner[present], ok)
-    free[np.unique(owner[present][kept])] = True
-    collided[list(rejected)] = True
+    _, K, n = candidates.x.shape
+    flat = candidates.x[targets].reshape(len(targets) * K, n)
+    owner = np.repeat(targets, K)
+    present = ~np.any(np.isnan(flat), axis=1) if n else np.ones(len(flat), dtype=bool)
+    free = np.zeros(len(targets), dtype=bool)
+    collided = np.zeros(len(targets), dtype=bool)
+    if present.any():
+        x, _, _, _, ok = verify(problem, flat[present], owner[present])
+        kept, rejected = problem.collision.reject(problem, x, owner[present], ok)
+        row = {int(t): r for r, t in enumerate(targets)}
+        free[[row[int(t)] for t in np.unique(owner[present][kept])]] = True
+        collided[[row[t] for t in rejected]] = True
     return free, collided
 
 
+#: attempt numbers the restart rounds draw their seeds from (the backends' attempts never reach them)
+_ROUND_ATTEMPT = 1 << 40
+
+
 def _round_seeds(problem: IKProblem, targets: np.ndarray, round_: int) -> np.ndarray:
-    """Full seeds for a restart round: the chain at a random point within the limits (from the
-    target's key, the random state and the round), the rest as the original seed."""
+    """Full seeds for a restart round: the chain at a random point within the limits (the same
+    counter-based draws as the backends' restarts, keyed on the target, the random state and the
+    round), the rest as the original seed."""
     lo, hi = problem.sample_bounds()
     seeds = problem.seed[targets].copy()
-    keys = problem.target_keys[targets]
-    for row, key in enumerate(keys.tolist()):
-        rng = np.random.default_rng([problem.random_state, round_, int(key) & ((1 << 63) - 1)])
-        u = rng.random(problem.chain.n)
-        seeds[row, problem.chain.variables] = np.where(lo < hi, lo + (hi - lo) * u,
-                                                       seeds[row, problem.chain.variables])
+    n = problem.chain.n
+    for row, key in enumerate(problem.target_keys[targets].tolist()):
+        u = np.array([problem.kernels.call("robokin.ik._kernel", "uniform01", problem.random_state, key,
+                                           _ROUND_ATTEMPT + round_, k) for k in range(n)])
+        seeds[row, problem.chain.variables] = np.where(lo < hi, lo + (hi - lo) * u, seeds[row, problem.chain.variables])
     return seeds
 
 
-def restart_colliding(problem: IKProblem, backend: Backend, candidates: Candidates) -> Candidates:
-    """Run ``backend`` again for the targets whose answers all collide (see the module)."""
+def restart_colliding(problem: IKProblem, backend: Backend, candidates: Candidates, failed: np.ndarray
+                      ) -> Candidates | None:
+    """Run ``backend`` again for the targets of ``failed`` (indices) whose answers all collide (see
+    the module); the candidates with what the rounds found, or None when no target collided."""
     from .backend import Candidates
 
-    if problem.all_solutions or backend.kind != "numeric":
-        return candidates
-    deadline = time.perf_counter() + problem.timeout * max(1, problem.n_targets / 2)
+    if problem.all_solutions or backend.kind != "numeric" or not len(failed):
+        return None
+    free, collided = _verdicts(problem, candidates, failed)
+    if not collided.any():
+        return None
+    deadline = time.perf_counter() + problem.timeout * max(1, len(failed) / 2)
+    problem.kernels.escalate()   # the search outgrew a quick answer: the rounds run compiled
     for round_ in range(1, ROUNDS + 1):
-        free, collided = _verdicts(problem, candidates)
-        need = np.flatnonzero(collided & ~free)
+        need = failed[collided & ~free]
         if not len(need) or time.perf_counter() > deadline:
             break
         sub = dataclasses.replace(
@@ -200,6 +211,7 @@ def restart_colliding(problem: IKProblem, backend: Backend, candidates: Candidat
         iterations[need] += found.iterations
         restarts[need] += found.restarts + 1
         candidates = Candidates(x, iterations, restarts, None, candidates.notes)
+        free, collided = _verdicts(problem, candidates, failed)
     return candidates
 
 

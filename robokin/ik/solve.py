@@ -102,8 +102,14 @@ def ik(robot: Robot, target: Any = None, *, tip: str | None = None, base: str | 
                             all_solutions=all_solutions, collision=step, **options)
     name, backend = select_backend(solver, problem)
     candidates = backend.solve(problem)
+    result = assemble(problem, candidates, name, start, explain=step is None)
     if step is not None:
+        import numpy as np
+
         from .collision_step import restart_colliding
 
-        candidates = restart_colliding(problem, backend, candidates)
-    return assemble(problem, candidates, name, start)
+        failed = np.flatnonzero(~np.atleast_1d(result.success))
+        if len(failed):   # restart where the answers collided; then the result with its reasons
+            again = restart_colliding(problem, backend, candidates, failed)
+            result = assemble(problem, candidates if again is None else again, name, start)
+    return result

@@ -51,7 +51,8 @@ class SrdfGroup:
 
 @dataclass(frozen=True)
 class GroupState:
-    """A ``<group_state>``: joint name -> its values (one for a 1-dof joint) [rad, m]."""
+    """A ``<group_state>``: joint name -> its values (one for a 1-dof joint) [rad, m]; ``group`` is
+    "" where the file names none (example-robot-data's z1.srdf)."""
 
     name: str
     group: str
@@ -186,7 +187,7 @@ def parse_srdf(data: bytes | str, path: str | None = None) -> Srdf:
         elif el.tag == "group_state":
             values = tuple((_required(doc, k, "name", path), _values(doc, k, path))
                            for k in el if isinstance(k.tag, str) and k.tag == "joint")
-            states.append(GroupState(_required(doc, el, "name", path), _required(doc, el, "group", path), values,
+            states.append(GroupState(_required(doc, el, "name", path), (el.get("group") or "").strip(), values,
                                      line))
         elif el.tag == "end_effector":
             parent_group = el.get("parent_group")

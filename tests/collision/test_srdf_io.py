@@ -129,3 +129,9 @@ def test_found_by_the_ros_layout(tmp_path):
     (tmp_path / "pkg" / "srdf" / "arm.srdf").write_text("<robot/>")
     assert find_srdf(urdf) is not None and find_srdf(urdf).endswith("arm.srdf")
     assert find_srdf(PANDA_URDF) is not None
+
+
+def test_a_group_state_without_group_is_read():
+    """example-robot-data's z1.srdf writes <group_state name="home"> with no group."""
+    s = parse_srdf('<robot name="z1"><group_state name="home"><joint name="j" value="0."/></group_state></robot>')
+    assert s.state("home").group == "" and s.state("home").values == (("j", (0.0,)),)
