@@ -95,7 +95,7 @@ def test_meshes_come_through_the_worker(tmp_path, monkeypatch):
       <link name="b"><collision><geometry><sphere radius="0.05"/></geometry></collision></link></robot>""")
     asked = []
     real_ask = mg._pool.ask
-    monkeypatch.setattr(mg._pool, "ask", lambda real, request: asked.append(request) or real_ask(real, request))
+    monkeypatch.setattr(mg._pool, "ask", lambda real, *a, request=None, **k: asked.append(request) or real_ask(real, *a, request=request, **k))
     mg._memo.clear()
     robot = robokin.load(urdf)
     geometry = collision_geometry(robot)
