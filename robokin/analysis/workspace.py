@@ -260,12 +260,10 @@ def workspace(robot: Robot, tip: str, *, base: str | None = None, samples: int |
     tasks = _tasks(chunk_count(samples, spec.chunk_size))
     parts = map_ordered(run_chunks, tasks, client=client, shared=(robot, spec)) if collision_free is None else \
         map_ordered(run_free_chunks, tasks, client=client, shared=(robot, spec, collision_free))
-    drawn = 0
-    for task, part in zip(tasks, parts):
+    for done, part in enumerate(parts, 1):   # every task but the last holds CHUNKS_PER_TASK chunks
         total.merge(part)
-        drawn = min(samples, drawn + len(task) * spec.chunk_size)
         if progress is not None:
-            progress("samples", drawn, samples)
+            progress("samples", min(samples, done * CHUNKS_PER_TASK * spec.chunk_size), samples)
 
     occupied = total.counts > 0
     colliding = None if collision_free is None else samples - int(total.samples)

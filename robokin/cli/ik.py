@@ -100,6 +100,8 @@ def ik(
                                  "adjacent links, are not checked); needs robokin[collision].")] = False,
     group: Annotated[str | None, typer.Option(
         "--group", help="Take --base and --tip from this SRDF group (its chain, or the chain of its joints).")] = None,
+    state: Annotated[str | None, typer.Option(
+        "--state", help="Seed from this SRDF group state (the joints it does not name at 0).")] = None,
     srdf: SrdfOpt = None,
     format: Annotated[IkFormat, typer.Option("--format", "-f")] = IkFormat.text,
     package_path: PackagePathOpt = None,
@@ -133,6 +135,14 @@ def ik(
     seed_values = None if seed is None else [v for item in seed for v in _vector(item, "--seed") or []]
     given, seed_values = distribute_extras(given, seed_values, chain.n, list(ctx.args))
     q_seed = seed_vector(cr, chain.names, seed_values, deg, strict)
+    if state is not None:
+        if q_seed is not None:
+            raise UsageError("give the seed either with --seed or with --state, not both")
+        from ..io.srdf_groups import srdf_for, state_configuration
+
+        found = srdf_for(file, srdf, needed_for=f"--state {state}")
+        assert found is not None
+        q_seed = state_configuration(robot, found, state)
     if given["--pose"] is not None:
         report_notes(angle_notes(given["--pose"][3:], "--pose roll, pitch, yaw", deg=deg), strict=strict)
     options: dict[str, Any] = dict(tol_pos=tol_pos, tol_rot=tol_rot, random_state=random_state)

@@ -246,3 +246,19 @@ def test_workspace_collision_free_drops_the_colliding_samples(run):
     assert data["colliding_samples"] == ws.colliding_samples > 0
     plain = W.workspace(robot, "panda_link8", samples=4000)
     assert int(plain.counts.sum()) - int(ws.counts.sum()) == ws.colliding_samples
+
+
+def test_ik_state_seeds_the_search(run):
+    """--state gives the seed: a target at the state's own pose is solved at the state, 0 iterations."""
+    from robokin.io.srdf_groups import state_configuration
+
+    robot = robokin.load(PANDA_URDF)
+    q = state_configuration(robot, read_srdf(PANDA_SRDF), "default")
+    T = robot.fk(q, link="panda_link7")
+    matrix = " ".join(repr(float(v)) for v in T.reshape(-1))
+    r = run("ik", PANDA_URDF, "--group", "arm", "--state", "default", "--matrix", matrix, "-f", "json")
+    assert r.exit_code == 0, r.stderr
+    assert r.json()["iterations"] == 0
+    assert r.json()["solutions"][0]["joints"]["panda_joint4"] == pytest.approx(-2.35619, abs=1e-9)
+    r = run("ik", PANDA_URDF, "--group", "arm", "--state", "default", "--seed", "0 0 0 0 0 0 0", "--matrix", matrix)
+    assert r.exit_code == 2 and "not both" in r.stderr
