@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from ..kinematics.fk import as_configuration, fk
+from ..kinematics.fk import as_configuration, link_poses
 from ..model import Robot
 from ._coal import coal
 from .adjacency import Pair, adjacent_pairs, pair
@@ -83,6 +83,8 @@ class SelfCollision:
         self._shapes = tuple(geometry.shapes[i] for i in used)
         self._links = sorted({s.link for s in self._shapes})
         self._link_of = np.array([self._links.index(s.link) for s in self._shapes], dtype=np.int64)
+        names = robot.compiled.link_names
+        self._link_index = tuple(names.index(link) for link in self._links)
         self._T_link_shape = np.stack([s.T_link_shape for s in self._shapes]) if used else np.zeros((0, 4, 4))
         corners = np.stack([s.corners for s in self._shapes]) if used else np.zeros((0, 8, 3))
         self._center = 0.5 * (corners.max(axis=1) + corners.min(axis=1))   # (U, 3) in each shape's frame
@@ -158,12 +160,12 @@ class SelfCollision:
         """T_root_shape of every checked shape, shape (N, U, 4, 4), in the order of ``shapes``."""
         if not self._links:
             return np.zeros((len(Q), 0, 4, 4))
-        single = len(Q) == 1   # one configuration: the single-configuration code (the batch code costs more)
-        q = Q[0] if single else Q
-        poses = fk(self.robot, q, link=None) if len(self._links) > 1 else {
-            self._links[0]: fk(self.robot, q, link=self._links[0])}
-        links = np.stack([poses[name] for name in self._links], axis=-3)       # (N, L, 4, 4) or (L, 4, 4)
-        return (links[..., self._link_of, :, :] @ self._T_link_shape).reshape(len(Q), -1, 4, 4)
+        cr = self.robot.compiled
+        if len(Q) == 1:   # one configuration: the single-configuration code (the batch code costs more)
+            links = link_poses(cr, Q[0], self._link_index)[None]                   # (1, L, 4, 4)
+        else:
+            links = link_poses(cr, Q, self._link_index).transpose(1, 0, 2, 3)     # (N, L, 4, 4)
+        return links[:, self._link_of] @ self._T_link_shape
 
     @property
     def shapes(self) -> tuple:
@@ -174,17 +176,21 @@ class SelfCollision:
         T = self.shape_poses(Q)
         sp = self._sp
         hit = np.zeros((len(Q), len(self.pairs)), dtype=bool)
-        lo, hi = self._boxes(T)
-        grow = self.margin
-        near = np.all((lo[:, sp.a] <= hi[:, sp.b] + grow) & (lo[:, sp.b] <= hi[:, sp.a] + grow), axis=2)  # (N, S)
+        box = self._boxes(T)
+        A, B = box[:, sp.a], box[:, sp.b]                                   # (N, S, 6) each
+        if self.margin:
+            A = A + self.margin * np.array([-1.0, -1.0, -1.0, 1.0, 1.0, 1.0])   # A grown by the margin
+        near = ((A[..., :3] <= B[..., 3:]) & (B[..., :3] <= A[..., 3:])).all(axis=2)   # (N, S)
         lib, shapes, request, result = self._lib, self._shapes, self._request, self._result
         transforms: dict[tuple[int, int], Any] = {}
         done = np.zeros(len(Q), dtype=bool)
-        for n, k in zip(*np.nonzero(near)):
-            owner = sp.owner[k]
-            if hit[n, owner] or done[n]:
+        owners, first_shape, second_shape = sp.owner.tolist(), sp.a.tolist(), sp.b.tolist()
+        rows, cols = np.nonzero(near)
+        for n, k in zip(rows.tolist(), cols.tolist()):
+            owner = owners[k]
+            if done[n] or hit[n, owner]:
                 continue
-            i, j = sp.a[k], sp.b[k]
+            i, j = first_shape[k], second_shape[k]
             ti = transforms.get((n, i)) or transforms.setdefault((n, i), _transform(lib, T[n, i]))
             tj = transforms.get((n, j)) or transforms.setdefault((n, j), _transform(lib, T[n, j]))
             si, sj = shapes[i], shapes[j]
@@ -198,13 +204,13 @@ class SelfCollision:
                 done[n] = first
         return hit
 
-    def _boxes(self, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """World-aligned boxes (lo, hi) of every shape, shape (N, S, 3) each: the box of the shape's
-        own box, centre R c + p and half extents |R| h."""
-        R = T[:, :, :3, :3]
-        center = np.einsum("nsij,sj->nsi", R, self._center) + T[:, :, :3, 3]
-        half = np.einsum("nsij,sj->nsi", np.abs(R), self._half)
-        return center - half, center + half
+    def _boxes(self, T: np.ndarray) -> np.ndarray:
+        """World-aligned boxes of every shape, (lo, hi) side by side, shape (N, U, 6): the box of
+        the shape's own box, centre R c + p and half extents |R| h."""
+        R = T[..., :3, :3]
+        center = (R @ self._center[:, :, None])[..., 0] + T[..., :3, 3]
+        half = (np.abs(R) @ self._half[:, :, None])[..., 0]
+        return np.concatenate((center - half, center + half), axis=-1)
 
 
 def _transform(lib: Any, T: np.ndarray) -> Any:

@@ -8,7 +8,7 @@ failed, to write its reason.
 from __future__ import annotations
 
 import time
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -52,24 +52,27 @@ def _reason(problem: IKProblem, i: int, any_candidate: bool, any_in_limits: bool
     return text
 
 
-def _collision_step(problem: IKProblem, x: np.ndarray, owner: np.ndarray, ok: np.ndarray
-                    ) -> tuple[np.ndarray, dict[int, str]]:
+def _collision_step(problem: IKProblem, x: np.ndarray, owner: np.ndarray, ok: np.ndarray,
+                    collided: dict[int, Any] | None) -> tuple[np.ndarray, dict[int, str]]:
     """``ok`` less the colliding candidates, and the reason of each target left with none
-    (:mod:`.collision_step`, run after the verification on the candidates that passed it)."""
+    (:mod:`.collision_step`, run after the verification on the candidates that passed it); those
+    targets go into ``collided`` too (target -> (first pair, solutions rejected)) when given."""
     from .collision_step import reason_of
 
     ok, rejected = problem.collision.reject(problem, x, owner, ok)
+    if collided is not None:
+        collided.update(rejected)
     return ok, {t: reason_of(r) for t, r in rejected.items()}
 
 
 def _assemble_single(problem: IKProblem, candidates: Candidates, solver: str, start: float,
-                     explain: bool = True) -> IKResult:
+                     explain: bool = True, collided: dict[int, Any] | None = None) -> IKResult:
     """assemble() for one target whose candidates are all present: the same rules on 1-D arrays."""
     K = candidates.x.shape[1]
     x, in_limits, pos, rot, ok = verify(problem, candidates.x[0], np.zeros(K, dtype=np.int64))
-    collided: dict[int, str] = {}
+    why: dict[int, str] = {}
     if problem.collision is not None:
-        ok, collided = _collision_step(problem, x, np.zeros(K, dtype=np.int64), ok)
+        ok, why = _collision_step(problem, x, np.zeros(K, dtype=np.int64), ok, collided)
     seed = problem.seed_chain[0]
     idx = np.empty(K, dtype=np.int64)
     count, pick = problem.kernels.call(_CHOOSE, "choose_one", x, ok, in_limits, pos, rot, seed,
@@ -87,7 +90,7 @@ def _assemble_single(problem: IKProblem, candidates: Candidates, solver: str, st
         chosen = (float(p0[0]), float(r0[0]))
     reason = None if success or not explain else _reason(problem, 0, True, bool(in_limits.any()), chosen[0], chosen[1],
                                           int(candidates.restarts[0]),
-                                          collided.get(0) or (candidates.notes[0] if candidates.notes else None))
+                                          why.get(0) or (candidates.notes[0] if candidates.notes else None))
     sols = np.repeat(problem.seed[:1], count, axis=0)
     sols[:, problem.chain.variables] = x[idx]
     labels = tuple(candidates.branches[0, idx].tolist()) if candidates.branches is not None else ()
@@ -101,13 +104,14 @@ def _assemble_single(problem: IKProblem, candidates: Candidates, solver: str, st
                     position_only=problem.position_only)
 
 
-def assemble(problem: IKProblem, candidates: Candidates, solver: str, start: float, explain: bool = True
-             ) -> IKResult | IKBatchResult:
+def assemble(problem: IKProblem, candidates: Candidates, solver: str, start: float, explain: bool = True,
+             collided: dict[int, Any] | None = None) -> IKResult | IKBatchResult:
     """Verify the candidates (robokin's FK, limits, tolerances) and build the result; without
-    ``explain`` a failed target's ``reason`` is left None (the collision step assembles again)."""
+    ``explain`` a failed target's ``reason`` is left None (the collision step assembles again).
+    ``collided`` receives the targets whose every solution collides (see :func:`_collision_step`)."""
     N, K, n = candidates.x.shape
     if N == 1 and not problem.batched and not np.isnan(candidates.x).any():
-        return _assemble_single(problem, candidates, solver, start, explain)
+        return _assemble_single(problem, candidates, solver, start, explain, collided)
     flat = candidates.x.reshape(N * K, n)
     present = ~np.any(np.isnan(flat), axis=1) if n else np.ones(N * K, dtype=bool)
     x = np.zeros((N * K, n))
@@ -121,9 +125,9 @@ def assemble(problem: IKProblem, candidates: Candidates, solver: str, start: flo
     elif np.any(present):
         x[present], in_limits[present], pos[present], rot[present], ok[present] = verify(
             problem, flat[present], owner[present])
-    collided: dict[int, str] = {}
+    why: dict[int, str] = {}
     if problem.collision is not None:
-        ok, collided = _collision_step(problem, x, owner, ok)
+        ok, why = _collision_step(problem, x, owner, ok, collided)
     x, in_limits, pos, rot, ok, present = (a.reshape(N, K, *a.shape[1:])
                                            for a in (x, in_limits, pos, rot, ok, present))
     seeds = problem.seed_chain
@@ -148,7 +152,7 @@ def assemble(problem: IKProblem, candidates: Candidates, solver: str, start: flo
     for i in np.flatnonzero(~success) if explain else ():
         reasons[i] = _reason(problem, int(i), bool(present[i].any()), bool(in_limits[i].any()),
                              float(chosen_pos[i]), float(chosen_rot[i]), int(candidates.restarts[i]),
-                             collided.get(int(i)) or (candidates.notes[i] if candidates.notes else None))
+                             why.get(int(i)) or (candidates.notes[i] if candidates.notes else None))
     q = problem.seed.copy()
     q[:, problem.chain.variables] = chosen_x
     # the kept solutions, packed to the front of each row

@@ -11,9 +11,9 @@ which are part of the design rather than a collision.
 A numeric backend returns the first attempt that converged; when the result has targets without a
 solution whose answers collided, :func:`restart_colliding` runs the backend again for those
 targets only, from new seeds (random configurations within the limits, drawn from the target's key
-and the round), up to :data:`ROUNDS` times, adds what it finds to the candidates, and the result
-is assembled again. A target whose answer is free costs one check; verdicts are kept per
-configuration, so no configuration is checked twice.
+and the draw number), up to :data:`RESTARTS` times, adds what it finds to the candidates, and the
+result is assembled again. A target whose answer is free costs one check;
+verdicts are kept per configuration, so no configuration is checked twice.
 """
 
 from __future__ import annotations
@@ -32,9 +32,12 @@ if TYPE_CHECKING:
     from .backend import Backend, Candidates
     from .problem import IKProblem
 
-__all__ = ["CollisionStep", "collision_step", "restart_colliding", "ROUNDS"]
+__all__ = ["CollisionStep", "collision_step", "restart_colliding", "ROUNDS", "RESTARTS"]
 
-#: restart rounds after a colliding answer (each runs the backend once for the targets left)
+#: restarts after a colliding answer: the backend runs again from a new random seed (its own
+#: attempts after that one as usual) for the targets left
+RESTARTS = 16
+#: the bio backend's searches again after a colliding answer
 ROUNDS = 16
 
 
@@ -143,65 +146,67 @@ def collision_step(robot: Robot, *, srdf: Any = None, package_paths: Iterable[st
     return CollisionStep(checker, roots)
 
 
-def _verdicts(problem: IKProblem, candidates: Candidates, targets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """For the targets ``targets``: (some candidate is a collision-free solution, some solution
-    collides), shape (len(targets),) each."""
+def _free(problem: IKProblem, x: np.ndarray, targets: np.ndarray) -> np.ndarray:
+    """Whether some candidate of each target of ``targets`` is a collision-free solution, shape
+    (len(targets),); x holds their candidates, shape (len(targets), K, n)."""
     from .verify import verify
 
-    _, K, n = candidates.x.shape
-    flat = candidates.x[targets].reshape(len(targets) * K, n)
-    owner = np.repeat(targets, K)
+    _, K, n = x.shape
+    flat = x.reshape(len(targets) * K, n)
+    owner = np.repeat(np.arange(len(targets)), K)
     present = ~np.any(np.isnan(flat), axis=1) if n else np.ones(len(flat), dtype=bool)
     free = np.zeros(len(targets), dtype=bool)
-    collided = np.zeros(len(targets), dtype=bool)
     if present.any():
-        x, _, _, _, ok = verify(problem, flat[present], owner[present])
-        kept, rejected = problem.collision.reject(problem, x, owner[present], ok)
-        row = {int(t): r for r, t in enumerate(targets)}
-        free[[row[int(t)] for t in np.unique(owner[present][kept])]] = True
-        collided[[row[t] for t in rejected]] = True
-    return free, collided
+        verified, _, _, _, ok = verify(problem, flat[present], targets[owner[present]])
+        kept, _ = problem.collision.reject(problem, verified, targets[owner[present]], ok)
+        free[np.unique(owner[present][kept])] = True
+    return free
 
 
 #: attempt numbers the restart rounds draw their seeds from (the backends' attempts never reach them)
 _ROUND_ATTEMPT = 1 << 40
 
 
-def _round_seeds(problem: IKProblem, targets: np.ndarray, round_: int) -> np.ndarray:
-    """Full seeds for a restart round: the chain at a random point within the limits (the same
-    counter-based draws as the backends' restarts, keyed on the target, the random state and the
-    round), the rest as the original seed."""
+def _round_seeds(problem: IKProblem, targets: np.ndarray, draws: np.ndarray) -> np.ndarray:
+    """Full seeds for restarts of the targets ``targets`` (M,): the chain at a random point within
+    the limits (the same counter-based draws as the backends' restarts, keyed on the target, the
+    random state and the draw number ``draws`` (M,)), the rest as the original seed."""
     lo, hi = problem.sample_bounds()
     seeds = problem.seed[targets].copy()
     n = problem.chain.n
-    for row, key in enumerate(problem.target_keys[targets].tolist()):
-        u = np.array([problem.kernels.call("robokin.ik._kernel", "uniform01", problem.random_state, key,
-                                           _ROUND_ATTEMPT + round_, k) for k in range(n)])
-        seeds[row, problem.chain.variables] = np.where(lo < hi, lo + (hi - lo) * u, seeds[row, problem.chain.variables])
+    uniform = problem.kernels.function("robokin.ik._kernel", "uniform01")
+    problem.kernels.call("robokin.ik._kernel", "uniform01", problem.random_state, 0, _ROUND_ATTEMPT, 0)
+    keys = problem.target_keys[targets].tolist()
+    for row, (key, draw) in enumerate(zip(keys, draws.tolist())):
+        u = np.array([uniform(problem.random_state, key, _ROUND_ATTEMPT + draw, k) for k in range(n)])
+        chain = seeds[row, problem.chain.variables]
+        seeds[row, problem.chain.variables] = np.where(lo < hi, lo + (hi - lo) * u, chain)
     return seeds
 
 
-def restart_colliding(problem: IKProblem, backend: Backend, candidates: Candidates, failed: np.ndarray
+def restart_colliding(problem: IKProblem, backend: Backend, candidates: Candidates, targets: np.ndarray
                       ) -> Candidates | None:
-    """Run ``backend`` again for the targets of ``failed`` (indices) whose answers all collide (see
-    the module); the candidates with what the rounds found, or None when no target collided."""
+    """Run ``backend`` again for the targets ``targets`` (indices), whose solutions all collide
+    (see the module); the candidates with what the restarts found, or None when there is nothing
+    to restart.
+
+    Only the answers a restart adds are verified and checked."""
     from .backend import Candidates
 
-    if problem.all_solutions or backend.kind != "numeric" or not len(failed):
+    if problem.all_solutions or backend.kind != "numeric" or not len(targets):
         return None
-    free, collided = _verdicts(problem, candidates, failed)
-    if not collided.any():
-        return None
-    deadline = time.perf_counter() + problem.timeout * max(1, len(failed) / 2)
-    problem.kernels.escalate()   # the search outgrew a quick answer: the rounds run compiled
-    for round_ in range(1, ROUNDS + 1):
-        need = failed[collided & ~free]
+    free = np.zeros(len(targets), dtype=bool)
+    deadline = time.perf_counter() + problem.timeout * max(1, len(targets) / 2)
+    problem.kernels.escalate()   # the search outgrew a quick answer: the restarts run compiled
+    position = {int(t): r for r, t in enumerate(targets)}
+    for draw in range(RESTARTS):
+        need = targets[~free]
         if not len(need) or time.perf_counter() > deadline:
             break
         sub = dataclasses.replace(
             problem, R_target=problem.R_target[need], p_target=problem.p_target[need],
-            seed=_round_seeds(problem, need, round_), batched=len(need) > 1 or problem.batched,
-            random_state=(problem.random_state * 1_000_003 + round_) % (1 << 62))
+            seed=_round_seeds(problem, need, np.full(len(need), draw)), batched=len(need) > 1 or problem.batched,
+            random_state=(problem.random_state * 1_000_003 + draw + 1) % (1 << 62))
         found = backend.solve(sub)
         N, K, n = candidates.x.shape
         x = np.full((N, K + found.x.shape[1], n), np.nan)
@@ -211,7 +216,7 @@ def restart_colliding(problem: IKProblem, backend: Backend, candidates: Candidat
         iterations[need] += found.iterations
         restarts[need] += found.restarts + 1
         candidates = Candidates(x, iterations, restarts, None, candidates.notes)
-        free, collided = _verdicts(problem, candidates, failed)
+        free[[position[int(t)] for t in need]] |= _free(problem, found.x, need)
     return candidates
 
 

@@ -102,14 +102,14 @@ def ik(robot: Robot, target: Any = None, *, tip: str | None = None, base: str | 
                             all_solutions=all_solutions, collision=step, **options)
     name, backend = select_backend(solver, problem)
     candidates = backend.solve(problem)
-    result = assemble(problem, candidates, name, start, explain=step is None)
+    collided: dict[int, Any] = {}
+    result = assemble(problem, candidates, name, start, explain=step is None, collided=collided)
     if step is not None:
         import numpy as np
 
         from .collision_step import restart_colliding
 
-        failed = np.flatnonzero(~np.atleast_1d(result.success))
-        if len(failed):   # restart where the answers collided; then the result with its reasons
-            again = restart_colliding(problem, backend, candidates, failed)
+        if collided or not np.all(result.success):   # restart where every answer collided; the reasons
+            again = restart_colliding(problem, backend, candidates, np.array(sorted(collided), dtype=np.int64))
             result = assemble(problem, candidates if again is None else again, name, start)
     return result

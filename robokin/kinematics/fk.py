@@ -14,7 +14,7 @@ if TYPE_CHECKING:
     from ..model import Robot
     from .compiled import CompiledRobot
 
-__all__ = ["fk", "as_configuration", "use_kernel", "kernel_poses", "KERNEL_BATCH", "KERNEL_LINKS"]
+__all__ = ["fk", "link_poses", "as_configuration", "use_kernel", "kernel_poses", "KERNEL_BATCH", "KERNEL_LINKS"]
 
 _BOTTOM = (0.0, 0.0, 0.0, 1.0)
 #: configurations per pass of the batched code: (N,) temporaries of 16 KiB stay in L1/L2 cache
@@ -130,6 +130,13 @@ def _world_poses(cr: CompiledRobot, q: np.ndarray, targets: tuple[int, ...] | No
         rows = cr.function(targets, batch=False)(q.tolist())
         return np.array([r + _BOTTOM for r in rows]).reshape(len(rows), 4, 4)
     return batch_rows(cr, q, targets)[0].reshape(-1, 4, 4, q.shape[0]).transpose(0, 3, 1, 2)
+
+
+def link_poses(cr: CompiledRobot, q: np.ndarray, links: tuple[int, ...]) -> np.ndarray:
+    """T_root_link of the links ``links`` (indices into ``cr.links``) as one array: shape
+    (L, 4, 4) for q (dof,), (L, N, 4, 4) for q (N, dof); the same code as :func:`fk` without its
+    dictionary (for callers that want a few links of many configurations, or one fast)."""
+    return _world_poses(cr, q, links)
 
 
 def batch_rows(cr: CompiledRobot, q: np.ndarray, targets: tuple[int, ...] | None,

@@ -36,13 +36,24 @@ def trimesh_shapes(robot, mesh_path):
     return out
 
 
+#: one CollisionManager per shape set (its BVHs built once; each query only moves the objects)
+_scenes: dict[int, tuple[dict, trimesh.collision.CollisionManager]] = {}
+
+
 def fcl_colliding_pairs(robot, shapes, q, pairs):
     """The pairs (of ``pairs``) that FCL finds in collision at configuration q."""
+    scene = _scenes.get(id(shapes))
+    if scene is None or scene[0] is not shapes:
+        manager = trimesh.collision.CollisionManager()
+        for link, meshes in shapes.items():
+            for k, m in enumerate(meshes):
+                manager.add_object(f"{link}#{k}", m)
+        scene = _scenes[id(shapes)] = (shapes, manager)
+    manager = scene[1]
     poses = robot.fk(q)
-    manager = trimesh.collision.CollisionManager()
     for link, meshes in shapes.items():
-        for k, m in enumerate(meshes):
-            manager.add_object(f"{link}#{k}", m, transform=poses[link])
+        for k in range(len(meshes)):
+            manager.set_transform(f"{link}#{k}", poses[link])
     _, names = manager.in_collision_internal(return_names=True)
     hit = {tuple(sorted((a.split("#")[0], b.split("#")[0]))) for a, b in names}
     return {p for p in pairs if p in hit}
