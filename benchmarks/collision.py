@@ -193,21 +193,28 @@ def ik_section(erd: str, count: int) -> None:
     for t in T[picked[:5]]:   # warm-up: kernels loaded
         robokin.ik(robot, t, tip=tip)
         robokin.ik(robot, t, tip=tip, collision_free=step)
-    times_plain, times_free, ok_plain, ok_free = [], [], 0, 0
+    wall: dict[str, list[float]] = {"plain": [], "free": []}
+    cpu: dict[str, list[float]] = {"plain": [], "free": []}   # the thread's CPU time: the other jobs' share left out
+    ok_plain, ok_free = 0, 0
     for t in T[picked]:
-        a = time.perf_counter()
-        r1 = robokin.ik(robot, t, tip=tip)
-        b = time.perf_counter()
-        r2 = robokin.ik(robot, t, tip=tip, collision_free=step)
-        c = time.perf_counter()
-        times_plain.append(b - a)
-        times_free.append(c - b)
-        ok_plain += bool(r1.success and step.first_pair(r1.q[None])[0] is None)
-        ok_free += bool(r2.success and step.first_pair(r2.q[None])[0] is None)
-    mp, mf = statistics.median(times_plain), statistics.median(times_free)
-    print(f"plain lm: median {mp * 1e3:.3f} ms, {ok_plain} of {len(picked)} answers free of self-collision")
-    print(f"--collision-free: median {mf * 1e3:.3f} ms ({mf / mp:.2f}x plain; target <= 2x), "
-          f"{ok_free} of {len(picked)} free")
+        for name, kw in (("plain", {}), ("free", {"collision_free": step})):
+            w, c = time.perf_counter(), time.thread_time()
+            r = robokin.ik(robot, t, tip=tip, **kw)
+            cpu[name].append(time.thread_time() - c)
+            wall[name].append(time.perf_counter() - w)
+            ok = bool(r.success and step.first_pair(r.q[None])[0] is None)
+            ok_plain, ok_free = ok_plain + (ok and name == "plain"), ok_free + (ok and name == "free")
+    med = statistics.median
+    for clock, times in (("wall", wall), ("CPU", cpu)):
+        mp, mf = med(times["plain"]), med(times["free"])
+        split = {name: (np.array(times[name])[~collides[picked]], np.array(times[name])[collides[picked]])
+                 for name in times}
+        print(f"{clock} time: plain lm median {mp * 1e3:.3f} ms; --collision-free median {mf * 1e3:.3f} ms "
+              f"({mf / mp:.2f}x plain; target <= 2x); where the plain answer is free: plain "
+              f"{med(split['plain'][0]) * 1e3:.3f} ms, --collision-free {med(split['free'][0]) * 1e3:.3f} ms; "
+              f"where it collides: plain {med(split['plain'][1]) * 1e3:.3f} ms, --collision-free "
+              f"{med(split['free'][1]) * 1e3:.3f} ms")
+    print(f"answers free of self-collision: plain {ok_plain} of {len(picked)}, --collision-free {ok_free}")
     # the check alone, beside Pinocchio's computeCollisions on the same pairs
     pin, model, geom = _pin_models(panda, erd)
     link_of = [model.frames[o.parentFrame].name for o in geom.geometryObjects]
@@ -223,11 +230,11 @@ def ik_section(erd: str, count: int) -> None:
     pin_hits = [pin.computeCollisions(model, data, geom, gdata, q, True) for q in pin_qs]
     t_pin = (time.perf_counter() - start) / len(qs)
     start = time.perf_counter()
-    ours = [step.checker.collisions(q).any() for q in qs]
+    ours = [step.checker.collisions(q, first=True).any() for q in qs]   # stops at the first pair too
     t_ours = (time.perf_counter() - start) / len(qs)
     agree = sum(bool(a) == bool(b) for a, b in zip(pin_hits, ours))
-    print(f"one self-collision check: robokin {t_ours * 1e6:.0f} us, pinocchio computeCollisions "
-          f"{t_pin * 1e6:.0f} us (first collision stops it); verdicts agree on {agree} of {len(qs)}")
+    print(f"one self-collision check (wall): robokin {t_ours * 1e6:.0f} us, pinocchio computeCollisions "
+          f"{t_pin * 1e6:.0f} us (both stop at the first collision); verdicts agree on {agree} of {len(qs)}")
 
 
 # --- agreement with the published SRDFs -----------------------------------------------------------

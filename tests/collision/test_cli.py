@@ -79,6 +79,45 @@ def test_without_the_extra_the_pip_line(run, crafted_file, monkeypatch):
     assert "CO01, CO04 skipped" in r.stderr and 'robokin[collision]' in r.stderr
     r = run("check", crafted_file, "--select", "CO01")
     assert r.exit_code == 2 and 'pip install "robokin[collision]"' in r.stderr
+    r = run("workspace", ROBOTS / "panda.urdf", "--tip", "panda_link8", "-n", "100", "--collision-free")
+    assert r.exit_code == 2 and 'pip install "robokin[collision]"' in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1 and "Traceback" not in r.stderr
+
+
+def test_without_the_extra_the_api_says_so(monkeypatch):
+    from robokin.errors import MissingDependencyError
+    from robokin.ik import goals as G
+
+    monkeypatch.setitem(sys.modules, "coal", None)
+    robot = robokin.load(ROBOTS / "panda.urdf")
+    with pytest.raises(MissingDependencyError, match=r'pip install "robokin\[collision\]"'):
+        robokin.ik(robot, [0.4, 0.0, 0.4], tip="panda_link8", collision_free=True)
+    with pytest.raises(MissingDependencyError, match=r'pip install "robokin\[collision\]"'):
+        robokin.ik(robot, goals=[G.Position("panda_link8", [0.4, 0, 0.4]), G.AvoidSelfCollision(0.01)], solver="bio")
+
+
+# The slider's limits [0.3, 0.5] leave zero out: the default configuration is its middle, 0.4 m,
+# where the block sits in the lid (at zero it would be 0.4 m away from it).
+MIDRANGE = """<robot name="mid">
+  <link name="base"><collision><geometry><box size="0.2 0.2 0.2"/></geometry></collision></link>
+  <link name="lid"><collision><origin xyz="0.4 0 0"/><geometry><box size="0.1 0.1 0.1"/></geometry></collision></link>
+  <joint name="fix" type="fixed"><parent link="base"/><child link="lid"/></joint>
+  <link name="block"><collision><geometry><sphere radius="0.04"/></geometry></collision></link>
+  <joint name="slide" type="prismatic"><parent link="base"/><child link="block"/><axis xyz="1 0 0"/>
+    <limit lower="0.3" upper="0.5" effort="1" velocity="1"/></joint>
+</robot>"""
+
+
+def test_co01_at_mid_range_where_zero_is_outside_the_limits(run, tmp_path):
+    urdf = tmp_path / "mid.urdf"
+    urdf.write_text(MIDRANGE)
+    r = run("check", urdf, "--select", "CO01", "-f", "json")
+    found = [d["message"] for d in r.json()["files"][0]["diagnostics"] if d["code"] == "CO01"]
+    assert len(found) == 1 and "'block'" in found[0] and "'lid'" in found[0], found
+    from robokin.collision import collision_matrix
+
+    m = collision_matrix(robokin.load(urdf), samples=200)
+    assert m.reasons()[("block", "lid")] == "Default"
 
 
 def test_fk_state_from_the_srdf_beside_the_urdf(run):
@@ -153,6 +192,10 @@ def test_co03_heavy_collision_mesh(run, tmp_path):
     r = run("check", urdf, "--select", "CO03", "-f", "json")
     found = r.json()["files"][0]["diagnostics"]
     assert len(found) == 1 and "81,920 triangles" in found[0]["message"] and "convex hull" in found[0]["message"]
+    (tmp_path / "pyproject.toml").write_text("[tool.robokin.check.options.CO03]\nmax_triangles = 300\n")
+    r = run("check", urdf, "--select", "CO03", "-f", "json")
+    found = [d["message"] for d in r.json()["files"][0]["diagnostics"]]
+    assert len(found) == 2 and any("320 triangles (more than 300)" in m for m in found), found
 
 
 def test_ik_collision_free_rejects_and_restarts(run):
