@@ -117,3 +117,12 @@ def test_dask_workers_give_the_local_matrix(crafted):
 def test_meshes_resolve_through_the_package(panda_meshes):
     _, geometry = panda_meshes
     assert not geometry.skipped and sum(s.kind == "mesh" for s in geometry.shapes) == 9
+
+
+def test_progress_reports_the_samples_done(crafted):
+    """The progress bar of robokin srdf is fed (samples done, samples): rising, ending at the total."""
+    calls = []
+    collision_matrix(crafted, samples=4500, random_state=0, progress=lambda done, total: calls.append((done, total)))
+    assert calls and all(total == 4500 for _, total in calls)
+    done = [d for d, _ in calls]
+    assert done == sorted(done) and done[-1] == 4500 and done[0] < 4500
