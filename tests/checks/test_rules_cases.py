@@ -72,7 +72,7 @@ def test_pass_case_does_not_report_its_code(path: Path) -> None:
 
 
 def test_every_case_folder_has_a_fail_and_a_pass_case() -> None:
-    for folder in sorted(p for p in CASES.iterdir() if p.is_dir()):
+    for folder in sorted(p for p in CASES.iterdir() if p.is_dir() and p.name != "srdf"):   # srdf: CO04's SRDFs
         names = [p.name for p in FILES if p.parent == folder]
         assert any(n.startswith("fail") for n in names), folder.name
         assert any(n.startswith("pass") for n in names), folder.name

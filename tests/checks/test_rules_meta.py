@@ -77,7 +77,7 @@ def test_rule_has_a_fail_and_a_pass_case(rule: type[Rule]) -> None:
 
 
 def test_every_case_folder_belongs_to_a_rule() -> None:
-    codes = {r.code for r in BUILTIN}
+    codes = {r.code for r in BUILTIN} | {"srdf"}   # srdf: the CO04 cases' SRDFs, by the ROS layout (../srdf)
     assert {p.name for p in CASES.iterdir() if p.is_dir()} <= codes
 
 

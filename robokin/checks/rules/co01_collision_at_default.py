@@ -12,8 +12,7 @@ __all__ = ["CollisionAtDefault"]
 
 
 class CollisionAtDefault(Rule):
-    """Two links in collision at the default configuration that are neither adjacent nor disabled
-    by the SRDF.
+    """Two links in collision at the default configuration, neither adjacent nor SRDF-disabled.
 
     Why: at the default configuration (every joint at 0, or mid-range where 0 is outside its
     limits; what MoveIt and most simulators start from) the robot should not overlap itself. A
