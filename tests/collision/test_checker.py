@@ -95,11 +95,11 @@ def test_meshes_come_through_the_worker(tmp_path, monkeypatch):
       <link name="b"><collision><geometry><sphere radius="0.05"/></geometry></collision></link></robot>""")
     asked = []
     real_ask = mg._pool.ask
-    monkeypatch.setattr(mg._pool, "ask", lambda real, *a, request=None, **k: asked.append(request) or real_ask(real, *a, request=request, **k))
+    monkeypatch.setattr(mg._pool, "ask", lambda real, *a, **request: asked.append(request) or real_ask(real, *a, **request))
     mg._memo.clear()
     robot = robokin.load(urdf)
     geometry = collision_geometry(robot)
-    assert asked and asked[0]["geometry"] == mg.MAX_COLLISION_FACES
+    assert asked and asked[0]["triangles"] == mg.MAX_COLLISION_FACES
     checker = SelfCollision(robot, geometry, [("a", "b")])
     assert checker.collisions([0.14])[0] and not checker.collisions([0.16])[0]   # 0.1 half side + 0.05
 
