@@ -29,7 +29,9 @@ def default_configuration(cr: CompiledRobot) -> np.ndarray:
     lo, hi = cr.lower, cr.upper
     q = np.zeros(cr.dof)
     outside = (lo > 0.0) | (hi < 0.0)
-    mid = np.where(np.isfinite(lo) & np.isfinite(hi), 0.5 * (lo + hi), np.where(np.isfinite(lo), lo, hi))
+    both = np.isfinite(lo) & np.isfinite(hi)
+    mid = np.where(np.isfinite(lo), lo, hi)   # one finite bound: that bound
+    mid[both] = 0.5 * (lo[both] + hi[both])
     q[outside] = mid[outside]
     return q
 
