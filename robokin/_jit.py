@@ -49,6 +49,7 @@ KERNEL_MODULES = frozenset({
     "robokin.ik.backends.analytic._subproblems", "robokin.ik.backends.analytic._planar",
     "robokin.ik.backends.analytic._parallel", "robokin.ik.backends.analytic._pieper",
     "robokin.ik.backends.analytic._polish", "robokin.ik.backends.analytic._kernel",
+    "robokin.ik.backends.analytic._eig", "robokin.ik.backends.analytic._general",
 })
 
 _interpreted: dict[str, types.ModuleType] = {}

@@ -23,20 +23,20 @@ import math
 import numpy as np
 from numba import njit
 
-from . import _parallel, _pieper, _planar
+from . import _general, _parallel, _pieper, _planar
 from ._polish import polish
 from ._vec import add, dot, mm, mtv, mv, rot, row3, sub, transpose
 
 _OPTS = dict(cache=True, nogil=True, error_model="numpy")
 
-PLANAR2, PLANAR3, PIEPER, PARALLEL = 1, 2, 3, 4
+PLANAR2, PLANAR3, PIEPER, PARALLEL, GENERAL6R = 1, 2, 3, 4, 5
 #: base solutions sharing every joint value to this [rad] (modulo 2 pi / |mult|) are one
 SAME = 1e-9
 #: a solution whose subproblems all have a margin above this (see _subproblems.sp4) is exact as computed
 CHECK_MARGIN = 1e-6
 #: slack on the limits, as in the shared verification [rad]
 LIMIT_SLACK = 1e-10
-MAX_BASE = 8
+MAX_BASE = 16   # the general 6R's bound (the other families have 8)
 #: the 2 pi copies listed per solution at most (limits of +-1000 rad would give 10^12): the ones
 #: nearest the seed, joint by joint (see _window); a UR5 with +-2 pi limits has 32
 MAX_COPIES = 256
@@ -70,6 +70,8 @@ def _family(family, case, h, c, Tz, R, p, fb, arm, sol, code, margin):
         return _pieper.solve(case, h, c, Tz, R, p, fb, arm, sol, code, margin)
     if family == PARALLEL:
         return _parallel.solve(case, h, c, Tz, R, p, fb, arm, sol, code, margin)
+    if family == GENERAL6R:
+        return _general.solve(case, h, c, Tz, R, p, fb, arm, sol, code, margin)
     return _planar.solve(family == PLANAR3, h, c, Tz, R, p, fb, arm, sol, code, margin)
 
 

@@ -11,7 +11,7 @@ import numpy as np
 
 from ....errors import ModelError, UnknownNameError
 from ...backend import Backend, Candidates
-from .detect import PLANAR2, PLANAR3, Analysis, Family, analyse
+from .detect import GENERAL6R, PLANAR2, PLANAR3, Analysis, Family, analyse
 
 if TYPE_CHECKING:
     from ...problem import IKProblem
@@ -26,6 +26,8 @@ _SIDES = (("left", "right"), ("up", "down"), ("no flip", "flip"))
 
 def branch_labels(family: Family) -> np.ndarray:
     """The label of each branch code 0..7 (bit 0: first arm root, bit 1: second, bit 2: wrist), (8,) object."""
+    if family.code == GENERAL6R:   # no named branches: the roots of one polynomial
+        return np.full(8, "", dtype=object)
     if family.code in (PLANAR2, PLANAR3):
         return np.array([f"elbow {_SIDES[1][(b >> 1) & 1]}" for b in range(8)], dtype=object)
     names = ("wrist", "elbow", "shoulder") if family.reversed else ("shoulder", "elbow", "wrist")
@@ -80,8 +82,8 @@ class AnalyticBackend(Backend):
     name: ClassVar[str] = "analytic"
     kind: ClassVar[str] = "analytic"
     description: ClassVar[str] = ("closed forms found from the geometry: planar 2R/3R, spherical wrist (Pieper), "
-                                  "three parallel axes (UR-type), and one joint more with a free joint; every "
-                                  "solution, within the limits; compiled batch")
+                                  "three parallel axes (UR-type), any other 6R (degree-16 elimination), and one "
+                                  "joint more with a free joint; every solution, within the limits; compiled batch")
     capabilities: ClassVar[frozenset[str]] = frozenset({"pose", "position", "batch", "all"})
     requires: ClassVar[tuple[str, ...]] = ("numba",)
     install: ClassVar[str | None] = "pip install numba"

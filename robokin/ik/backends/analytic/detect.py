@@ -9,6 +9,8 @@ The chain is reduced to lines (:mod:`._screws`); then, with the tolerance :data:
   meet in one point, and the three positioning axes have a pair that meets or is parallel;
 - **three parallel axes** (UR-type): 6 axes, axes 2, 3, 4 parallel and axes 5, 6 meeting (or, reversed,
   axes 3, 4, 5 parallel and axes 1, 2 meeting);
+- **general 6R**: any other 6 axes, by Raghavan and Roth's degree-16 elimination (:mod:`._general`), where
+  one of its formulations is well-posed for the geometry (:mod:`._general_select`);
 - **free joint**: one axis more than one of the above (a 7-DOF arm such as an iiwa or a PA10, a planar
   4R; a planar 3R asked for a position only): freezing one joint leaves one of the families for every
   value of that joint. The frozen joint is the user's (``free_joint``) or the one nearest the middle of
@@ -31,17 +33,17 @@ from ._screws import Screws, fixed_screws, reversed_screws, screws_of
 if TYPE_CHECKING:
     from ....kinematics.chain import Chain
 
-__all__ = ["TOLERANCE", "Family", "Analysis", "analyse", "PLANAR2", "PLANAR3", "PIEPER", "PARALLEL"]
+__all__ = ["TOLERANCE", "Family", "Analysis", "analyse", "PLANAR2", "PLANAR3", "PIEPER", "PARALLEL", "GENERAL6R"]
 
 #: geometric tolerance: |h_a x h_b| [1] below it: parallel axes; distance [m] below it: axes meet
 TOLERANCE = 1e-6
 #: deviations from meeting or parallel lines below this [m, 1] are rounding: the closed form is exact
 EXACT = 1e-12
 #: family codes of the compiled kernels
-PLANAR2, PLANAR3, PIEPER, PARALLEL = 1, 2, 3, 4
+PLANAR2, PLANAR3, PIEPER, PARALLEL, GENERAL6R = 1, 2, 3, 4, 5
 #: positional cases of the spherical-wrist family (1-based axis numbers of the canonical chain)
 PIEPER_CASES = {1: "axes 1, 2 meet", 2: "axes 2, 3 meet", 3: "axes 2, 3 parallel", 4: "axes 1, 2 parallel"}
-_BASE_SOLUTIONS = {PLANAR2: 2, PLANAR3: 2, PIEPER: 8, PARALLEL: 8}
+_BASE_SOLUTIONS = {PLANAR2: 2, PLANAR3: 2, PIEPER: 8, PARALLEL: 8, GENERAL6R: 16}
 _PROBES = (0.3, 1.9, -2.6)   # values a free joint is frozen at to see whether a family holds for all
 
 
@@ -50,8 +52,9 @@ class Family:
     """A closed form that applies to a chain.
 
     Attributes:
-        code: PLANAR2, PLANAR3, PIEPER or PARALLEL.
-        case: the positional case of PIEPER (see PIEPER_CASES), else 0.
+        code: PLANAR2, PLANAR3, PIEPER, PARALLEL or GENERAL6R.
+        case: the positional case of PIEPER (see PIEPER_CASES), the formulations of GENERAL6R (see
+            _general_select.Selection.case), else 0.
         reversed: the family holds for the chain tip to base (a spherical shoulder, say).
         free: the motion index of the free joint, or -1.
         summary: one line for people, with 1-based joint numbers of the chain.
@@ -69,7 +72,8 @@ class Family:
     @property
     def name(self) -> str:
         return {PLANAR2: "planar 2R", PLANAR3: "planar 3R", PIEPER: "spherical wrist",
-                PARALLEL: "three parallel axes"}[self.code] + (" + free joint" if self.free >= 0 else "")
+                PARALLEL: "three parallel axes", GENERAL6R: "general 6R"}[self.code] + (
+                    " + free joint" if self.free >= 0 else "")
 
     @property
     def base_solutions(self) -> int:
@@ -207,7 +211,21 @@ def _six(s: Screws) -> tuple[Family | None, list[str]]:
     return None, reasons
 
 
-def _direct(s: Screws, position_only: bool) -> tuple[Family | None, str]:
+def _general(geometries: list[Screws]) -> tuple[Family | None, str]:
+    """The general 6R family for chains of these geometries (one, or the probes of a free joint)."""
+    from ._general_select import select
+
+    sel = select(geometries)
+    if sel.case == 0:
+        return None, ("no formulation of the general 6R elimination is well-posed for this geometry (the "
+                      "products of every pair of joints it eliminates are dependent)")
+    joints = " and ".join(str(k) for k in sel.eigen_joints)
+    return Family(GENERAL6R, sel.case, False, -1,
+                  f"general 6R (at most 16 solutions): degree-16 elimination, eigenvalues of joint {joints}",
+                  exact=False), ""
+
+
+def _direct(s: Screws, position_only: bool, general: bool = True) -> tuple[Family | None, str]:
     n = s.E
     if n in (2, 3) and not (position_only and n == 3):
         got = _planar(s)
@@ -219,8 +237,12 @@ def _direct(s: Screws, position_only: bool) -> tuple[Family | None, str]:
         fam, reasons = _six(s)
         if fam is not None:
             return fam, ""
-        return None, ("no three consecutive axes meet in a point or are parallel in a form solved here ("
-                      + "; ".join(reasons) + ")")
+        why = ("no three consecutive axes meet in a point or are parallel in a form solved here ("
+               + "; ".join(reasons) + ")")
+        if not general:
+            return None, why
+        fam, reason = _general([s])
+        return fam, (f"{why}; {reason}" if fam is None else "")
     return None, ""
 
 
@@ -266,10 +288,10 @@ def _with_free(s: Screws, position_only: bool, free: int | None, lower: np.ndarr
     last = ""
     qualifying: list[tuple[int, Family]] = []
     probes: dict[int, list[Family]] = {}
-    for j in order:
+    for j in order:   # the special families first: they are exact and faster
         found = []
         for t in _PROBES:
-            fam, why = _direct(fixed_screws(s, j, t), position_only)
+            fam, why = _direct(fixed_screws(s, j, t), position_only, general=False)
             found.append(fam)
             last = why or last
         first = found[0]
@@ -277,6 +299,9 @@ def _with_free(s: Screws, position_only: bool, free: int | None, lower: np.ndarr
                                      (first.code, first.case, first.reversed) for f in found):
             qualifying.append((j, first))
             probes[j] = found  # type: ignore[assignment]
+    general = not qualifying and n == 7 and not position_only
+    if general:   # any 6R remainder: the general elimination, for the joint that moves most
+        qualifying = [(j, Family(GENERAL6R, 0, False, -1, "")) for j in order]
     if not qualifying:
         if free is not None:
             return None, f"freezing joint {free + 1} does not leave a chain with a closed form ({last})"
@@ -285,10 +310,16 @@ def _with_free(s: Screws, position_only: bool, free: int | None, lower: np.ndarr
         share = self_motion_shares(s, lower, upper, position_only)
         qualifying.sort(key=lambda item: (-round(float(share[item[0]]), 3), abs(item[0] - (n - 1) / 2)))
     j, first = qualifying[0]
+    if general:
+        got, why = _general([fixed_screws(s, j, t) for t in _PROBES])
+        if got is None:
+            return None, f"freezing joint {j + 1} leaves a 6R chain, but {why}"
+        first = got
+        probes[j] = [got]
     name, _, detail = first.summary.partition(": ")
     detail = _renumber(detail, lambda k: k + (k > j))
     summary = f"{name} with joint {j + 1} free: {detail}, at every value of joint {j + 1}"
-    if len(qualifying) > 1:
+    if len(qualifying) > 1 and not general:
         others = ", ".join(str(k + 1) for k in sorted(k for k, _ in qualifying[1:]))
         summary += f" (could be free instead: {others})"
     exact = all(f.exact for f in probes[j])

@@ -1,0 +1,580 @@
+"""Any 6R chain: Raghavan and Roth's elimination, Manocha and Canny's matrix polynomial (compiled).
+
+The chain is ``S_0(t_0) ... S_5(t_5) = M`` (M = T T_zero^-1; S_k the rotation about line k). Written as
+``S_2 S_3 S_4 = S_1^-1 S_0^-1 M S_5^-1`` and applied to a point X and the direction L of line 5 (which
+S_5 leaves in place), both sides give a point p and a direction l (p relative to a point of line 2).
+Raghavan and Roth's 14 scalars ``p, l, p.p, p.l, p x l, (p.p) l - 2 (p.l) p`` are, on the left, linear in
+the 27 products of (1, cos t, sin t) of t_2, t_3, t_4 and, on the right, in the 9 products of t_0, t_1.
+Their coefficients are read here by sampling each side on the grid t in {0, 2 pi/3, 4 pi/3} (where the
+basis (1, cos, sin) is interpolating), so any lines fit: a URDF, a DH table, a base and a tool.
+
+- Gaussian elimination (partial pivoting) of the 8 non-constant products of t_0, t_1 from the 14
+  equations leaves 6 equations in t_2, t_3, t_4 (and an upper-triangular 8 x 8 system for t_0, t_1).
+- With x_3 = tan(t_3 / 2), x_4 = tan(t_4 / 2) the 6 equations, and the same times x_3, are a 12 x 12
+  matrix Sigma(t_2) acting on the monomials x_3^i x_4^k (i <= 3, k <= 2): det Sigma(t_2) = 0 is the
+  univariate of degree 16. Its trigonometric form has degree 8 in t_2 (Manocha and Canny's (1 + x^2)^4
+  factor is absent), sampled at 18 angles and read by a DFT.
+- In x_2 = tan((t_2 - phi) / 2), with phi chosen so that x_2 = infinity is the sample of largest |det|
+  (the leading coefficient is never small: the degree does not drop, no root sits at the pole), the
+  degree-16 polynomial's roots are the eigenvalues of its companion matrix (LAPACK dgeev).
+- For each real root, the null vector of Sigma (LU with complete pivoting) gives x_3, x_4 from ratios of
+  its entries, read so that a pole x = infinity is t = pi exactly; where two solutions share t_2 (a
+  2-dimensional null space) the 2 x 2 pencil of the shift structure separates them. t_0, t_1 follow
+  from the triangular system, t_5 from the rotation (sp1); Newton steps polish each on the full pose.
+
+Which joint plays t_2 is a *formulation*: the chain reversed or not, and cyclically shifted (joints
+k+1..5 then 0..k, the latter on lines moved by M^-1), 12 in all; special geometries (parallel or
+meeting axes) make some degenerate. :mod:`._general_select` picks one or two per chain, passed as
+``case``; their solutions are merged. A target where every formulation's determinant vanishes
+identically (a singular target with a continuum of solutions) is solved a hair away and polished back.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from ._eig import eigvals
+from ._polish import polish
+from ._subproblems import sp1
+from ._vec import add, any_perpendicular, cross, dot, mm, mtv, mv, rot, sub, transpose
+
+_OPTS = dict(cache=True, nogil=True, error_model="numpy")
+
+#: formulations: shift + 6 * reversed; ``case`` = 1 + first + 13 * (second + 1) (second = -1: none)
+N_FORMS = 12
+#: samples of det Sigma(t_2) over a turn (the trigonometric degree is 8: 17 would do)
+K = 18
+#: a root x with |Im x| 2 / (1 + |x|^2) below this [rad] is real (the polish decides)
+REAL_TOL = 3e-3
+#: a second pivot below this (relative to the first) of Sigma's LU: a 2-dimensional null space
+NULL2 = 1e-3
+#: a polished candidate further off than this [m, rad] is no solution
+KEEP = 1e-8
+#: two solutions whose angles agree to this [rad] (modulo 2 pi) are one
+SAME = 1e-7
+MAX_SOL = 16
+_GRID = (0.0, 2.0 * math.pi / 3.0, 4.0 * math.pi / 3.0)
+#: VI[i, a]: coefficient i of the basis (1, cos, sin) from samples a on _GRID
+VI = np.linalg.inv(np.array([[1.0, math.cos(t), math.sin(t)] for t in _GRID]))
+#: (1, cos t, sin t) (1 + x^2) in x = tan(t / 2): coefficients of x^0, x^1, x^2
+HALF = np.array([[1.0, 0.0, 1.0], [1.0, 0.0, -1.0], [0.0, 2.0, 0.0]])
+
+
+def _binomials() -> tuple[np.ndarray, np.ndarray]:
+    """(1 + i x)^(8 + k) (1 - i x)^(8 - k), k = 0..8: real and imaginary coefficients (9, 17), ascending."""
+    out = np.zeros((9, 17), dtype=complex)
+    for k in range(9):
+        p = np.array([1.0 + 0.0j])
+        for _ in range(8 + k):
+            p = np.convolve(p, [1.0, 1.0j])
+        for _ in range(8 - k):
+            p = np.convolve(p, [1.0, -1.0j])
+        out[k] = p
+    return np.ascontiguousarray(out.real), np.ascontiguousarray(out.imag)
+
+
+GR, GI = _binomials()
+
+
+@njit(**_OPTS)
+def _screw(h, c, k, t, x):
+    """The point x moved by rotation t about line k of (h, c)."""
+    hk = (h[k, 0], h[k, 1], h[k, 2])
+    ck = (c[k, 0], c[k, 1], c[k, 2])
+    return add(ck, mv(rot(hk, t), sub(x, ck)))
+
+
+@njit(**_OPTS)
+def _features(p, l, out, j):
+    """Raghavan and Roth's 14 scalars of (p, l) into out[:, j]."""
+    pp = dot(p, p)
+    pl = dot(p, l)
+    x = cross(p, l)
+    for r in range(3):
+        out[r, j] = p[r]
+        out[3 + r, j] = l[r]
+        out[8 + r, j] = x[r]
+        out[11 + r, j] = pp * l[r] - 2.0 * pl * p[r]
+    out[6, j] = pp
+    out[7, j] = pl
+
+
+@njit(**_OPTS)
+def _working(form, h, c, Tz, R, p, H, C):
+    """The formulation's lines into H, C (6, 3) and its target M (rows, translation) with T_zero = I."""
+    rev = form >= 6
+    shift = form % 6
+    Rz = ((Tz[0, 0], Tz[0, 1], Tz[0, 2]), (Tz[1, 0], Tz[1, 1], Tz[1, 2]), (Tz[2, 0], Tz[2, 1], Tz[2, 2]))
+    pz = (Tz[0, 3], Tz[1, 3], Tz[2, 3])
+    if rev:   # T^-1 = S'_0(t_5) ... S'_5(t_0) T_zero^-1, lines moved by T_zero^-1 and negated
+        for k in range(6):
+            j = 5 - k
+            hj = mtv(Rz, (h[j, 0], h[j, 1], h[j, 2]))
+            cj = mtv(Rz, sub((c[j, 0], c[j, 1], c[j, 2]), pz))
+            H[k, 0], H[k, 1], H[k, 2] = -hj[0], -hj[1], -hj[2]
+            C[k, 0], C[k, 1], C[k, 2] = cj
+        RM = mm(transpose(R), Rz)
+        pM = mtv(R, sub(pz, p))
+    else:
+        for k in range(6):
+            for r in range(3):
+                H[k, r] = h[k, r]
+                C[k, r] = c[k, r]
+        RM = mm(R, transpose(Rz))
+        pM = sub(p, mv(RM, pz))
+    if shift:   # S_s .. S_5 (M^-1 S_0 M) .. (M^-1 S_{s-1} M) = M
+        tmp = np.empty((6, 6))
+        for k in range(6):
+            j = (shift + k) % 6
+            hj = (H[j, 0], H[j, 1], H[j, 2])
+            cj = (C[j, 0], C[j, 1], C[j, 2])
+            if j < shift:
+                hj = mtv(RM, hj)
+                cj = mtv(RM, sub(cj, pM))
+            tmp[k, 0], tmp[k, 1], tmp[k, 2] = hj
+            tmp[k, 3], tmp[k, 4], tmp[k, 5] = cj
+        for k in range(6):
+            for r in range(3):
+                H[k, r] = tmp[k, r]
+                C[k, r] = tmp[k, 3 + r]
+    return RM, pM
+
+
+@njit(**_OPTS)
+def _coefficients(H, C, RM, pM, L, A):
+    """The 14 equations as A (14, 35): columns 0..7 the non-constant products of t_0, t_1 (right side),
+    8..34 the 27 products of t_2, t_3, t_4 (left side, less the right side's constant); lengths / L."""
+    O = (C[2, 0], C[2, 1], C[2, 2])
+    X5 = (C[5, 0], C[5, 1], C[5, 2])
+    L5 = (H[5, 0], H[5, 1], H[5, 2])
+    S = np.empty((14, 27))
+    for cc in range(3):
+        x4 = _screw(H, C, 4, _GRID[cc], X5)
+        l4 = mv(rot((H[4, 0], H[4, 1], H[4, 2]), _GRID[cc]), L5)
+        for b in range(3):
+            x3 = _screw(H, C, 3, _GRID[b], x4)
+            l3 = mv(rot((H[3, 0], H[3, 1], H[3, 2]), _GRID[b]), l4)
+            for a in range(3):
+                x2 = _screw(H, C, 2, _GRID[a], x3)
+                l2 = mv(rot((H[2, 0], H[2, 1], H[2, 2]), _GRID[a]), l3)
+                d = sub(x2, O)
+                _features((d[0] / L, d[1] / L, d[2] / L), l2, S, a * 9 + b * 3 + cc)
+    Q = np.empty((14, 9))
+    XT = add(mv(RM, X5), pM)
+    LT = mv(RM, L5)
+    for d_ in range(3):
+        y0 = _screw(H, C, 0, -_GRID[d_], XT)
+        m0 = mv(rot((H[0, 0], H[0, 1], H[0, 2]), -_GRID[d_]), LT)
+        for e in range(3):
+            y1 = _screw(H, C, 1, -_GRID[e], y0)
+            m1 = mv(rot((H[1, 0], H[1, 1], H[1, 2]), -_GRID[e]), m0)
+            d = sub(y1, O)
+            _features((d[0] / L, d[1] / L, d[2] / L), m1, Q, d_ * 3 + e)
+    # samples -> coefficients, one variable at a time (VI applied along each grid axis)
+    q9 = np.empty(9)
+    for j in range(14):
+        for i in range(3):
+            for k in range(3):
+                s = 0.0
+                for a in range(3):
+                    for b in range(3):
+                        s += VI[i, a] * VI[k, b] * Q[j, a * 3 + b]
+                q9[i * 3 + k] = s
+        for k in range(8):
+            A[j, k] = q9[k + 1]
+        const = q9[0]
+        T1 = np.empty(27)
+        for i in range(3):   # along t_2
+            for bc in range(9):
+                s = 0.0
+                for a in range(3):
+                    s += VI[i, a] * S[j, a * 9 + bc]
+                T1[i * 9 + bc] = s
+        T2 = np.empty(27)
+        for a in range(3):   # along t_3
+            for k in range(3):
+                for cc in range(3):
+                    s = 0.0
+                    for b in range(3):
+                        s += VI[k, b] * T1[a * 9 + b * 3 + cc]
+                    T2[a * 9 + k * 3 + cc] = s
+        for a in range(3):   # along t_4
+            for b in range(3):
+                for k in range(3):
+                    s = 0.0
+                    for cc in range(3):
+                        s += VI[k, cc] * T2[a * 9 + b * 3 + cc]
+                    A[j, 8 + a * 9 + b * 3 + k] = s
+        A[j, 8] -= const
+
+
+@njit(**_OPTS)
+def _eliminate(A):
+    """Gaussian elimination with row pivoting of A's first 8 columns (in place). Returns the smallest
+    pivot relative to the largest (0: the right side's products are dependent)."""
+    big, small = 0.0, math.inf
+    for col in range(8):
+        r = col
+        for q in range(col + 1, 14):
+            if abs(A[q, col]) > abs(A[r, col]):
+                r = q
+        if r != col:
+            for k in range(35):
+                A[r, k], A[col, k] = A[col, k], A[r, k]
+        piv = A[col, col]
+        big = max(big, abs(piv))
+        small = min(small, abs(piv))
+        if piv == 0.0:
+            continue
+        for q in range(col + 1, 14):
+            f = A[q, col] / piv
+            if f != 0.0:
+                for k in range(col, 35):
+                    A[q, k] -= f * A[col, k]
+    return small / big if big > 0.0 else 0.0
+
+
+@njit(**_OPTS)
+def _sigma(A, t2, S):
+    """Sigma(t_2) (12, 12) from the 6 eliminated rows of A: rows j and j + 6 (times x_3), columns i * 3 + k
+    for x_3^i x_4^k. Returns the product of its row norms (a scale for its determinant)."""
+    c2, s2 = math.cos(t2), math.sin(t2)
+    for r in range(12):
+        for k in range(12):
+            S[r, k] = 0.0
+    scale = 1.0
+    for j in range(6):
+        row = A[8 + j]
+        norm2 = 0.0
+        for b in range(3):
+            for cc in range(3):
+                e = row[8 + b * 3 + cc] + c2 * row[8 + 9 + b * 3 + cc] + s2 * row[8 + 18 + b * 3 + cc]
+                for i in range(3):
+                    hb = HALF[b, i]
+                    if hb == 0.0:
+                        continue
+                    for k in range(3):
+                        hc = HALF[cc, k]
+                        if hc != 0.0:
+                            S[j, i * 3 + k] += e * hb * hc
+                            S[6 + j, (i + 1) * 3 + k] += e * hb * hc
+        for k in range(12):
+            norm2 += S[j, k] * S[j, k]
+        scale *= norm2
+    return scale   # rows j and j + 6 have equal norms: the product of the 12 row norms
+
+
+@njit(**_OPTS)
+def _det(S, W):
+    """det S (12, 12) by LU with partial pivoting on the copy W."""
+    n = S.shape[0]
+    for r in range(n):
+        for k in range(n):
+            W[r, k] = S[r, k]
+    d = 1.0
+    for col in range(n):
+        r = col
+        for q in range(col + 1, n):
+            if abs(W[q, col]) > abs(W[r, col]):
+                r = q
+        if W[r, col] == 0.0:
+            return 0.0
+        if r != col:
+            d = -d
+            for k in range(n):
+                W[r, k], W[col, k] = W[col, k], W[r, k]
+        piv = W[col, col]
+        d *= piv
+        for q in range(col + 1, n):
+            f = W[q, col] / piv
+            for k in range(col + 1, n):
+                W[q, k] -= f * W[col, k]
+    return d
+
+
+@njit(**_OPTS)
+def _null(S, W, perm, V):
+    """The null space of S (12, 12) by LU with complete pivoting on the copy W: its basis into V[:, :k]
+    (12, 2), k = 1 or 2 (2 where the second-smallest pivot is below NULL2 of the largest). Returns k."""
+    n = 12
+    for r in range(n):
+        perm[r] = r
+        for k in range(n):
+            W[r, k] = S[r, k]
+    first = 0.0
+    rank = n
+    for col in range(n):
+        br, bc, bv = col, col, -1.0
+        for r in range(col, n):
+            for k in range(col, n):
+                if abs(W[r, k]) > bv:
+                    br, bc, bv = r, k, abs(W[r, k])
+        if col == 0:
+            first = bv
+        if col >= n - 2 and bv <= NULL2 * first:
+            rank = col
+            break
+        if col == n - 1:
+            rank = n - 1   # the last pivot is the determinant's rounding: null
+            break
+        if br != col:
+            for k in range(n):
+                W[br, k], W[col, k] = W[col, k], W[br, k]
+        if bc != col:
+            for r in range(n):
+                W[r, bc], W[r, col] = W[r, col], W[r, bc]
+            perm[bc], perm[col] = perm[col], perm[bc]
+        piv = W[col, col]
+        for q in range(col + 1, n):
+            f = W[q, col] / piv
+            W[q, col] = 0.0
+            for k in range(col + 1, n):
+                W[q, k] -= f * W[col, k]
+    k_null = n - rank
+    y = np.empty(n)
+    for f in range(k_null):
+        for r in range(n):
+            y[r] = 0.0
+        y[rank + f] = 1.0
+        for r in range(rank - 1, -1, -1):
+            s = 0.0
+            for k in range(r + 1, n):
+                s += W[r, k] * y[k]
+            y[r] = -s / W[r, r]
+        for r in range(n):
+            V[perm[r], f] = y[r]
+    return k_null
+
+
+@njit(**_OPTS)
+def _half_angle(num, den):
+    """t with tan(t / 2) = num / den, for (num, den) not both 0 (den = 0: t = pi)."""
+    if den < 0.0:
+        num, den = -num, -den
+    return 2.0 * math.atan2(num, den) if abs(num) <= den else (
+        math.pi - 2.0 * math.atan2(den, num) if num > 0.0 else -math.pi - 2.0 * math.atan2(den, num))
+
+
+@njit(**_OPTS)
+def _ratios(v):
+    """(t_3, t_4) from the monomial vector v (12,) ~ x_3^i x_4^k (index i * 3 + k), by least squares over the
+    ratios of consecutive powers, inverted where |x| > 1 (so a pole is read as well as a zero)."""
+    a = b = 0.0   # x_3 = a / b: sum v[i+1] v[i] / sum v[i]^2
+    d = 0.0   # sum v[i+1]^2
+    for i in range(3):
+        for k in range(3):
+            lo, hi = v[i * 3 + k], v[(i + 1) * 3 + k]
+            a += hi * lo
+            b += lo * lo
+            d += hi * hi
+    t3 = _half_angle(a, b) if b >= d else _half_angle(d, a)
+    a = b = d = 0.0
+    for i in range(4):
+        for k in range(2):
+            lo, hi = v[i * 3 + k], v[i * 3 + k + 1]
+            a += hi * lo
+            b += lo * lo
+            d += hi * hi
+    t4 = _half_angle(a, b) if b >= d else _half_angle(d, a)
+    return t3, t4
+
+
+@njit(**_OPTS)
+def _pencil(V, out):
+    """Where the null space is 2-dimensional (two solutions share t_2): the two monomial vectors v = V a with
+    v[i+1, k] = x_3 v[i, k], from the 2 x 2 least-squares pencil (V_lo^T V_lo)^-1 V_lo^T V_hi; into out
+    (2, 12). Returns how many are real."""
+    g00 = g01 = g11 = 0.0
+    h00 = h01 = h10 = h11 = 0.0
+    for i in range(3):
+        for k in range(3):
+            lo0, lo1 = V[i * 3 + k, 0], V[i * 3 + k, 1]
+            hi0, hi1 = V[(i + 1) * 3 + k, 0], V[(i + 1) * 3 + k, 1]
+            g00 += lo0 * lo0
+            g01 += lo0 * lo1
+            g11 += lo1 * lo1
+            h00 += lo0 * hi0
+            h01 += lo0 * hi1
+            h10 += lo1 * hi0
+            h11 += lo1 * hi1
+    det = g00 * g11 - g01 * g01
+    if det == 0.0:
+        return 0
+    m00 = (g11 * h00 - g01 * h10) / det
+    m01 = (g11 * h01 - g01 * h11) / det
+    m10 = (g00 * h10 - g01 * h00) / det
+    m11 = (g00 * h11 - g01 * h01) / det
+    tr, dt = m00 + m11, m00 * m11 - m01 * m10
+    disc = 0.25 * tr * tr - dt
+    if disc < 0.0:
+        return 0
+    n = 0
+    for sgn in (1.0, -1.0):
+        lam = 0.5 * tr + sgn * math.sqrt(disc)
+        # eigenvector of [[m00, m01], [m10, m11]]: (m01, lam - m00) or (lam - m11, m10)
+        a0, a1 = m01, lam - m00
+        if abs(lam - m11) + abs(m10) > abs(a0) + abs(a1):
+            a0, a1 = lam - m11, m10
+        if a0 == 0.0 and a1 == 0.0:
+            continue
+        for r in range(12):
+            out[n, r] = V[r, 0] * a0 + V[r, 1] * a1
+        n += 1
+    return n
+
+
+@njit(**_OPTS)
+def _finish(A, H, C, RM, t2, t3, t4, w):
+    """t_0, t_1 (triangular system) and t_5 (the rotation) for (t_2, t_3, t_4) into w (6,). False where the
+    triangular system is singular."""
+    B2 = (1.0, math.cos(t2), math.sin(t2))
+    B3 = (1.0, math.cos(t3), math.sin(t3))
+    B4 = (1.0, math.cos(t4), math.sin(t4))
+    n = np.empty(8)
+    for r in range(7, -1, -1):
+        s = 0.0
+        for a in range(3):
+            for b in range(3):
+                for cc in range(3):
+                    s += A[r, 8 + a * 9 + b * 3 + cc] * B2[a] * B3[b] * B4[cc]
+        for k in range(r + 1, 8):
+            s -= A[r, k] * n[k]
+        if A[r, r] == 0.0:
+            return False
+        n[r] = s / A[r, r]
+    w[0] = math.atan2(n[5], n[2])
+    w[1] = math.atan2(n[1], n[0])
+    w[2], w[3], w[4] = t2, t3, t4
+    G = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
+    for k in range(5):
+        G = mm(G, rot((H[k, 0], H[k, 1], H[k, 2]), w[k]))
+    R5 = mm(transpose(G), RM)
+    h5 = (H[5, 0], H[5, 1], H[5, 2])
+    u = any_perpendicular(h5)
+    w[5] = sp1(h5, u, mv(R5, u), 0.0)
+    return True
+
+
+@njit(**_OPTS)
+def _add(sol, n, v):
+    """Append v (6,) to sol[:n] unless a solution there equals it modulo 2 pi. Returns the new count."""
+    for q in range(n):
+        same = True
+        for k in range(6):
+            d = (v[k] - sol[q, k]) / (2.0 * math.pi)
+            if abs(d - round(d)) * 2.0 * math.pi > SAME:
+                same = False
+                break
+        if same:
+            return n
+    if n >= sol.shape[0]:
+        return n
+    for k in range(6):
+        sol[n, k] = v[k]
+    return n + 1
+
+
+@njit(**_OPTS)
+def _one_form(form, h, c, Tz, R, p, Ro, po, sol, n):
+    """The solutions of formulation ``form`` for the target (R, p), polished on the target (Ro, po), appended
+    to sol[:n] (deduplicated). Returns (the new count, False where the formulation is degenerate here)."""
+    H, C = np.empty((6, 3)), np.empty((6, 3))
+    RM, pM = _working(form, h, c, Tz, R, p, H, C)
+    L = 0.0
+    for k in range(6):
+        L = max(L, math.sqrt((C[k, 0] - C[2, 0]) ** 2 + (C[k, 1] - C[2, 1]) ** 2 + (C[k, 2] - C[2, 2]) ** 2))
+    L = max(L, 1e-3)
+    A = np.empty((14, 35))
+    _coefficients(H, C, RM, pM, L, A)
+    if _eliminate(A) < 1e-14:
+        return n, False
+    S, W = np.empty((12, 12)), np.empty((12, 12))
+    D = np.empty(K)
+    best, kbest = 0.0, 0
+    for s in range(K):
+        _sigma(A, 2.0 * math.pi * s / K, S)
+        D[s] = _det(S, W)
+        if abs(D[s]) > best:
+            best, kbest = abs(D[s]), s
+    if best == 0.0:   # (a determinant at rounding level gives roots the polish rejects: the same outcome)
+        return n, False
+    phi = 2.0 * math.pi * kbest / K - math.pi   # x_2 = infinity at the sample of largest |det|
+    P = np.zeros(17)
+    for k in range(9):
+        cr = ci = 0.0
+        for s in range(K):
+            t = 2.0 * math.pi * k * s / K
+            cr += D[s] * math.cos(t)
+            ci -= D[s] * math.sin(t)
+        f = (1.0 if k == 0 else 2.0) / K
+        cr, ci = cr * f, ci * f
+        er, ei = math.cos(k * phi), math.sin(k * phi)
+        zr, zi = cr * er - ci * ei, cr * ei + ci * er   # C_k e^{i k phi}
+        for d in range(17):
+            P[d] += zr * GR[k, d] - zi * GI[k, d]
+    comp = np.zeros((16, 16))
+    for d in range(16):
+        comp[0, d] = -P[15 - d] / P[16]
+    for r in range(1, 16):
+        comp[r, r - 1] = 1.0
+    wr, wi = np.empty(16), np.empty(16)
+    if eigvals(comp, wr, wi) != 0:
+        return n, True
+    V, perm = np.empty((12, 2)), np.empty(12, dtype=np.int64)
+    cand = np.empty((2, 12))
+    w, v, vf = np.empty(6), np.empty(6), np.empty(12)
+    Hs, Cs, Aj, bj = np.empty((6, 3)), np.empty((6, 3)), np.empty((6, 6)), np.empty(6)
+    Rt = ((Ro[0][0], Ro[0][1], Ro[0][2]), (Ro[1][0], Ro[1][1], Ro[1][2]), (Ro[2][0], Ro[2][1], Ro[2][2]))
+    rev = form >= 6
+    shift = form % 6
+    for r in range(16):
+        x = wr[r]
+        if abs(wi[r]) * 2.0 / (1.0 + x * x + wi[r] * wi[r]) > REAL_TOL:
+            continue
+        t2 = phi + 2.0 * math.atan(x)
+        _sigma(A, t2, S)
+        kn = _null(S, W, perm, V)
+        nc = _pencil(V, cand) if kn == 2 else 0
+        for q in range(nc + 1):   # the pencil's vectors, and the first null vector
+            for k in range(12):
+                vf[k] = cand[q, k] if q < nc else V[k, 0]
+            t3, t4 = _ratios(vf)
+            if not _finish(A, H, C, RM, t2, t3, t4, w):
+                continue
+            for k in range(6):   # working joint k is chain joint (shift + k) mod 6, reversed: 5 - that
+                j = (shift + k) % 6
+                v[5 - j if rev else j] = w[k]
+            ep, er = polish(h, c, Tz, v, -1, Rt, po, Hs, Cs, Aj, bj)
+            if ep > KEEP or er > KEEP:
+                ep, er = polish(h, c, Tz, v, -1, Rt, po, Hs, Cs, Aj, bj)
+            if ep <= KEEP and er <= KEEP:
+                n = _add(sol, n, v)
+    return n, True
+
+
+@njit(**_OPTS)
+def solve(case, h, c, Tz, R, p, fb, arm, sol, code, margin):
+    """Every solution (t_0..t_5) of the 6R chain h, c (6, 3), T_zero Tz (4, 4) for the target R (rows), p, by
+    the formulation(s) of ``case`` (see N_FORMS), into sol [MAX_SOL, 6], code (0) and margin (0: the caller
+    checks each); fb and arm are unused (the signature of the other closed forms). Returns how many."""
+    first = (case - 1) % 13
+    second = (case - 1) // 13 - 1
+    n = 0
+    for f in range(2):
+        form = first if f == 0 else second
+        if form >= 0:
+            n, _ = _one_form(form, h, c, Tz, R, p, R, p, sol, n)
+    if n == 0:   # a singular target (the determinant vanishes): solve a hair away (1e-7 rad), polish back
+        d = 1e-7
+        Rp = mm(R, rot((0.48, 0.6, 0.64), d))
+        for f in range(2):
+            form = first if f == 0 else second
+            if form >= 0:
+                n, _ = _one_form(form, h, c, Tz, Rp, p, R, p, sol, n)
+    for q in range(n):
+        code[q] = 0
+        margin[q] = 0.0
+    return n

@@ -1,0 +1,93 @@
+"""Which of the general 6R solver's 12 formulations (see :mod:`._general`) suit a chain's geometry.
+
+Parallel and meeting axes make some formulations degenerate (the 8 products of the right side's two
+joints become dependent, so the elimination leaves fewer than 6 equations), and others ill-conditioned
+(two solutions nearly share the eigenvalue joint's angle). Each formulation is scored on targets made by
+FK of fixed random configurations: the smaller of the elimination's pivot ratio and the gap of Sigma's
+second-smallest singular value at the true angle (how clearly its null space is one vector). The best
+formulation is used, with the best one on another eigenvalue joint as a second where the best scores
+below :data:`ALONE`. The score runs the kernel's own steps, interpreted (about 0.3 s a chain, cached).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ...._jit import kernel_module
+from ._screws import Screws, fk_screws
+
+__all__ = ["select", "Selection", "MIN_SCORE", "ALONE"]
+
+#: below this score no formulation is trusted: the chain has no closed form here
+MIN_SCORE = 1e-7
+#: from this score on, one formulation alone (else a second is merged)
+ALONE = 1e-2
+_SAMPLES = 4
+
+
+class Selection:
+    """The chosen formulations: ``case`` for the kernel (0: none), their scores, the joints (1-based) whose
+    angle is the eigenvalue."""
+
+    def __init__(self, forms: list[int], scores: list[float]) -> None:
+        self.forms = forms
+        self.scores = scores
+        first = forms[0] if forms else -1
+        second = forms[1] if len(forms) > 1 else -1
+        self.case = 0 if first < 0 else 1 + first + 13 * (second + 1)
+
+    @property
+    def eigen_joints(self) -> list[int]:
+        return [eigen_joint(f) + 1 for f in self.forms]
+
+
+def eigen_joint(form: int) -> int:
+    """The chain joint (0-based) whose angle formulation ``form`` finds as eigenvalues."""
+    j = (form % 6 + 2) % 6
+    return 5 - j if form >= 6 else j
+
+
+def _score(G, form: int, s: Screws, v: np.ndarray) -> float:  # type: ignore[no-untyped-def]
+    T = fk_screws(s, v)
+    R = tuple(map(tuple, T[:3, :3]))
+    p = tuple(T[:3, 3])
+    H, C = np.empty((6, 3)), np.empty((6, 3))
+    with np.errstate(all="ignore"):
+        RM, pM = G._working(form, s.h, s.c, s.T_zero, R, p, H, C)
+        L = max(float(np.max(np.linalg.norm(C - C[2], axis=1))), 1e-3)
+        A = np.empty((14, 35))
+        G._coefficients(H, C, RM, pM, L, A)
+        ratio = G._eliminate(A)
+        if not ratio > 0:
+            return 0.0
+        S = np.empty((12, 12))
+        G._sigma(A, float(v[eigen_joint(form)]), S)
+        sv = np.linalg.svd(S, compute_uv=False)
+    if not np.all(np.isfinite(sv)) or sv[0] == 0:
+        return 0.0
+    return float(min(ratio, sv[10] / sv[0]))
+
+
+def select(geometries: list[Screws]) -> Selection:
+    """The formulations for chains of these geometries (a 6R chain, or the 6R remainders of a 7R chain at a
+    few values of its free joint): scored on each, the worst score counting."""
+    G = kernel_module("robokin.ik.backends.analytic._general", compiled=False)
+    rng = np.random.default_rng(21)
+    configs = rng.uniform(-math.pi, math.pi, (_SAMPLES, 6))
+    scores = np.full(12, np.inf)
+    for v in configs:   # a degenerate formulation fails on the first target: it is not tried again
+        for s in geometries:
+            for f in range(12):
+                if scores[f] >= MIN_SCORE:
+                    scores[f] = min(scores[f], _score(G, f, s, v))
+    order = [int(f) for f in np.argsort(-scores, kind="stable") if scores[f] >= MIN_SCORE]
+    if not order:
+        return Selection([], [])
+    forms = [order[0]]
+    if scores[order[0]] < ALONE:
+        others = [f for f in order[1:] if eigen_joint(f) != eigen_joint(order[0])]
+        if others:
+            forms.append(others[0])
+    return Selection(forms, [float(scores[f]) for f in forms])
