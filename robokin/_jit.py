@@ -50,6 +50,7 @@ KERNEL_MODULES = frozenset({
     "robokin.ik.backends.analytic._parallel", "robokin.ik.backends.analytic._pieper",
     "robokin.ik.backends.analytic._polish", "robokin.ik.backends.analytic._kernel",
     "robokin.ik.backends.analytic._eig", "robokin.ik.backends.analytic._general",
+    "robokin.ik.backends.analytic._leg", "robokin.ik.backends.analytic._general_linalg",
 })
 
 _interpreted: dict[str, types.ModuleType] = {}

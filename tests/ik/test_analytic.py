@@ -299,7 +299,7 @@ def test_the_free_joint_takes_the_seeds_value_then_the_sweep() -> None:
         robokin.ik(robot, T, tip="flange", solver="analytic", free_joint="joint9")
     with pytest.raises(ModelError, match="free_step"):
         robokin.ik(robot, T, tip="flange", solver="analytic", all_solutions=True, free_step=-1)
-    with pytest.raises(ModelError, match="freezing joint 4 does not leave"):   # the elbow of an S-R-S arm
+    with pytest.raises(ModelError, match="freezing joint 4 (does not leave|leaves a 6R chain, but no formulation)"):   # S-R-S elbow
         robokin.ik(robot, T, tip="flange", solver="analytic", free_joint="joint4")
     puma = load(PUMA)
     with pytest.raises(ModelError, match="a free joint needs one joint more"):

@@ -23,10 +23,16 @@ __all__ = ["AnalyticBackend", "analyse", "describe", "Analysis", "Family", "TOLE
 
 def describe(chain: Chain) -> dict:
     """Whether the chain has a closed form here, for ``robokin info``: ``{"family": name or None,
-    "detail": the geometry or the reason there is none, "free_joint": name or None, "tolerance": TOLERANCE}``."""
+    "detail": the geometry or the reason there is none, "free_joint": name or None, "tolerance": TOLERANCE}``;
+    a 3R chain without a closed form for its pose but one for its tip's position says ``position only: ...``."""
     a = analyse(chain)
     fam = a.family
     if fam is None:
-        return {"family": None, "detail": a.reason, "free_joint": None, "tolerance": TOLERANCE}
+        position = analyse(chain, position_only=True).family if chain.n == 3 else None
+        if position is None:
+            return {"family": None, "detail": a.reason, "free_joint": None, "tolerance": TOLERANCE}
+        # a leg: the foot's position has a closed form, its pose has not
+        return {"family": position.name, "detail": f"position only: {position.summary}", "free_joint": None,
+                "tolerance": TOLERANCE}
     return {"family": fam.name, "detail": fam.summary,
             "free_joint": chain.joints[fam.free] if fam.free >= 0 else None, "tolerance": TOLERANCE}

@@ -1,7 +1,7 @@
 """Eigenvalues of a small real matrix by LAPACK (dgeev), for the compiled closed forms.
 
 numba's ``np.linalg.eigvals`` refuses a real matrix whose eigenvalues are complex (NumPy < 2.5), and its
-complex path costs about 3x as much as the real one on a 16 x 16 companion matrix. Compiled, this module
+complex path costs about 3x as much as the real one on the general 6R's 24 x 24 linearization. Compiled, this module
 calls LAPACK's real ``dgeev`` (eigenvalues only) through the binding numba's own ``np.linalg.eig`` uses;
 interpreted (see robokin._jit), numpy's ``eigvals``. Both are LAPACK's dgeev with balancing, so the
 eigenvalues agree to rounding (not to the bit: numpy and scipy link their own LAPACK builds).

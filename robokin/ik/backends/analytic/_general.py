@@ -12,11 +12,13 @@ basis (1, cos, sin) is interpolating), so any lines fit: a URDF, a DH table, a b
   equations leaves 6 equations in t_2, t_3, t_4 (and an upper-triangular 8 x 8 system for t_0, t_1).
 - With x_3 = tan(t_3 / 2), x_4 = tan(t_4 / 2) the 6 equations, and the same times x_3, are a 12 x 12
   matrix Sigma(t_2) acting on the monomials x_3^i x_4^k (i <= 3, k <= 2): det Sigma(t_2) = 0 is the
-  univariate of degree 16. Its trigonometric form has degree 8 in t_2 (Manocha and Canny's (1 + x^2)^4
-  factor is absent), sampled at 18 angles and read by a DFT.
-- In x_2 = tan((t_2 - phi) / 2), with phi chosen so that x_2 = infinity is the sample of largest |det|
-  (the leading coefficient is never small: the degree does not drop, no root sits at the pole), the
-  degree-16 polynomial's roots are the eigenvalues of its companion matrix (LAPACK dgeev).
+  univariate of degree 16 (Raghavan and Roth), never formed here.
+- In x_2 = tan((t_2 - phi) / 2), with phi chosen so that x_2 = infinity is the one of 18 samples of
+  Sigma with the largest |det| (no root at the pole, the leading matrix regular), (1 + x_2^2) Sigma is
+  Manocha and Canny's matrix polynomial S0 + x_2 S1 + x_2^2 S2; its eigenvalues (a 24 x 24 linearization,
+  LAPACK dgeev) are the roots, 8 of them +-i (the (1 + x^2)^4 factor). Two solutions sharing t_2 are a
+  double eigenvalue with two eigenvectors, found to rounding, where the determinant's double root is
+  found to sqrt(rounding) only (it came out complex by 0.007 on a CRX-10iA target).
 - For each real root, the null vector of Sigma (LU with complete pivoting) gives x_3, x_4 from ratios of
   its entries, read so that a pole x = infinity is t = pi exactly; where two solutions share t_2 (a
   2-dimensional null space) the 2 x 2 pencil of the shift structure separates them. t_0, t_1 follow
@@ -37,7 +39,8 @@ import numpy as np
 from numba import njit
 
 from ._eig import eigvals
-from ._polish import polish
+from ._general_linalg import _det, _null, _pencil, _ratios, solve_into
+from ._polish import NEAR, polish
 from ._subproblems import sp1
 from ._vec import add, any_perpendicular, cross, dot, mm, mtv, mv, rot, sub, transpose
 
@@ -49,13 +52,17 @@ N_FORMS = 12
 K = 18
 #: a root x with |Im x| 2 / (1 + |x|^2) below this [rad] is real (the polish decides)
 REAL_TOL = 3e-3
-#: a second pivot below this (relative to the first) of Sigma's LU: a 2-dimensional null space
-NULL2 = 1e-3
 #: a polished candidate further off than this [m, rad] is no solution
 KEEP = 1e-8
+#: rounds of Newton steps (see _polish) at most, until the errors are below FINE [m, rad]
+POLISH_ROUNDS = 8
+FINE = 1e-12
 #: two solutions whose angles agree to this [rad] (modulo 2 pi) are one
 SAME = 1e-7
 MAX_SOL = 16
+#: a pivot of the elimination, or the eliminated equations, below this (relative to the largest coefficient):
+#: the formulation is degenerate for the target
+DEGENERATE = 1e-12
 _GRID = (0.0, 2.0 * math.pi / 3.0, 4.0 * math.pi / 3.0)
 #: VI[i, a]: coefficient i of the basis (1, cos, sin) from samples a on _GRID
 VI = np.linalg.inv(np.array([[1.0, math.cos(t), math.sin(t)] for t in _GRID]))
@@ -63,20 +70,6 @@ VI = np.linalg.inv(np.array([[1.0, math.cos(t), math.sin(t)] for t in _GRID]))
 HALF = np.array([[1.0, 0.0, 1.0], [1.0, 0.0, -1.0], [0.0, 2.0, 0.0]])
 
 
-def _binomials() -> tuple[np.ndarray, np.ndarray]:
-    """(1 + i x)^(8 + k) (1 - i x)^(8 - k), k = 0..8: real and imaginary coefficients (9, 17), ascending."""
-    out = np.zeros((9, 17), dtype=complex)
-    for k in range(9):
-        p = np.array([1.0 + 0.0j])
-        for _ in range(8 + k):
-            p = np.convolve(p, [1.0, 1.0j])
-        for _ in range(8 - k):
-            p = np.convolve(p, [1.0, -1.0j])
-        out[k] = p
-    return np.ascontiguousarray(out.real), np.ascontiguousarray(out.imag)
-
-
-GR, GI = _binomials()
 
 
 @njit(**_OPTS)
@@ -214,8 +207,12 @@ def _coefficients(H, C, RM, pM, L, A):
 @njit(**_OPTS)
 def _eliminate(A):
     """Gaussian elimination with row pivoting of A's first 8 columns (in place). Returns the smallest
-    pivot relative to the largest (0: the right side's products are dependent)."""
+    pivot relative to the largest entry of A (0: the right side's products are dependent, or absent from
+    the equations: pivots of rounding size are relative to the whole system, not to each other)."""
     big, small = 0.0, math.inf
+    for r in range(14):
+        for k in range(35):
+            big = max(big, abs(A[r, k]))
     for col in range(8):
         r = col
         for q in range(col + 1, 14):
@@ -225,7 +222,6 @@ def _eliminate(A):
             for k in range(35):
                 A[r, k], A[col, k] = A[col, k], A[r, k]
         piv = A[col, col]
-        big = max(big, abs(piv))
         small = min(small, abs(piv))
         if piv == 0.0:
             continue
@@ -265,165 +261,6 @@ def _sigma(A, t2, S):
             norm2 += S[j, k] * S[j, k]
         scale *= norm2
     return scale   # rows j and j + 6 have equal norms: the product of the 12 row norms
-
-
-@njit(**_OPTS)
-def _det(S, W):
-    """det S (12, 12) by LU with partial pivoting on the copy W."""
-    n = S.shape[0]
-    for r in range(n):
-        for k in range(n):
-            W[r, k] = S[r, k]
-    d = 1.0
-    for col in range(n):
-        r = col
-        for q in range(col + 1, n):
-            if abs(W[q, col]) > abs(W[r, col]):
-                r = q
-        if W[r, col] == 0.0:
-            return 0.0
-        if r != col:
-            d = -d
-            for k in range(n):
-                W[r, k], W[col, k] = W[col, k], W[r, k]
-        piv = W[col, col]
-        d *= piv
-        for q in range(col + 1, n):
-            f = W[q, col] / piv
-            for k in range(col + 1, n):
-                W[q, k] -= f * W[col, k]
-    return d
-
-
-@njit(**_OPTS)
-def _null(S, W, perm, V):
-    """The null space of S (12, 12) by LU with complete pivoting on the copy W: its basis into V[:, :k]
-    (12, 2), k = 1 or 2 (2 where the second-smallest pivot is below NULL2 of the largest). Returns k."""
-    n = 12
-    for r in range(n):
-        perm[r] = r
-        for k in range(n):
-            W[r, k] = S[r, k]
-    first = 0.0
-    rank = n
-    for col in range(n):
-        br, bc, bv = col, col, -1.0
-        for r in range(col, n):
-            for k in range(col, n):
-                if abs(W[r, k]) > bv:
-                    br, bc, bv = r, k, abs(W[r, k])
-        if col == 0:
-            first = bv
-        if col >= n - 2 and bv <= NULL2 * first:
-            rank = col
-            break
-        if col == n - 1:
-            rank = n - 1   # the last pivot is the determinant's rounding: null
-            break
-        if br != col:
-            for k in range(n):
-                W[br, k], W[col, k] = W[col, k], W[br, k]
-        if bc != col:
-            for r in range(n):
-                W[r, bc], W[r, col] = W[r, col], W[r, bc]
-            perm[bc], perm[col] = perm[col], perm[bc]
-        piv = W[col, col]
-        for q in range(col + 1, n):
-            f = W[q, col] / piv
-            W[q, col] = 0.0
-            for k in range(col + 1, n):
-                W[q, k] -= f * W[col, k]
-    k_null = n - rank
-    y = np.empty(n)
-    for f in range(k_null):
-        for r in range(n):
-            y[r] = 0.0
-        y[rank + f] = 1.0
-        for r in range(rank - 1, -1, -1):
-            s = 0.0
-            for k in range(r + 1, n):
-                s += W[r, k] * y[k]
-            y[r] = -s / W[r, r]
-        for r in range(n):
-            V[perm[r], f] = y[r]
-    return k_null
-
-
-@njit(**_OPTS)
-def _half_angle(num, den):
-    """t with tan(t / 2) = num / den, for (num, den) not both 0 (den = 0: t = pi)."""
-    if den < 0.0:
-        num, den = -num, -den
-    return 2.0 * math.atan2(num, den) if abs(num) <= den else (
-        math.pi - 2.0 * math.atan2(den, num) if num > 0.0 else -math.pi - 2.0 * math.atan2(den, num))
-
-
-@njit(**_OPTS)
-def _ratios(v):
-    """(t_3, t_4) from the monomial vector v (12,) ~ x_3^i x_4^k (index i * 3 + k), by least squares over the
-    ratios of consecutive powers, inverted where |x| > 1 (so a pole is read as well as a zero)."""
-    a = b = 0.0   # x_3 = a / b: sum v[i+1] v[i] / sum v[i]^2
-    d = 0.0   # sum v[i+1]^2
-    for i in range(3):
-        for k in range(3):
-            lo, hi = v[i * 3 + k], v[(i + 1) * 3 + k]
-            a += hi * lo
-            b += lo * lo
-            d += hi * hi
-    t3 = _half_angle(a, b) if b >= d else _half_angle(d, a)
-    a = b = d = 0.0
-    for i in range(4):
-        for k in range(2):
-            lo, hi = v[i * 3 + k], v[i * 3 + k + 1]
-            a += hi * lo
-            b += lo * lo
-            d += hi * hi
-    t4 = _half_angle(a, b) if b >= d else _half_angle(d, a)
-    return t3, t4
-
-
-@njit(**_OPTS)
-def _pencil(V, out):
-    """Where the null space is 2-dimensional (two solutions share t_2): the two monomial vectors v = V a with
-    v[i+1, k] = x_3 v[i, k], from the 2 x 2 least-squares pencil (V_lo^T V_lo)^-1 V_lo^T V_hi; into out
-    (2, 12). Returns how many are real."""
-    g00 = g01 = g11 = 0.0
-    h00 = h01 = h10 = h11 = 0.0
-    for i in range(3):
-        for k in range(3):
-            lo0, lo1 = V[i * 3 + k, 0], V[i * 3 + k, 1]
-            hi0, hi1 = V[(i + 1) * 3 + k, 0], V[(i + 1) * 3 + k, 1]
-            g00 += lo0 * lo0
-            g01 += lo0 * lo1
-            g11 += lo1 * lo1
-            h00 += lo0 * hi0
-            h01 += lo0 * hi1
-            h10 += lo1 * hi0
-            h11 += lo1 * hi1
-    det = g00 * g11 - g01 * g01
-    if det == 0.0:
-        return 0
-    m00 = (g11 * h00 - g01 * h10) / det
-    m01 = (g11 * h01 - g01 * h11) / det
-    m10 = (g00 * h10 - g01 * h00) / det
-    m11 = (g00 * h11 - g01 * h01) / det
-    tr, dt = m00 + m11, m00 * m11 - m01 * m10
-    disc = 0.25 * tr * tr - dt
-    if disc < 0.0:
-        return 0
-    n = 0
-    for sgn in (1.0, -1.0):
-        lam = 0.5 * tr + sgn * math.sqrt(disc)
-        # eigenvector of [[m00, m01], [m10, m11]]: (m01, lam - m00) or (lam - m11, m10)
-        a0, a1 = m01, lam - m00
-        if abs(lam - m11) + abs(m10) > abs(a0) + abs(a1):
-            a0, a1 = lam - m11, m10
-        if a0 == 0.0 and a1 == 0.0:
-            continue
-        for r in range(12):
-            out[n, r] = V[r, 0] * a0 + V[r, 1] * a1
-        n += 1
-    return n
 
 
 @njit(**_OPTS)
@@ -489,7 +326,17 @@ def _one_form(form, h, c, Tz, R, p, Ro, po, sol, n):
     L = max(L, 1e-3)
     A = np.empty((14, 35))
     _coefficients(H, C, RM, pM, L, A)
-    if _eliminate(A) < 1e-14:
+    size = 0.0
+    for r in range(14):
+        for k in range(35):
+            size = max(size, abs(A[r, k]))
+    if _eliminate(A) < DEGENERATE:
+        return n, False
+    rest = 0.0   # the 6 eliminated equations: rounding where the right side took all the content
+    for r in range(8, 14):
+        for k in range(8, 35):
+            rest = max(rest, abs(A[r, k]))
+    if rest < DEGENERATE * size:
         return n, False
     S, W = np.empty((12, 12)), np.empty((12, 12))
     D = np.empty(K)
@@ -502,25 +349,28 @@ def _one_form(form, h, c, Tz, R, p, Ro, po, sol, n):
     if best == 0.0:   # (a determinant at rounding level gives roots the polish rejects: the same outcome)
         return n, False
     phi = 2.0 * math.pi * kbest / K - math.pi   # x_2 = infinity at the sample of largest |det|
-    P = np.zeros(17)
-    for k in range(9):
-        cr = ci = 0.0
-        for s in range(K):
-            t = 2.0 * math.pi * k * s / K
-            cr += D[s] * math.cos(t)
-            ci -= D[s] * math.sin(t)
-        f = (1.0 if k == 0 else 2.0) / K
-        cr, ci = cr * f, ci * f
-        er, ei = math.cos(k * phi), math.sin(k * phi)
-        zr, zi = cr * er - ci * ei, cr * ei + ci * er   # C_k e^{i k phi}
-        for d in range(17):
-            P[d] += zr * GR[k, d] - zi * GI[k, d]
-    comp = np.zeros((16, 16))
-    for d in range(16):
-        comp[0, d] = -P[15 - d] / P[16]
-    for r in range(1, 16):
-        comp[r, r - 1] = 1.0
-    wr, wi = np.empty(16), np.empty(16)
+    # (1 + x^2) Sigma(phi + 2 atan x) = S0 + x S1 + x^2 S2 (Manocha and Canny's matrix polynomial), linearized
+    # as the 24 x 24 matrix [[0, I], [-S2^-1 S0, -S2^-1 S1]] with eigenvectors (v, x v): two solutions sharing
+    # t_2 are a double eigenvalue with two eigenvectors, found to rounding (a double root of det is not)
+    S2, B = np.empty((12, 12)), np.empty((12, 24))
+    _sigma(A, phi, S)
+    for r in range(12):
+        for k in range(12):
+            B[r, k] = -S[r, k]
+    _sigma(A, phi + 0.5 * math.pi, S)
+    _sigma(A, phi - 0.5 * math.pi, S2)
+    for r in range(12):
+        for k in range(12):
+            B[r, 12 + k] = S2[r, k] - S[r, k]
+    _sigma(A, phi + math.pi, S2)
+    if not solve_into(S2, B, W):
+        return n, False
+    comp = np.zeros((24, 24))
+    for r in range(12):
+        comp[r, 12 + r] = 1.0
+        for k in range(24):
+            comp[12 + r, k] = B[r, k]
+    wr, wi = np.empty(24), np.empty(24)
     if eigvals(comp, wr, wi) != 0:
         return n, True
     V, perm = np.empty((12, 2)), np.empty(12, dtype=np.int64)
@@ -530,15 +380,18 @@ def _one_form(form, h, c, Tz, R, p, Ro, po, sol, n):
     Rt = ((Ro[0][0], Ro[0][1], Ro[0][2]), (Ro[1][0], Ro[1][1], Ro[1][2]), (Ro[2][0], Ro[2][1], Ro[2][2]))
     rev = form >= 6
     shift = form % 6
-    for r in range(16):
+    for r in range(24):
         x = wr[r]
         if abs(wi[r]) * 2.0 / (1.0 + x * x + wi[r] * wi[r]) > REAL_TOL:
             continue
         t2 = phi + 2.0 * math.atan(x)
         _sigma(A, t2, S)
-        kn = _null(S, W, perm, V)
-        nc = _pencil(V, cand) if kn == 2 else 0
-        for q in range(nc + 1):   # the pencil's vectors, and the first null vector
+        kn = _null(S, W, perm, V, True)
+        nc = 0
+        if kn == 2:   # two solutions may share t_2 (or a second singular value is merely small): the pencil's
+            nc = _pencil(V, cand)   # two vectors, and the one null vector of the full LU (its rank 11)
+            _null(S, W, perm, V, False)
+        for q in range(nc + 1):
             for k in range(12):
                 vf[k] = cand[q, k] if q < nc else V[k, 0]
             t3, t4 = _ratios(vf)
@@ -548,7 +401,9 @@ def _one_form(form, h, c, Tz, R, p, Ro, po, sol, n):
                 j = (shift + k) % 6
                 v[5 - j if rev else j] = w[k]
             ep, er = polish(h, c, Tz, v, -1, Rt, po, Hs, Cs, Aj, bj)
-            if ep > KEEP or er > KEEP:
+            for _ in range(POLISH_ROUNDS - 1):   # near a singular target Newton converges linearly: more rounds
+                if (ep <= FINE and er <= FINE) or ep > NEAR or er > NEAR:
+                    break
                 ep, er = polish(h, c, Tz, v, -1, Rt, po, Hs, Cs, Aj, bj)
             if ep <= KEEP and er <= KEEP:
                 n = _add(sol, n, v)

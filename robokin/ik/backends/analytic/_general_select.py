@@ -3,8 +3,10 @@
 Parallel and meeting axes make some formulations degenerate (the 8 products of the right side's two
 joints become dependent, so the elimination leaves fewer than 6 equations), and others ill-conditioned
 (two solutions nearly share the eigenvalue joint's angle). Each formulation is scored on targets made by
-FK of fixed random configurations: the smaller of the elimination's pivot ratio and the gap of Sigma's
-second-smallest singular value at the true angle (how clearly its null space is one vector). The best
+FK of fixed random configurations: the smallest of the elimination's pivot ratio (relative to the largest
+coefficient), the size of the 6 eliminated equations (not rounding) and the gap of Sigma's second-smallest
+singular value at the true angle (how clearly its null space is one vector); a formulation whose Sigma is
+singular at every angle (a singular pencil: no roots to find) scores 0. The best
 formulation is used, with the best one on another eigenvalue joint as a second where the best scores
 below :data:`ALONE`. The score runs the kernel's own steps, interpreted (about 0.3 s a chain, cached).
 """
@@ -25,6 +27,10 @@ MIN_SCORE = 1e-7
 #: from this score on, one formulation alone (else a second is merged)
 ALONE = 1e-2
 _SAMPLES = 4
+#: offsets [rad] from the true angle where Sigma is checked for being regular, and the smallest singular
+#: value (relative to the largest) below which it is not, at both
+_AWAY = (1.0, 2.5)
+SINGULAR = 1e-10
 
 
 class Selection:
@@ -59,15 +65,27 @@ def _score(G, form: int, s: Screws, v: np.ndarray) -> float:  # type: ignore[no-
         L = max(float(np.max(np.linalg.norm(C - C[2], axis=1))), 1e-3)
         A = np.empty((14, 35))
         G._coefficients(H, C, RM, pM, L, A)
+        size = float(np.max(np.abs(A)))
         ratio = G._eliminate(A)
         if not ratio > 0:
             return 0.0
         S = np.empty((12, 12))
-        G._sigma(A, float(v[eigen_joint(form)]), S)
+        t = float(v[eigen_joint(form)])
+        G._sigma(A, t, S)
         sv = np.linalg.svd(S, compute_uv=False)
-    if not np.all(np.isfinite(sv)) or sv[0] == 0:
+        # away from the true angle Sigma must be regular: det Sigma vanishing for every t_2 (a singular pencil,
+        # a monomial absent from all 6 equations, say) leaves a null vector at every angle and no roots
+        regular = 0.0
+        for dt in _AWAY:
+            G._sigma(A, t + dt, S)
+            other = np.linalg.svd(S, compute_uv=False)
+            if np.all(np.isfinite(other)) and other[0] > 0:
+                regular = max(regular, float(other[11] / other[0]))
+    if not np.all(np.isfinite(sv)) or sv[0] == 0 or regular < SINGULAR:
         return 0.0
-    return float(min(ratio, sv[10] / sv[0]))
+    # sv[0] / size: the eliminated equations are not rounding (where the 8 products of the right side take
+    # all the equations' content, Sigma is noise whose singular values still look well spread)
+    return float(min(ratio, sv[10] / sv[0], sv[0] / size))
 
 
 def select(geometries: list[Screws]) -> Selection:

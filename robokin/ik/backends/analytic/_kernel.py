@@ -23,13 +23,13 @@ import math
 import numpy as np
 from numba import njit
 
-from . import _general, _parallel, _pieper, _planar
+from . import _general, _leg, _parallel, _pieper, _planar
 from ._polish import polish
 from ._vec import add, dot, mm, mtv, mv, rot, row3, sub, transpose
 
 _OPTS = dict(cache=True, nogil=True, error_model="numpy")
 
-PLANAR2, PLANAR3, PIEPER, PARALLEL, GENERAL6R = 1, 2, 3, 4, 5
+PLANAR2, PLANAR3, PIEPER, PARALLEL, GENERAL6R, LEG3 = 1, 2, 3, 4, 5, 6
 #: base solutions sharing every joint value to this [rad] (modulo 2 pi / |mult|) are one
 SAME = 1e-9
 #: a solution whose subproblems all have a margin above this (see _subproblems.sp4) is exact as computed
@@ -72,6 +72,8 @@ def _family(family, case, h, c, Tz, R, p, fb, arm, sol, code, margin):
         return _parallel.solve(case, h, c, Tz, R, p, fb, arm, sol, code, margin)
     if family == GENERAL6R:
         return _general.solve(case, h, c, Tz, R, p, fb, arm, sol, code, margin)
+    if family == LEG3:
+        return _leg.solve(case, h, c, Tz, R, p, fb, arm, sol, code, margin)
     return _planar.solve(family == PLANAR3, h, c, Tz, R, p, fb, arm, sol, code, margin)
 
 

@@ -11,7 +11,7 @@ import numpy as np
 
 from ....errors import ModelError, UnknownNameError
 from ...backend import Backend, Candidates
-from .detect import GENERAL6R, PLANAR2, PLANAR3, Analysis, Family, analyse
+from .detect import GENERAL6R, LEG3, PLANAR2, PLANAR3, Analysis, Family, analyse
 
 if TYPE_CHECKING:
     from ...problem import IKProblem
@@ -28,6 +28,8 @@ def branch_labels(family: Family) -> np.ndarray:
     """The label of each branch code 0..7 (bit 0: first arm root, bit 1: second, bit 2: wrist), (8,) object."""
     if family.code == GENERAL6R:   # no named branches: the roots of one polynomial
         return np.full(8, "", dtype=object)
+    if family.code == LEG3:
+        return np.array([f"first {'+-'[b & 1]}, second {'+-'[(b >> 1) & 1]}" for b in range(8)], dtype=object)
     if family.code in (PLANAR2, PLANAR3):
         return np.array([f"elbow {_SIDES[1][(b >> 1) & 1]}" for b in range(8)], dtype=object)
     names = ("wrist", "elbow", "shoulder") if family.reversed else ("shoulder", "elbow", "wrist")
@@ -108,7 +110,7 @@ class AnalyticBackend(Backend):
         N, n = problem.n_targets, ch.n
         seeds = problem.seed_chain
         geometry = (*prep.geometry, problem.lower, problem.upper, prep.period, problem.R_target, problem.p_target)
-        tol = (problem.tol_pos, problem.tol_rot, problem.all_solutions)
+        tol = (problem.tol_pos, problem.tol_rot, problem.all_solutions and _copies_fit(problem, prep, family, N))
         sweep = _NO_SWEEP
         if family.free >= 0:
             v = ch.var[family.free]
@@ -141,6 +143,23 @@ class AnalyticBackend(Backend):
 _NO_SWEEP = np.zeros(0)
 #: output rows beyond which pass 2 and the verification run compiled even for one target
 _INTERPRETED_ROWS = 512
+#: a batch lists the 2 pi copies of its solutions while N x solutions x copies stays below this many rows;
+#: past it, each solution's copy nearest the seed (limits of +-10 rad on a 3-DOF leg give 64 copies a
+#: solution: 10^6 targets would need 256 M rows, 6 GiB)
+COPY_ROWS = 1 << 22
+#: the copies counted per solution at most (the kernels' cap)
+_MAX_COPIES = 256
+
+
+def _copies_fit(problem: IKProblem, prep: _Prepared, family: Family, N: int) -> bool:
+    """Whether the batch's rows with every 2 pi copy stay within COPY_ROWS (one target always lists them)."""
+    if N == 1:
+        return True
+    span = problem.upper - problem.lower
+    per = np.where(np.isfinite(span), np.floor(span / prep.period) + 1.0, 1.0)
+    copies = min(float(np.prod(per)), float(_MAX_COPIES))
+    sweep = 1 if family.free < 0 else int(round(2 * math.pi / DEFAULT_FREE_STEP)) + 1
+    return N * family.base_solutions * sweep * copies <= COPY_ROWS
 
 
 class _Kernels:

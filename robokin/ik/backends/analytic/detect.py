@@ -11,6 +11,9 @@ The chain is reduced to lines (:mod:`._screws`); then, with the tolerance :data:
   axes 3, 4, 5 parallel and axes 1, 2 meeting);
 - **general 6R**: any other 6 axes, by Raghavan and Roth's degree-16 elimination (:mod:`._general`), where
   one of its formulations is well-posed for the geometry (:mod:`._general_select`);
+- **3R position** (legs): 3 axes placing the tip, two of them meeting or parallel (hip abduction, hip
+  flexion, knee: axes 2, 3 parallel), solved as the positioning arm of the spherical wrist with the tip
+  as the wrist centre (up to 4 solutions); three axes meeting in a point leave a continuum (none);
 - **free joint**: one axis more than one of the above (a 7-DOF arm such as an iiwa or a PA10, a planar
   4R; a planar 3R asked for a position only): freezing one joint leaves one of the families for every
   value of that joint. The frozen joint is the user's (``free_joint``) or the one nearest the middle of
@@ -33,17 +36,18 @@ from ._screws import Screws, fixed_screws, reversed_screws, screws_of
 if TYPE_CHECKING:
     from ....kinematics.chain import Chain
 
-__all__ = ["TOLERANCE", "Family", "Analysis", "analyse", "PLANAR2", "PLANAR3", "PIEPER", "PARALLEL", "GENERAL6R"]
+__all__ = ["TOLERANCE", "Family", "Analysis", "analyse", "PLANAR2", "PLANAR3", "PIEPER", "PARALLEL", "GENERAL6R",
+           "LEG3"]
 
 #: geometric tolerance: |h_a x h_b| [1] below it: parallel axes; distance [m] below it: axes meet
 TOLERANCE = 1e-6
 #: deviations from meeting or parallel lines below this [m, 1] are rounding: the closed form is exact
 EXACT = 1e-12
 #: family codes of the compiled kernels
-PLANAR2, PLANAR3, PIEPER, PARALLEL, GENERAL6R = 1, 2, 3, 4, 5
+PLANAR2, PLANAR3, PIEPER, PARALLEL, GENERAL6R, LEG3 = 1, 2, 3, 4, 5, 6
 #: positional cases of the spherical-wrist family (1-based axis numbers of the canonical chain)
 PIEPER_CASES = {1: "axes 1, 2 meet", 2: "axes 2, 3 meet", 3: "axes 2, 3 parallel", 4: "axes 1, 2 parallel"}
-_BASE_SOLUTIONS = {PLANAR2: 2, PLANAR3: 2, PIEPER: 8, PARALLEL: 8, GENERAL6R: 16}
+_BASE_SOLUTIONS = {PLANAR2: 2, PLANAR3: 2, PIEPER: 8, PARALLEL: 8, GENERAL6R: 16, LEG3: 4}
 _PROBES = (0.3, 1.9, -2.6)   # values a free joint is frozen at to see whether a family holds for all
 
 
@@ -52,8 +56,8 @@ class Family:
     """A closed form that applies to a chain.
 
     Attributes:
-        code: PLANAR2, PLANAR3, PIEPER, PARALLEL or GENERAL6R.
-        case: the positional case of PIEPER (see PIEPER_CASES), the formulations of GENERAL6R (see
+        code: PLANAR2, PLANAR3, PIEPER, PARALLEL, GENERAL6R or LEG3.
+        case: the positional case of PIEPER and LEG3 (see PIEPER_CASES), the formulations of GENERAL6R (see
             _general_select.Selection.case), else 0.
         reversed: the family holds for the chain tip to base (a spherical shoulder, say).
         free: the motion index of the free joint, or -1.
@@ -72,7 +76,7 @@ class Family:
     @property
     def name(self) -> str:
         return {PLANAR2: "planar 2R", PLANAR3: "planar 3R", PIEPER: "spherical wrist",
-                PARALLEL: "three parallel axes", GENERAL6R: "general 6R"}[self.code] + (
+                PARALLEL: "three parallel axes", GENERAL6R: "general 6R", LEG3: "3R position"}[self.code] + (
                     " + free joint" if self.free >= 0 else "")
 
     @property
@@ -145,29 +149,46 @@ def _planar(s: Screws) -> tuple[int, int, str, float] | str:
     return code, 0, f"planar {n}R: axes {', '.join(str(k + 1) for k in range(n))} parallel", g.worst
 
 
+def _arm_case(g: _Geometry, W: np.ndarray) -> int:
+    """Which pair of the positioning axes 1, 2, 3 meets or is parallel so that the point W is placed by
+    subproblems (PIEPER_CASES), or 0."""
+    if g.meet(0, 1):
+        O = g.point((0, 1))
+        if g.distance_to_line(O, 2) > TOLERANCE and g.distance_to_line(W, 2) > TOLERANCE:
+            return 1
+    if g.meet(1, 2):
+        O = g.point((1, 2))
+        if g.distance_to_line(O, 0) > TOLERANCE and np.linalg.norm(W - O) > TOLERANCE:
+            return 2
+    if g.parallel(1, 2) and not g.coincident(1, 2) and not g.parallel(0, 1) \
+            and g.distance_to_line(W, 2) > TOLERANCE:
+        return 3
+    if g.parallel(0, 1) and not g.coincident(0, 1) and not g.parallel(0, 2):
+        return 4
+    return 0
+
+
 def _pieper_end(s: Screws) -> tuple[int, int, str, float] | str:
     g = _Geometry(s)
     if not g.meet(3, 4, 5):
         return "axes 4, 5, 6 do not meet in a point"
-    W = g.point((3, 4, 5))
-    case = 0
-    if g.meet(0, 1):
-        O = g.point((0, 1))
-        if g.distance_to_line(O, 2) > TOLERANCE and g.distance_to_line(W, 2) > TOLERANCE:
-            case = 1
-    if not case and g.meet(1, 2):
-        O = g.point((1, 2))
-        if g.distance_to_line(O, 0) > TOLERANCE and np.linalg.norm(W - O) > TOLERANCE:
-            case = 2
-    if not case and g.parallel(1, 2) and not g.coincident(1, 2) and not g.parallel(0, 1) \
-            and g.distance_to_line(W, 2) > TOLERANCE:
-        case = 3
-    if not case and g.parallel(0, 1) and not g.coincident(0, 1) and not g.parallel(0, 2):
-        case = 4
+    case = _arm_case(g, g.point((3, 4, 5)))
     if not case:
         return ("axes 4, 5, 6 meet in a point, but the positioning axes 1, 2, 3 have no pair that meets or is "
                 "parallel (the general Pieper case, a quartic, is not implemented)")
     return PIEPER, case, f"spherical wrist: axes 4, 5, 6 meet in a point; {PIEPER_CASES[case]}", g.worst
+
+
+def _leg(s: Screws) -> tuple[int, int, str, float] | str:
+    """A 3R chain placing its tip (a foot): two of its axes meet or are parallel."""
+    g = _Geometry(s)
+    if g.meet(0, 1, 2):
+        return ("axes 1, 2, 3 meet in a point: the tip moves on a sphere around it, with a continuum of "
+                "solutions for each position")
+    case = _arm_case(g, s.T_zero[:3, 3])
+    if not case:
+        return "no two of the axes meet or are parallel with the tip off the third axis"
+    return LEG3, case, f"3R position (leg): {PIEPER_CASES[case]}", g.worst
 
 
 def _parallel_end(s: Screws) -> tuple[int, int, str, float] | str:
@@ -211,6 +232,11 @@ def _six(s: Screws) -> tuple[Family | None, list[str]]:
     return None, reasons
 
 
+def _planar_axes(s: Screws) -> bool:
+    g = _Geometry(s)
+    return all(g.parallel(0, k) for k in range(1, s.E))
+
+
 def _general(geometries: list[Screws]) -> tuple[Family | None, str]:
     """The general 6R family for chains of these geometries (one, or the probes of a free joint)."""
     from ._general_select import select
@@ -227,6 +253,13 @@ def _general(geometries: list[Screws]) -> tuple[Family | None, str]:
 
 def _direct(s: Screws, position_only: bool, general: bool = True) -> tuple[Family | None, str]:
     n = s.E
+    if n == 3 and position_only:
+        got = _leg(s)
+        if isinstance(got, tuple):
+            code, case, text, worst = got
+            return Family(code, case, False, -1, text, worst <= EXACT), ""
+        if not _planar_axes(s):
+            return None, f"a 3R chain has a closed form for a position when two axes meet or are parallel: {got}"
     if n in (2, 3) and not (position_only and n == 3):
         got = _planar(s)
         if isinstance(got, str):
@@ -331,7 +364,9 @@ def classify(s: Screws, position_only: bool = False, free: int | None = None, lo
     """The family of a chain of rotations, or (None, the reason); ``free`` names the free joint
     (motion index) instead of choosing it."""
     n = s.E
-    with_free = (n in (4, 7) and not position_only) or (n == 3 and position_only)
+    # a free joint over a planar 2R places a position only where all three axes are parallel (a planar 3R):
+    # otherwise the sweep would almost never put the target in the plane (a false "no solution")
+    with_free = (n in (4, 7) and not position_only) or (n == 3 and position_only and _planar_axes(s))
     if free is not None:
         if not with_free:
             return None, (f"a free joint needs one joint more than a family solved here (planar 3R + 1, 6R + 1, or "
