@@ -27,20 +27,15 @@ __all__ = ["solve_goals"]
 _SLACK = 1e-10
 
 
-def _bounds(robot: Robot, goals: Sequence[Any], variables: np.ndarray,
+def _bounds(robot: Robot, variables: np.ndarray,
             limits: dict[str, tuple[float, float]] | None) -> tuple[np.ndarray, np.ndarray]:
-    """Limits of the variables: the robot's, intersected with those each goal chain's mimic joints
-    imply, then the caller's overrides."""
+    """Limits of the variables: the robot's, intersected with those that every mimic joint following one
+    of them implies (on a goal's chain or off it), then the caller's overrides."""
+    from ..kinematics.chain import fold_tree_mimic_limits
+
     cr = robot.compiled
     lower, upper = cr.lower[variables].astype(float).copy(), cr.upper[variables].astype(float).copy()
-    where = {int(v): k for k, v in enumerate(variables)}
-    for goal in goals:
-        if goal.link is None:
-            continue
-        ch = cr.chain(None, goal.link)
-        for k, v in enumerate(ch.variables):
-            j = where[int(v)]
-            lower[j], upper[j] = max(lower[j], ch.lower[k]), min(upper[j], ch.upper[k])
+    fold_tree_mimic_limits(cr, variables, lower, upper)
     names = [cr.joint_names[v] for v in variables]
     for name, bounds in (limits or {}).items():
         if name not in names:
@@ -129,7 +124,7 @@ def solve_goals(robot: Robot, goals: Sequence[Any], *, solver: str = "auto", see
         raise ModelError("avoid_self_collision needs another goal to search for (a pose, a position, ...)")
     all_goals, goals = goals, searched
     variables = problem_variables(robot, goals)
-    lower, upper = _bounds(robot, goals, variables, limits)
+    lower, upper = _bounds(robot, variables, limits)
     model = GoalModel(robot, goals, variables, q_seed, lower, upper)
     cr = robot.compiled
     angular = cr.angular[variables]

@@ -56,7 +56,9 @@ class IKProblem:
             shape (6,); an axis with weight 0 is free (position-only: [1, 1, 1, 0, 0, 0]).
         seed: full robot configurations the search starts from, shape (N, dof) [rad, m]; joints off
             the chain keep these values in the answer.
-        lower, upper: chain-variable limits used, shape (n,), +-inf where unbounded.
+        lower, upper: chain-variable limits used, shape (n,), +-inf where unbounded: the description's,
+            intersected with those of every mimic joint that follows a chain variable (on the chain or
+            off it), then the caller's ``limits``.
         tol_pos, tol_rot: success tolerances [m], [rad], on the weighted axes.
         timeout: time budget per target [s].
         max_attempts: attempts per target (the seed, then random in-limit restarts).
@@ -306,8 +308,12 @@ def _as_seed(cr: CompiledRobot, seed: Any, n: int) -> np.ndarray:
     return np.array(s, dtype=float)
 
 
-def _limits(chain: Chain, limits: Mapping[str, tuple[float, float]] | None) -> tuple[np.ndarray, np.ndarray]:
+def _limits(cr: CompiledRobot, chain: Chain, limits: Mapping[str, tuple[float, float]] | None
+            ) -> tuple[np.ndarray, np.ndarray]:
+    from ..kinematics.chain import fold_tree_mimic_limits
+
     lower, upper = chain.lower.copy(), chain.upper.copy()
+    fold_tree_mimic_limits(cr, chain.variables, lower, upper)   # mimic joints off the chain follow it too
     for name, bounds in (limits or {}).items():
         if name not in chain.names:
             raise UnknownNameError("chain joint variable", name, chain.names)
@@ -382,7 +388,7 @@ def build_problem(robot: Robot, target: Any, *, tip: str, base: str | None = Non
     state = 0 if random_state is None else int(random_state)
     if state < 0:
         raise ModelError(f"random_state must be >= 0, not {random_state!r}")
-    lower, upper = _limits(chain, limits)
+    lower, upper = _limits(cr, chain, limits)
     return IKProblem(
         robot=robot, compiled=cr, chain=chain, R_target=R, p_target=p, batched=batched,
         weights=_weights(weights, position_only), seed=_as_seed(cr, seed, R.shape[0]), lower=lower, upper=upper,

@@ -27,7 +27,8 @@ from ..errors import ModelError, UnknownNameError
 if TYPE_CHECKING:
     from .compiled import CompiledRobot
 
-__all__ = ["Chain", "chain_of", "AXIS_GENERAL", "PRE_IDENTITY", "PRE_TRANSLATION", "PRE_GENERAL"]
+__all__ = ["Chain", "chain_of", "fold_tree_mimic_limits", "AXIS_GENERAL", "PRE_IDENTITY", "PRE_TRANSLATION",
+           "PRE_GENERAL"]
 
 #: axis codes: 0, 1, 2 for +x, +y, +z; 3, 4, 5 for -x, -y, -z; 6 for any other unit axis
 AXIS_GENERAL = 6
@@ -169,6 +170,15 @@ def chain_of(cr: CompiledRobot, base: str | None, tip: str) -> Chain:
         angular=cr.angular[variables].copy(),
         joints=tuple(m.joint for m in motions),
     )
+
+
+def fold_tree_mimic_limits(cr: CompiledRobot, variables: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> None:
+    """Intersect the bounds lower, upper (n,) of the robot variables ``variables`` (n,) with those that every
+    mimic joint of the tree following one of them implies, on the chain or off it: a mimic joint moves with
+    its source wherever it is, so a value of the source that puts it outside its own limits is not a
+    configuration of the robot. (:class:`Chain`'s limits fold only the chain's own mimic joints.)"""
+    local = {int(v): i for i, v in enumerate(variables)}
+    _fold_mimic_limits(cr, [m for m in cr.motions if m.variable in local], local, lower, upper)
 
 
 def _fold_mimic_limits(cr: CompiledRobot, motions: list, local: dict[int, int], lower: np.ndarray,
