@@ -1,0 +1,609 @@
+"""Mutation testing of the modules that carry robokin's IK guarantee (issue 23): would the tests notice?
+
+Run: ``python benchmarks/mutation.py`` (every module, about an hour on two cores with ``--jobs 2``);
+``python benchmarks/mutation.py verify_kernel assemble`` for some; ``--list`` prints the mutants without
+running them; ``--jobs N`` runs N mutants at once. It prints the kill rate per module and every survivor,
+and exits 1 when a module's rate (equivalent mutants left out) is below ``--target`` (90 %).
+
+Mutants. Each is one small change of a module's source, made on the AST and written back as the changed
+span only: an arithmetic operator swapped (+ -, * /, ...), a comparison flipped or its boundary moved
+(< <=, < >=, == !=), a conjunct or disjunct dropped, ``and`` <-> ``or``, a ``not`` or a unary minus
+dropped, a bare condition negated, a number changed (an int + 1, a float x 10), ``range`` off by one at
+either end, ``min`` <-> ``max``, ``break`` <-> ``continue``, and a write (an assignment to an array
+element, a re-assignment, an augmented assignment, a call statement) dropped. ``MODULES`` names the
+modules, the functions (or spans) mutated and the tests run against each.
+
+Runs. The parent process imports numpy, scipy, numba, hypothesis and pytest but not robokin, then forks
+a child per mutant. The child serves the mutated source in place of the module's file through an import
+hook (the worktree is never written) and runs the module's tests with ``pytest -x``; hypothesis is
+derandomized and keeps no example database, so every mutant meets the same examples. A mutant is killed
+when a test fails or errors or the run exceeds its time limit (5 x the unmutated run, at least 60 s).
+
+numba. Every run has ``NUMBA_DISABLE_JIT=1``: the kernels run as the Python they are written in. With
+the JIT each mutant would have to compile from an empty cache (20-60 s), because ``cache=True`` keys a
+kernel's machine code on its own file only: a mutated ``_tree_kernels.py`` would leave the cached
+verification kernel, which has ``_frames`` compiled in, unchanged and the mutant would never run. The
+arithmetic is the same either way; a kill by an exception (a Python float division by zero, which
+compiled code with ``error_model="numpy"`` turns into inf) is counted apart in the output.
+
+Equivalent mutants (changes no test can see because the behaviour does not change) are listed in
+``EQUIVALENT`` with the reason; they are reported but left out of the rate.
+"""
+
+from __future__ import annotations
+
+import argparse
+import ast
+import copy
+import os
+import signal
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@dataclass(frozen=True)
+class Module:
+    """A module under mutation: ``path`` (from the repository root), the functions mutated (``None``:
+    every function and the module's numeric constants), spans within functions given as
+    (function, first line marker, last line marker) with the markers' text, and its tests in stages: a
+    mutant that passes one stage meets the next (the quick tests that kill most mutants come first)."""
+
+    name: str
+    path: str
+    stages: tuple[tuple[str, ...], ...]
+    functions: tuple[str, ...] | None = None
+    spans: tuple[tuple[str, str, str], ...] = ()
+    constants: tuple[str, ...] | None = None   # module-level names whose number is mutated (None: every one)
+
+    @property
+    def dotted(self) -> str:
+        return self.path[:-3].replace("/", ".")
+
+
+_TABLE = ("tests/ik/test_guarantee.py",)
+_PATHS = ("tests/ik/test_guarantee_backends.py", "tests/ik/test_guarantee_cli.py")
+_KERNELS = ("tests/ik/test_guarantee_kernels.py",)
+_ANALYTIC = tuple(f"tests/ik/test_analytic.py::test_{name}" for name in (
+    "solutions_two_pi_apart_are_distinct_where_the_limits_allow_both", "continuous_joints_give_one_copy_near_the_seed",
+    "a_batch_gives_the_same_solutions_as_single_calls_and_a_validity_mask",
+    "the_workspace_boundary_merges_the_elbows_into_one_exact_solution",
+    "the_wrist_singularity_keeps_the_seeds_wrist_angle", "the_shoulder_singularity_keeps_the_seeds_first_angle",
+    "an_unreachable_target_fails_with_a_reason_and_no_nan", "the_free_joint_takes_the_seeds_value_then_the_sweep"))
+MODULES = {
+    "verify": Module("verify", "robokin/ik/verify.py", (_KERNELS, _TABLE, (*_PATHS, "tests/ik/test_kernels.py"))),
+    "verify_kernel": Module("verify_kernel", "robokin/ik/_verify_kernel.py",
+                            (_TABLE, (*_PATHS, "tests/ik/test_kernels.py"))),
+    "assemble": Module("assemble", "robokin/ik/assemble.py", (_TABLE, (*_PATHS, "tests/ik/test_behaviour.py"))),
+    "tree_kernels": Module("tree_kernels", "robokin/kinematics/_tree_kernels.py",
+                           (("tests/kinematics/test_tree_kernel_paths.py",),
+                            (*_TABLE, "tests/kinematics/test_tree_kernel.py", *_PATHS))),
+    "chain_kernels": Module("chain_kernels", "robokin/kinematics/_chain_kernels.py",
+                            (_KERNELS, ("tests/ik/test_kernels.py", *_TABLE, *_PATHS))),
+    "analytic_writer": Module(
+        "analytic_writer", "robokin/ik/backends/analytic/_kernel.py",
+        (("tests/ik/test_guarantee_analytic.py",), (*_ANALYTIC, "tests/ik/test_guarantee_backends.py")),
+        functions=("_copies", "rows_of", "_write_target", "write_solutions", "write_solutions_one"),
+        spans=(("_one_target", "cv, kv = _copies(", "base_count[i, nb] = count"),),
+        constants=("LIMIT_SLACK", "SAME")),
+}
+
+#: mutants that change nothing a caller can observe: "module:function:description" -> why
+EQUIVALENT: dict[str, str] = {}
+
+_BINOPS = {ast.Add: ast.Sub, ast.Sub: ast.Add, ast.Mult: ast.Div, ast.Div: ast.Mult, ast.FloorDiv: ast.Div,
+           ast.Mod: ast.FloorDiv, ast.Pow: ast.Mult, ast.BitAnd: ast.BitOr, ast.BitOr: ast.BitAnd,
+           ast.RShift: ast.LShift, ast.LShift: ast.RShift}
+_BOUNDARY = {ast.Lt: ast.LtE, ast.LtE: ast.Lt, ast.Gt: ast.GtE, ast.GtE: ast.Gt}
+_NEGATION = {ast.Lt: ast.GtE, ast.LtE: ast.Gt, ast.Gt: ast.LtE, ast.GtE: ast.Lt, ast.Eq: ast.NotEq,
+             ast.NotEq: ast.Eq, ast.Is: ast.IsNot, ast.IsNot: ast.Is, ast.In: ast.NotIn, ast.NotIn: ast.In}
+_SYMBOL = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.Div: "/", ast.FloorDiv: "//", ast.Mod: "%", ast.Pow: "**",
+           ast.BitAnd: "&", ast.BitOr: "|", ast.RShift: ">>", ast.LShift: "<<", ast.Lt: "<", ast.LtE: "<=",
+           ast.Gt: ">", ast.GtE: ">=", ast.Eq: "==", ast.NotEq: "!=", ast.Is: "is", ast.IsNot: "is not",
+           ast.In: "in", ast.NotIn: "not in"}
+
+
+@dataclass(frozen=True)
+class Mutant:
+    module: str
+    function: str
+    line: int
+    description: str
+    start: int        # byte offsets of the replaced span in the source
+    end: int
+    text: str
+
+    @property
+    def key(self) -> str:
+        return f"{self.module}:{self.function}:{self.description}"
+
+    def source(self, original: bytes) -> bytes:
+        return original[:self.start] + self.text.encode() + original[self.end:]
+
+
+def _short(node: ast.AST, limit: int = 70) -> str:
+    text = ast.unparse(node).replace("\n", " ")
+    return text if len(text) <= limit else text[:limit - 3] + "..."
+
+
+class _Sites(ast.NodeVisitor):
+    """Collects the mutants of one module (see the module docstring for the operators)."""
+
+    def __init__(self, module: Module, source: bytes) -> None:
+        self.module, self.source = module, source
+        self.lines = source.splitlines(keepends=True)
+        self.starts = [0]
+        for line in self.lines:
+            self.starts.append(self.starts[-1] + len(line))
+        self.mutants: list[Mutant] = []
+        self.function: str | None = None
+        self.assigned: set[str] = set()
+        self.seen: dict[str, int] = {}
+        self.ranges = self._spans()
+
+    def _offset(self, line: int, col: int) -> int:
+        return self.starts[line - 1] + col
+
+    def _spans(self) -> dict[str, tuple[int, int]]:
+        out = {}
+        text = self.source.decode().splitlines()
+        for function, first, last in self.module.spans:
+            a = next(i for i, t in enumerate(text, 1) if first in t)
+            b = next(i for i, t in enumerate(text, 1) if last in t and i >= a)
+            out[function] = (a - 1, b)   # the loop header above the first marker
+        return out
+
+    def _active(self, node: ast.AST) -> bool:
+        if self.function is None:
+            return False
+        if self.function in self.ranges:
+            a, b = self.ranges[self.function]
+            return a <= node.lineno <= b
+        return self.module.functions is None or self.function in self.module.functions
+
+    def _add(self, node: ast.AST, text: str, description: str) -> None:
+        key = f"{self.function}:{description}"
+        self.seen[key] = self.seen.get(key, 0) + 1
+        if self.seen[key] > 1:
+            description += f" #{self.seen[key]}"
+        self.mutants.append(Mutant(self.module.name, self.function or "<module>", node.lineno, description,
+                                   self._offset(node.lineno, node.col_offset),
+                                   self._offset(node.end_lineno, node.end_col_offset), text))
+
+    def _expr(self, old: ast.AST, new: ast.AST, what: str) -> None:
+        self._add(old, f"({ast.unparse(new)})", f"{what}: `{_short(old)}` -> `{_short(new)}`")
+
+    # -- structure ---------------------------------------------------------------------------------------------
+
+    def visit_Module(self, node: ast.Module) -> None:
+        for stmt in node.body:
+            if isinstance(stmt, ast.Assign) and len(stmt.targets) == 1 and isinstance(stmt.targets[0], ast.Name) \
+                    and isinstance(stmt.value, ast.Constant) and type(stmt.value.value) in (int, float):
+                name = stmt.targets[0].id
+                wanted = self.module.constants
+                if (wanted is None and self.module.functions is None) or (wanted is not None and name in wanted):
+                    self.function = "<module>"
+                    self._constant(stmt.value, force=True)
+                    self.function = None
+            elif isinstance(stmt, ast.FunctionDef):
+                self.visit(stmt)
+
+    def visit_FunctionDef(self, node: ast.FunctionDef) -> None:
+        outer, outer_assigned = self.function, self.assigned
+        self.function = node.name
+        self.assigned = {a.arg for a in node.args.args}
+        body = node.body
+        if body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant):
+            body = body[1:]   # the docstring
+        for stmt in body:
+            self.visit(stmt)
+        self.function, self.assigned = outer, outer_assigned
+
+    # -- statements --------------------------------------------------------------------------------------------
+
+    def _drop(self, node: ast.stmt, what: str) -> None:
+        if self._active(node):
+            self._add(node, "pass", f"drop {what}: `{_short(node)}`")
+
+    def visit_Assign(self, node: ast.Assign) -> None:
+        names = {n.id for t in node.targets for n in ast.walk(t) if isinstance(n, ast.Name)
+                 and isinstance(n.ctx, ast.Store)}
+        writes_element = any(isinstance(n, ast.Subscript) for t in node.targets for n in ast.walk(t))
+        if writes_element or (names and names <= self.assigned):
+            self._drop(node, "the write")
+        self.assigned |= names
+        self.generic_visit(node)
+
+    def visit_AugAssign(self, node: ast.AugAssign) -> None:
+        if self._active(node) and type(node.op) in _BINOPS:
+            new = copy.deepcopy(node)
+            new.op = _BINOPS[type(node.op)]()
+            self._add(node, ast.unparse(new), f"operator: `{_short(node)}` -> `{_short(new)}`")
+        self._drop(node, "the update")
+        self.generic_visit(node)
+
+    def visit_Expr(self, node: ast.Expr) -> None:
+        if isinstance(node.value, ast.Call):
+            self._drop(node, "the call")
+        self.generic_visit(node)
+
+    def visit_For(self, node: ast.For) -> None:
+        self.assigned |= {n.id for n in ast.walk(node.target) if isinstance(n, ast.Name)}
+        self.generic_visit(node)
+
+    def visit_Break(self, node: ast.Break) -> None:
+        if self._active(node):
+            self._add(node, "continue", "`break` -> `continue`")
+
+    def visit_Continue(self, node: ast.Continue) -> None:
+        if self._active(node):
+            self._add(node, "break", "`continue` -> `break`")
+
+    def _condition(self, test: ast.expr) -> None:
+        if self._active(test) and isinstance(test, (ast.Name, ast.Subscript, ast.Call, ast.Attribute)):
+            self._expr(test, ast.UnaryOp(ast.Not(), copy.deepcopy(test)), "negate")
+
+    def visit_If(self, node: ast.If) -> None:
+        self._condition(node.test)
+        self.generic_visit(node)
+
+    def visit_While(self, node: ast.While) -> None:
+        self._condition(node.test)
+        self.generic_visit(node)
+
+    def visit_IfExp(self, node: ast.IfExp) -> None:
+        self._condition(node.test)
+        self.generic_visit(node)
+
+    def visit_Assert(self, node: ast.Assert) -> None:
+        pass   # not behaviour
+
+    # -- expressions -------------------------------------------------------------------------------------------
+
+    def visit_BinOp(self, node: ast.BinOp) -> None:
+        if self._active(node) and type(node.op) in _BINOPS:
+            new = copy.deepcopy(node)
+            new.op = _BINOPS[type(node.op)]()
+            self._expr(node, new, "operator")
+        self.generic_visit(node)
+
+    def visit_Compare(self, node: ast.Compare) -> None:
+        if self._active(node):
+            for i, op in enumerate(node.ops):
+                for table, what in ((_BOUNDARY, "boundary"), (_NEGATION, "negate")):
+                    if type(op) in table:
+                        new = copy.deepcopy(node)
+                        new.ops[i] = table[type(op)]()
+                        self._expr(node, new, what)
+        self.generic_visit(node)
+
+    def visit_BoolOp(self, node: ast.BoolOp) -> None:
+        if self._active(node):
+            new = copy.deepcopy(node)
+            new.op = ast.Or() if isinstance(node.op, ast.And) else ast.And()
+            self._expr(node, new, "and/or")
+            for i in range(len(node.values)):
+                rest = [copy.deepcopy(v) for k, v in enumerate(node.values) if k != i]
+                new = rest[0] if len(rest) == 1 else ast.BoolOp(copy.deepcopy(node.op), rest)
+                self._expr(node, new, "drop a term")
+        self.generic_visit(node)
+
+    def visit_UnaryOp(self, node: ast.UnaryOp) -> None:
+        if self._active(node) and isinstance(node.op, (ast.Not, ast.USub)):
+            self._expr(node, copy.deepcopy(node.operand), "drop the unary operator")
+        self.generic_visit(node)
+
+    def visit_Call(self, node: ast.Call) -> None:
+        if self._active(node) and isinstance(node.func, ast.Name):
+            name = node.func.id
+            if name in ("min", "max") and len(node.args) >= 2:
+                new = copy.deepcopy(node)
+                new.func = ast.Name("max" if name == "min" else "min", ast.Load())
+                self._expr(node, new, "min/max")
+            if name in ("range", "prange") and 1 <= len(node.args) <= 2:
+                ends = [len(node.args) - 1] + ([0] if len(node.args) == 2 else [])
+                for k in ends:
+                    new = copy.deepcopy(node)
+                    shift = ast.Sub() if k == len(node.args) - 1 else ast.Add()
+                    new.args[k] = ast.BinOp(new.args[k], shift, ast.Constant(1))
+                    self._expr(node, new, "off by one")
+        self.generic_visit(node)
+
+    def _constant(self, node: ast.Constant, force: bool = False) -> None:
+        if not (force or self._active(node)):
+            return
+        v = node.value
+        if isinstance(v, bool):
+            new: object = not v
+        elif isinstance(v, int):
+            new = v + 1
+        elif isinstance(v, float):
+            new = v * 10.0 if v != 0.0 else 1.0
+        else:
+            return
+        self._add(node, repr(new), f"constant: `{v!r}` -> `{new!r}`")
+
+    def visit_Constant(self, node: ast.Constant) -> None:
+        self._constant(node)
+
+
+def mutants_of(module: Module) -> tuple[bytes, list[Mutant]]:
+    source = (ROOT / module.path).read_bytes()
+    sites = _Sites(module, source)
+    sites.visit(ast.parse(source))
+    return source, sites.mutants
+
+
+# -- running -----------------------------------------------------------------------------------------------------
+
+
+def _preload() -> None:
+    """What every child needs, imported once in the parent (robokin itself is left to the child)."""
+    os.environ["NUMBA_DISABLE_JIT"] = "1"
+    import importlib
+
+    for name in ("numpy", "numpy.testing", "scipy.linalg", "scipy.optimize", "scipy.spatial.transform", "numba",
+                 "hypothesis", "hypothesis.strategies", "_hypothesis_pytestplugin", "pytest", "lxml.etree", "yaml",
+                 "rich.console", "rich.table", "typer", "typer.testing", "xml.etree.ElementTree"):
+        try:
+            importlib.import_module(name)
+        except ImportError:
+            pass
+
+
+#: robokin modules the per-module parent imports before forking the mutants, where that does not import
+#: the mutated module (checked in a throwaway child)
+_ROBOKIN_PRELOAD = ("robokin", "robokin.errors", "robokin.model", "robokin.io.urdf_reader",
+                    "robokin.kinematics.compiled", "robokin.kinematics.fk", "robokin.kinematics.jacobian",
+                    "robokin.kinematics._chain_kernels", "robokin.kinematics._tree_kernels", "robokin.ik",
+                    "robokin.ik.goals", "robokin.ik.backends.bio_model", "robokin.ik.backends.analytic.detect",
+                    "robokin.cli.app")
+
+
+def _preload_robokin(module: Module) -> list[str]:
+    import importlib
+
+    loaded = []
+    for name in _ROBOKIN_PRELOAD:
+        pid = os.fork()
+        if pid == 0:
+            try:
+                importlib.import_module(name)
+                os._exit(1 if module.dotted in sys.modules else 0)
+            except BaseException:  # noqa: BLE001
+                os._exit(2)
+        _, status = os.waitpid(pid, 0)
+        if os.waitstatus_to_exitcode(status) == 0:
+            importlib.import_module(name)
+            loaded.append(name)
+    assert module.dotted not in sys.modules
+    return loaded
+
+
+def _child(module: Module, source: bytes | None, tests: tuple[str, ...], report: str) -> int:
+    """In the forked child: serve ``source`` for the module, run its tests, write the first failure."""
+    import importlib.abc
+    import importlib.util
+
+    import pytest
+    from hypothesis import settings
+
+    if source is not None:
+        path = str(ROOT / module.path)
+
+        class Mutated(importlib.abc.MetaPathFinder, importlib.abc.Loader):
+            def find_spec(self, fullname, target_path=None, target=None):  # type: ignore[no-untyped-def]
+                if fullname != module.dotted:
+                    return None
+                return importlib.util.spec_from_file_location(fullname, path, loader=self)
+
+            def create_module(self, spec):  # type: ignore[no-untyped-def]
+                return None
+
+            def exec_module(self, mod) -> None:  # type: ignore[no-untyped-def]
+                exec(compile(source, path, "exec"), mod.__dict__)
+
+        sys.meta_path.insert(0, Mutated())
+    settings.register_profile("mutation", derandomize=True, database=None, deadline=None,
+                              print_blob=False)
+    settings.load_profile("mutation")
+
+    class First:
+        def pytest_runtest_logreport(self, report):  # type: ignore[no-untyped-def]
+            if report.failed and not os.path.exists(report_path):
+                kind = "error"
+                if report.longrepr is not None and "AssertionError" in str(report.longrepr)[-4000:]:
+                    kind = "assertion"
+                with open(report_path, "w") as fh:
+                    fh.write(f"{kind} {report.nodeid}")
+
+    report_path = report
+    os.chdir(ROOT)
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, 1)
+    os.dup2(devnull, 2)
+    return int(pytest.main(["-x", "-q", "--assert=plain", "-p", "no:randomly", "-p", "no:cacheprovider", "-p",
+                            "no:anyio", "-p", "no:platformdirs", "-W", "ignore", *tests], plugins=[First()]))
+
+
+@dataclass
+class Outcome:
+    mutant: Mutant | None
+    status: str          # killed, survived, timeout, baseline-failed
+    how: str = ""
+    seconds: float = 0.0
+
+
+def _start(module: Module, source: bytes | None, tests: tuple[str, ...], report: str) -> int:
+    pid = os.fork()
+    if pid == 0:
+        try:
+            code = _child(module, source, tests, report)
+        except BaseException:  # noqa: BLE001 - a child that cannot run counts as a failed run
+            code = 3
+        os._exit(code)
+    return pid
+
+
+def run(module: Module, mutants: list[Mutant], original: bytes, jobs: int, limit: float | None,
+        log=print) -> tuple[float, list[Outcome]]:  # type: ignore[no-untyped-def]
+    """In a per-module parent (forked, with the robokin modules that are safe to share imported): the unmutated
+    run (it must pass), then every mutant. Returns (the unmutated run's seconds, outcomes)."""
+    import json
+
+    work = tempfile.mkdtemp(prefix="robokin-mutation-")
+    results = os.path.join(work, "results.json")
+    pid = os.fork()
+    if pid == 0:
+        code = 0
+        try:
+            _preload_robokin(module)
+            baseline, outcomes = _run_all(module, mutants, original, jobs, limit, work, log)
+            with open(results, "w") as fh:
+                json.dump({"baseline": baseline, "outcomes": [
+                    [None if o.mutant is None else mutants.index(o.mutant), o.status, o.how, o.seconds]
+                    for o in outcomes]}, fh)
+        except BaseException as exc:  # noqa: BLE001 - reported by the parent
+            with open(results + ".error", "w") as fh:
+                fh.write(repr(exc))
+            code = 1
+        os._exit(code)
+    os.waitpid(pid, 0)
+    if not os.path.exists(results):
+        error = open(results + ".error").read() if os.path.exists(results + ".error") else "no result"
+        return 0.0, [Outcome(None, "baseline-failed", error)]
+    with open(results) as fh:
+        data = json.load(fh)
+    return data["baseline"], [Outcome(None if i is None else mutants[i], status, how, seconds)
+                              for i, status, how, seconds in data["outcomes"]]
+
+
+def _run_all(module: Module, mutants: list[Mutant], original: bytes, jobs: int, limit: float | None, work: str,
+             log) -> tuple[float, list[Outcome]]:  # type: ignore[no-untyped-def]
+    """Every stage of the tests unmutated, then each mutant stage by stage until one fails."""
+    t0 = time.perf_counter()
+    for k, stage in enumerate(module.stages):
+        report = os.path.join(work, f"baseline{k}")
+        _, status = os.waitpid(_start(module, None, stage, report), 0)
+        if os.waitstatus_to_exitcode(status) != 0:
+            how = open(report).read() if os.path.exists(report) else f"exit {os.waitstatus_to_exitcode(status)}"
+            return time.perf_counter() - t0, [Outcome(None, "baseline-failed", how, time.perf_counter() - t0)]
+    baseline = time.perf_counter() - t0
+    limit = limit or max(60.0, 5.0 * baseline)
+    outcomes: list[Outcome | None] = [None] * len(mutants)
+    spent = [0.0] * len(mutants)
+    running: dict[int, tuple[int, int, float, str]] = {}
+    todo = [(i, 0) for i in range(len(mutants))]
+    done = 0
+    while todo or running:
+        while todo and len(running) < jobs:
+            i, k = todo.pop(0)
+            report = os.path.join(work, f"m{i}")
+            pid = _start(module, mutants[i].source(original), module.stages[k], report)
+            running[pid] = (i, k, time.perf_counter(), report)
+        time.sleep(0.02)
+        for pid, (i, k, started, report) in list(running.items()):
+            elapsed = spent[i] + time.perf_counter() - started
+            waited, status = os.waitpid(pid, os.WNOHANG)
+            if waited == 0:
+                if elapsed > limit:
+                    os.kill(pid, signal.SIGKILL)
+                    os.waitpid(pid, 0)
+                    outcomes[i] = Outcome(mutants[i], "timeout", f"over {limit:.0f} s", elapsed)
+                    del running[pid]
+                continue
+            del running[pid]
+            spent[i] = elapsed
+            code = os.waitstatus_to_exitcode(status)
+            if code != 0:
+                how = open(report).read() if os.path.exists(report) else f"exit {code}"
+                outcomes[i] = Outcome(mutants[i], "killed", how, elapsed)
+            elif k + 1 < len(module.stages):
+                todo.insert(0, (i, k + 1))
+            else:
+                outcomes[i] = Outcome(mutants[i], "survived", "", elapsed)
+        finished = sum(o is not None for o in outcomes)
+        if finished != done:
+            done = finished
+            if done % 25 == 0 or done == len(mutants):
+                log(f"  {module.name}: {done}/{len(mutants)}")
+    return baseline, [o for o in outcomes if o is not None]
+
+
+def summarize(module: Module, baseline: float, outcomes: list[Outcome], log=print) -> float | None:  # type: ignore[no-untyped-def]
+    if outcomes and outcomes[0].status == "baseline-failed":
+        log(f"{module.name}: the unmutated tests fail ({outcomes[0].how}); no mutant run")
+        return None
+    killed = [o for o in outcomes if o.status in ("killed", "timeout")]
+    survivors = [o for o in outcomes if o.status == "survived"]
+    equivalent = [o for o in survivors if o.mutant.key in EQUIVALENT]
+    live = [o for o in survivors if o.mutant.key not in EQUIVALENT]
+    by_error = sum(1 for o in killed if o.how.startswith("error"))
+    timeouts = sum(1 for o in killed if o.status == "timeout")
+    counted = len(outcomes) - len(equivalent)
+    rate = 100.0 * len(killed) / counted if counted else 100.0
+    log(f"{module.name} ({module.path}): {len(outcomes)} mutants, {len(killed)} killed ({by_error} by an exception, "
+        f"{timeouts} by the time limit), {len(equivalent)} equivalent, {len(live)} survived: "
+        f"{rate:.1f} % killed of the non-equivalent ({100.0 * len(killed) / max(len(outcomes), 1):.1f} % of all); "
+        f"tests {baseline:.1f} s unmutated")
+    for o in live:
+        log(f"  SURVIVED line {o.mutant.line}: {o.mutant.key}")
+    for o in equivalent:
+        log(f"  equivalent line {o.mutant.line}: {o.mutant.key}  ({EQUIVALENT[o.mutant.key]})")
+    return rate
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("modules", nargs="*", help=f"modules to mutate: {', '.join(MODULES)} (default: all)")
+    parser.add_argument("--list", action="store_true", help="print the mutants and exit")
+    parser.add_argument("--jobs", type=int, default=1, help="mutants run at once (default 1)")
+    parser.add_argument("--target", type=float, default=90.0, help="kill rate [%%] each module must reach")
+    parser.add_argument("--limit", type=float, default=None, help="seconds per mutant (default 5x the unmutated run)")
+    parser.add_argument("--only", default=None, help="run only mutants whose key contains this text")
+    parser.add_argument("--verbose", action="store_true", help="print every mutant's outcome")
+    args = parser.parse_args(argv)
+    unknown = [n for n in args.modules if n not in MODULES]
+    if unknown:
+        parser.error(f"unknown module(s) {', '.join(unknown)}; known: {', '.join(MODULES)}")
+    names = args.modules or list(MODULES)
+    if args.list:
+        for name in names:
+            _, mutants = mutants_of(MODULES[name])
+            print(f"{name}: {len(mutants)} mutants")
+            for m in mutants:
+                print(f"  line {m.line}: {m.key}")
+        return 0
+    _preload()
+    print(f"robokin mutation run, {time.strftime('%Y-%m-%d')}, {args.jobs} job(s), NUMBA_DISABLE_JIT=1, load "
+          f"{os.getloadavg()[0]:.1f}", flush=True)
+    failed = False
+    summaries = []
+    for name in names:
+        module = MODULES[name]
+        original, mutants = mutants_of(module)
+        if args.only:
+            mutants = [m for m in mutants if args.only in m.key]
+        started = time.perf_counter()
+        print(f"{name}: {len(mutants)} mutants ...", flush=True)
+        baseline, outcomes = run(module, mutants, original, args.jobs, args.limit,
+                                 log=lambda s: print(s, flush=True))
+        lines: list[str] = []
+        rate = summarize(module, baseline, outcomes, log=lines.append)
+        if args.verbose:
+            lines += [f"  {o.status} {o.seconds:.1f} s line {o.mutant.line}: {o.mutant.key}: {o.how}"
+                      for o in outcomes if o.mutant is not None]
+        lines.append(f"  ({time.perf_counter() - started:.0f} s)")
+        print("\n".join(lines), flush=True)
+        summaries.append(lines[0])
+        failed |= rate is None or rate < args.target
+    print("\nsummary:\n" + "\n".join(summaries))
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

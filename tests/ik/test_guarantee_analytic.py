@@ -1,0 +1,131 @@
+"""The analytic backend's solution writer and its bookkeeping of 2 pi copies (issue 23), each against the
+rule written out plainly here: which copies of a joint value the limits admit, how many rows each base
+solution stands for, and which rows pass 2 of the kernels writes."""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import numpy as np
+import pytest
+
+from robokin.ik.backends.analytic import _kernel as AK
+
+TWO_PI = 2 * math.pi
+SLACK = 1e-10
+INF = math.inf
+
+
+def _admissible(x: float, lo: float, hi: float, period: float) -> list[int]:
+    """The k with x + k period within [lo, hi] (the slack of the verification on both sides), by search."""
+    return [k for k in range(-40, 41) if lo - SLACK <= x + k * period <= hi + SLACK]
+
+
+_COPIES = [  # x, lo, hi, period, seed
+    (2.0, -4.6, 4.6, TWO_PI, 0.0), (2.0, -4.6, 4.6, TWO_PI, -4.0), (2.0, -4.6, 4.6, TWO_PI, 9.0),
+    (0.5, -2 * TWO_PI, 2 * TWO_PI, TWO_PI, 7.0), (0.5, -2 * TWO_PI, 2 * TWO_PI, TWO_PI, -100.0),
+    (0.5, -2 * TWO_PI, 2 * TWO_PI, TWO_PI, 100.0), (1.0, -1.0, 1.0, TWO_PI, 0.0),      # exactly on the bound
+    (1.0 + 1e-6, -1.0, 1.0, TWO_PI, 0.0), (1.0 + 5e-11, -1.0, 1.0, TWO_PI, 0.0), (-1.0 - 5e-11, -1.0, 1.0, TWO_PI, 3.0),
+    (7.5, -1.0, 1.0, TWO_PI, 0.0), (3.0, -1.0, 1.0, TWO_PI, 0.0), (3.0, -1.0, 1.0, TWO_PI, -50.0),
+    (3.0, -1.0, 1.0, TWO_PI, 50.0), (0.3, 0.0, 2 * math.pi, math.pi, 2.0),               # a period of pi (mult 2)
+    (0.3, -0.5, INF, TWO_PI, 20.0), (0.3, -0.5, INF, TWO_PI, -20.0), (0.3, -INF, 0.5, TWO_PI, -20.0),
+    (0.3, -INF, 0.5, TWO_PI, 20.0), (40.0, -INF, INF, TWO_PI, 0.0),
+]
+
+
+@pytest.mark.parametrize("x, lo, hi, period, seed", _COPIES)
+def test_copies_counts_the_admissible_copies_and_picks_the_one_nearest_the_seed(x, lo, hi, period, seed) -> None:  # type: ignore[no-untyped-def]
+    count, k = AK._copies(x, lo, hi, period, seed)
+    if not (math.isfinite(lo) or math.isfinite(hi)):
+        assert (count, k) == (1, 0.0)      # unbounded: the value itself (the verification wraps it)
+        return
+    ks = _admissible(x, lo, hi, period)
+    near = round((seed - x) / period)
+    if not ks:
+        assert count == 0
+        return
+    bounded = math.isfinite(lo) and math.isfinite(hi)
+    assert count == (len(ks) if bounded else 1)
+    expected = near if near in ks else min(ks, key=lambda j: abs(j - near)) if bounded else None
+    if expected is None:   # half-bounded: the nearest k on the admissible side
+        expected = max(near, min(ks)) if math.isfinite(lo) else min(near, max(ks))
+    assert k == expected
+
+
+def test_copies_with_none_admissible_still_name_the_nearest_k() -> None:
+    """No copy within [-1, 1] of 3.0 with period 2 pi would fit... except 3 - 2 pi = -3.28: none. The raw
+    candidate written is then the copy closest to the seed's side of the range."""
+    count, k = AK._copies(3.0, -1.0, 1.0, TWO_PI, 0.0)
+    assert count == 0 and k in (0, -1)
+    count, k = AK._copies(3.0, 3.5, 3.6, TWO_PI, 100.0)   # k_lo = 1 > k_hi = 0
+    assert count == 0 and k == 1
+    count, k = AK._copies(3.0, 3.5, 3.6, TWO_PI, -100.0)
+    assert count == 0 and k == 0
+
+
+def test_rows_of_counts_the_copies_or_else_the_raw_candidates() -> None:
+    counts = np.array([[1, 4, 0, -1, -1], [0, 0, -1, 0, -1], [-1, -1, -1, -1, -1], [2, -1, 3, 0, 1]])
+    np.testing.assert_array_equal(AK.rows_of(counts), [5, 3, 0, 6])
+
+
+def _expected_rows(x, count, code, lower, upper, period):  # type: ignore[no-untyped-def]
+    """What pass 2 writes for one target, as a list of (row, code)."""
+    good = any(c > 0 for c in count)
+    out = []
+    for b in range(len(count)):
+        if count[b] < 0 or (good and count[b] == 0):
+            continue
+        if not good or count[b] == 1:
+            out.append((tuple(x[b]), code[b] & 7))
+            continue
+        per_joint = []
+        for v in range(len(x[b])):
+            if math.isfinite(lower[v]) and math.isfinite(upper[v]):
+                per_joint.append([x[b][v] + k * period[v] for k in _admissible(x[b][v], lower[v], upper[v], period[v])])
+            else:
+                per_joint.append([x[b][v]])
+        combos = list(itertools.product(*reversed(per_joint)))   # the first joint turns fastest
+        assert len(combos) == count[b]
+        out += [(tuple(reversed(c)), code[b] & 7) for c in combos]
+    return out
+
+
+_LOWER = np.array([-4.6, -1.0, -2 * TWO_PI, -INF])
+_UPPER = np.array([4.6, 1.0, 2 * TWO_PI, INF])
+_PERIOD = np.array([TWO_PI, TWO_PI, TWO_PI, math.pi])
+_BASE = np.array([[[2.0, 0.5, 0.5, 3.0], [-3.0, 0.2, 7.0, -9.0], [0.1, 0.1, 0.1, 0.1], [1.0, -1.0, 12.0, 0.0]],
+                  [[0.3, 0.9, -0.5, 1.0], [9.0, 9.0, 9.0, 9.0], [0.0, 0.0, 0.0, 0.0], [5.0, 0.0, 0.0, 0.0]],
+                  [[0.3, 0.9, -0.5, 1.0], [0.4, 0.8, -0.6, 2.0], [0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0]]])
+_CODE = np.array([[3, 13, 6, 9], [0, 1, 2, 7], [4, 12, 0, 0]])
+_COUNT = np.array([[2 * 4, 1, -1, 1 * 1 * 4], [1, 0, -1, 0], [0, 0, -1, -1]])
+
+
+def _written(write, n_targets):  # type: ignore[no-untyped-def]
+    rows = AK.rows_of(_COUNT[:n_targets])
+    width = int(rows.max())
+    out_x = np.full((n_targets, width, 4), np.nan)
+    out_code = np.full((n_targets, width), 8, dtype=np.int64)
+    write(_LOWER, _UPPER, _PERIOD, _BASE[:n_targets].copy(), _CODE[:n_targets].copy(), _COUNT[:n_targets].copy(),
+          out_x, out_code)
+    return rows, out_x, out_code
+
+
+def test_write_solutions_writes_every_in_limit_copy_or_else_the_raw_candidates() -> None:
+    rows, out_x, out_code = _written(AK.write_solutions, 3)
+    for i in range(3):
+        expected = _expected_rows(_BASE[i], _COUNT[i], _CODE[i], _LOWER, _UPPER, _PERIOD)
+        assert rows[i] == len(expected)
+        got = [(tuple(out_x[i, r]), int(out_code[i, r])) for r in range(rows[i])]
+        assert len(got) == len(expected)
+        for (gx, gc), (ex, ec) in zip(got, expected):
+            np.testing.assert_allclose(gx, ex, rtol=0, atol=1e-12)
+            assert gc == ec
+        assert np.all(np.isnan(out_x[i, rows[i]:])) and np.all(out_code[i, rows[i]:] == 8)
+
+
+def test_write_solutions_one_is_the_batch_for_one_target() -> None:
+    _, batch_x, batch_code = _written(AK.write_solutions, 1)
+    _, one_x, one_code = _written(AK.write_solutions_one, 1)
+    np.testing.assert_array_equal(one_x, batch_x)
+    np.testing.assert_array_equal(one_code, batch_code)
