@@ -78,7 +78,9 @@ MODULES = {
     "verify": Module("verify", "robokin/ik/verify.py", (_KERNELS, _TABLE, (*_PATHS, "tests/ik/test_kernels.py"))),
     "verify_kernel": Module("verify_kernel", "robokin/ik/_verify_kernel.py",
                             (_TABLE, (*_PATHS, "tests/ik/test_kernels.py"))),
-    "assemble": Module("assemble", "robokin/ik/assemble.py", (_TABLE, (*_PATHS, "tests/ik/test_behaviour.py"))),
+    "assemble": Module("assemble", "robokin/ik/assemble.py",
+                       (_TABLE, ("tests/ik/test_guarantee_assembly.py", *_PATHS, "tests/ik/test_behaviour.py",
+                                 _ANALYTIC[2]))),
     "tree_kernels": Module("tree_kernels", "robokin/kinematics/_tree_kernels.py",
                            (("tests/kinematics/test_tree_kernel_paths.py",),
                             (*_TABLE, "tests/kinematics/test_tree_kernel.py", *_PATHS))),
@@ -92,8 +94,134 @@ MODULES = {
         constants=("LIMIT_SLACK", "SAME")),
 }
 
+_SCRATCH = "a scratch buffer made larger than it needs to be"
+_BOUNDARY_TOL = ("the boundary moved from <= to < (or back) at exactly the tolerance or the limit plus its slack: "
+                 "an error or a value equal to it to the last bit is not something the contract distinguishes")
+_SAME_AXIS = "axis -1 -> 1 names the same (last) axis of the 2-D arrays this line sees"
+_PERIOD = "x - ref + pi and x - ref - pi differ by 2 pi, which the % 2 pi removes"
+_ROUTE = "chooses between two kernels (or paths) that compute the same answer: only which one runs changes"
+_BLOCKS = "one more block, which is empty, or blocks that overlap and write the same values"
+_SERIES = ("the series 1 + theta^2 / 6 is used only for sin(theta) < 1e-8, where theta^2 / 6 < 2e-17 is below "
+           "the rounding of 1.0: any change to the term, or to where the series starts below 1e-7, is invisible")
+_RODRIGUES = ("a rotation about -x (code 3) then takes the general Rodrigues formula with the axis (-1, 0, 0), "
+              "which gives the same rotation to rounding: the shortcut only saves work")
+_PIVOT = ("the largest diagonal entry picks the component the axis is solved from; between two equal ones "
+          "either gives the same axis")
+_UNIT = ("the axis solved from the symmetric part is a unit vector already (its squared components are the "
+         "d's, which sum to 1): the normalisation only removes rounding")
+_CLIP = ("clip only removes rounding beyond [-1, 1] from cos(theta); theta comes from arctan2(sin, cos), which "
+         "does not need it")
+
 #: mutants that change nothing a caller can observe: "module:function:description" -> why
-EQUIVALENT: dict[str, str] = {}
+EQUIVALENT: dict[str, str] = {
+    # robokin/ik/_verify_kernel.py
+    "verify_kernel:<module>:constant: `256` -> `257`": "the size of the parallel kernel's blocks",
+    **{f"verify_kernel:_check_range:constant: `{a}` -> `{b}`{n}": _SCRATCH
+       for a, b, n in [(12, 13, ""), (3, 4, ""), (3, 4, " #2"), (3, 4, " #3"), (3, 4, " #4"), (3, 4, " #5"),
+                       (3, 4, " #6")]},
+    "verify_kernel:_check_range:off by one: `range(q.shape[0])` -> `range(q.shape[0] - 1)`":
+        "joints off the chain (filled from the seed) move the base and the tip alike: the tip's pose relative to "
+        "the base, which is all that is measured, depends on the chain variables only",
+    "verify_kernel:_check_range:drop the write: `q[j] = q_seed[t, j]`":
+        "joints off the chain (filled from the seed) move the base and the tip alike: the tip's pose relative to "
+        "the base, which is all that is measured, depends on the chain variables only (the buffer's initial "
+        "content would matter only if it held NaN or inf)",
+    "verify_kernel:_check_range:operator: `x - ref + math.pi` -> `x - ref - math.pi`": _PERIOD,
+    "verify_kernel:_check_range:boundary: `x < lower[j] - slack` -> `x <= lower[j] - slack`": _BOUNDARY_TOL,
+    "verify_kernel:_check_range:boundary: `x > upper[j] + slack` -> `x >= upper[j] + slack`": _BOUNDARY_TOL,
+    "verify_kernel:_check_range:boundary: `e_pos <= tol_pos` -> `e_pos < tol_pos`": _BOUNDARY_TOL,
+    "verify_kernel:_check_range:boundary: `e_rot <= tol_rot` -> `e_rot < tol_rot`": _BOUNDARY_TOL,
+    "verify_kernel:check_parallel:operator: `M + _CHECK_BLOCK - 1` -> `M + _CHECK_BLOCK + 1`": _BLOCKS,
+    "verify_kernel:check_parallel:constant: `1` -> `2`": _BLOCKS,
+    "verify_kernel:check_parallel:constant: `1` -> `2` #2": _BLOCKS,
+    "verify_kernel:choose_one:constant: `0.0` -> `1.0`":
+        "every squared distance to the seed grows by the same 1.0: the order is the same",
+    "verify_kernel:choose_one:constant: `0` -> `1` #5":
+        "kept = 1 compares the nearest solution with itself, finds it a duplicate and leaves it in idx[0], "
+        "counted: the same solutions",
+    "verify_kernel:choose_one:boundary: `abs(x[k, v] - x[j, v]) > tol` -> `abs(x[k, v] - x[j, v]) >= tol`":
+        "two solutions exactly DEDUP_TOL apart in their farthest variable, to the last bit (DEDUP_TOL's docstring "
+        "says 'closer than', the mutant's side)",
+    "verify_kernel:choose_one:`break` -> `continue`": "the loop goes on after the answer is known: the same answer",
+    "verify_kernel:choose_one:`break` -> `continue` #2": "the loop goes on after the answer is known: the same answer",
+    "verify_kernel:choose_one:boundary: `score < best` -> `score <= best`":
+        "of candidates with equal scores to the last bit the last is chosen instead of the first; the contract "
+        "names the least, not which of equals",
+    # robokin/ik/verify.py
+    "verify:<module>:constant: `512` -> `513`": _ROUTE,
+    "verify:verify:boundary: `M > _SERIAL_UP_TO` -> `M >= _SERIAL_UP_TO`": _ROUTE,
+    "verify:verify:negate: `base != 0` -> `base == 0`":
+        "the links the kernel computes for (tip, base) and for (tip,) are the same: the base is an ancestor of the tip",
+    "verify:verify:constant: `0` -> `1`":
+        "the links the kernel computes for (tip, base) and for (tip,) are the same: the base is an ancestor of the tip",
+    **{f"verify:rotation_vectors:{d}": _SERIES for d in [
+        "boundary: `s < 1e-08` -> `s <= 1e-08`", "constant: `1e-08` -> `1e-07`",
+        "operator: `1.0 + theta ** 2 / 6.0` -> `1.0 - theta ** 2 / 6.0`",
+        "operator: `theta ** 2 / 6.0` -> `theta ** 2 * 6.0`", "operator: `theta ** 2` -> `theta * 2`",
+        "constant: `2` -> `3` #6", "constant: `6.0` -> `60.0`", "boundary: `s < 1e-08` -> `s <= 1e-08` #2",
+        "constant: `1e-08` -> `1e-07` #2"]},
+    "verify:rotation_vectors:constant: `1.0` -> `10.0` #5":
+        "the divisor of the branch np.where does not take (sin(theta) < 1e-8): never used",
+    "verify:rotation_vectors:constant: `1.0` -> `10.0` #2": _CLIP,
+    "verify:rotation_vectors:constant: `1.0` -> `10.0` #3": _CLIP,
+    "verify:rotation_vectors:boundary: `c <= -0.9` -> `c < -0.9`":
+        "where the near-pi formula takes over (cos = -0.9 exactly) both formulas are exact",
+    "verify:rotation_vectors:drop the unary operator: `-0.9` -> `0.9`":
+        "the axis from the symmetric part is exact for every angle away from 0; it is needed only near pi, and "
+        "using it from 0.45 rad on gives the same vectors",
+    "verify:rotation_vectors:drop the unary operator: `-1` -> `1` #6": _SAME_AXIS,
+    "verify:rotation_vectors:drop the unary operator: `-1` -> `1` #8": _SAME_AXIS,
+    "verify:rotation_vectors:drop the unary operator: `-1` -> `1` #9": _SAME_AXIS,
+    "verify:rotation_vectors:operator: `a *= np.where(np.sum(a * vn, axis=-1) < 0, -1.0, 1.0)[:, None]` -> "
+    "`a /= np.where(np.sum(a * vn, axis=-1) < 0, -1.0, 1.0)[:, None]`": "dividing by +-1 is multiplying by it",
+    "verify:rotation_vectors:boundary: `np.sum(a * vn, axis=-1) < 0` -> `np.sum(a * vn, axis=-1) <= 0`":
+        "the sign is free where the antisymmetric part vanishes (an angle of exactly pi): axis * pi and -axis * pi "
+        "are the same rotation",
+    "verify:residuals:drop the unary operator: `-1` -> `1` #2": _SAME_AXIS,
+    "verify:residuals:drop the unary operator: `-1` -> `1` #3": _SAME_AXIS,
+    "verify:wrap_near:operator: `d + np.pi` -> `d - np.pi`": _PERIOD,
+    # robokin/kinematics/_tree_kernels.py
+    "tree_kernels:<module>:constant: `64` -> `65`": "the number of configurations per block",
+    "tree_kernels:_block:constant: `12` -> `13`": _SCRATCH,
+    "tree_kernels:tree_fk_one:constant: `12` -> `13`": _SCRATCH,
+    "tree_kernels:_block:constant: `0.0` -> `1.0` #2":
+        "the largest |angle| of the block starting at 1.0 instead of 0.0 changes nothing below the 1e5 switch",
+    "tree_kernels:_block:boundary: `big < SINCOS_LIMIT` -> `big <= SINCOS_LIMIT`":
+        "at exactly 1e5 rad the block sin/cos is as exact as libm",
+    "tree_kernels:_block:boundary: `code >= 3` -> `code > 3`": _RODRIGUES,
+    "tree_kernels:_block:constant: `3` -> `4` #9": _RODRIGUES,
+    "tree_kernels:_block:boundary: `code < 3` -> `code <= 3`":
+        "the codes that reach this test are 0, 1, 2 (after the -3 of a negative axis) and 6",
+    "tree_kernels:_block:constant: `3` -> `4` #11":
+        "the codes that reach this test are 0, 1, 2 (after the -3 of a negative axis) and 6",
+    "tree_kernels:tree_fk_batch:operator: `Q.shape[0] + _BLOCK - 1` -> `Q.shape[0] + _BLOCK + 1`": _BLOCKS,
+    "tree_kernels:tree_fk_serial:operator: `Q.shape[0] + _BLOCK - 1` -> `Q.shape[0] + _BLOCK + 1`": _BLOCKS,
+    # robokin/kinematics/_chain_kernels.py
+    "chain_kernels:chain_fk:constant: `1` -> `2`":
+        "the loop leaves at e == E by its break: a longer range is never reached",
+    "chain_kernels:chain_fk:`break` -> `continue`":
+        "e == E is the range's last value: continue ends the loop as break does",
+    "chain_kernels:rotation_log:boundary: `cos_t > -0.9` -> `cos_t >= -0.9`":
+        "where the near-pi formula takes over (cos = -0.9 exactly) both formulas are exact",
+    "chain_kernels:rotation_log:drop the unary operator: `-0.9` -> `0.9`":
+        "the axis from the symmetric part is exact for every angle away from 0; it is needed only near pi, and "
+        "using it from 0.45 rad on gives the same vectors",
+    **{f"chain_kernels:rotation_log:{d}": _SERIES for d in [
+        "boundary: `sin_t < 1e-08` -> `sin_t <= 1e-08`", "constant: `1e-08` -> `1e-07`",
+        "operator: `1.0 + theta * theta / 6.0` -> `1.0 - theta * theta / 6.0`",
+        "operator: `theta * theta / 6.0` -> `theta * theta * 6.0`", "constant: `6.0` -> `60.0`"]},
+    "chain_kernels:rotation_log:constant: `1.0` -> `10.0` #3":
+        "1 - cos replaced by 10 - cos scales every axis component by the same factor, which the normalisation "
+        "of the axis removes",
+    **{f"chain_kernels:rotation_log:boundary: `{a} >= {b}` -> `{a} > {b}`": _PIVOT
+       for a, b in (("d0", "d1"), ("d0", "d2"), ("d1", "d2"))},
+    **{f"chain_kernels:rotation_log:{d}": _UNIT for d in [
+        "drop the write: `a0, a1, a2 = (a0 / norm, a1 / norm, a2 / norm)`", "operator: `a0 / norm` -> `a0 * norm`",
+        "operator: `a1 / norm` -> `a1 * norm`", "operator: `a2 / norm` -> `a2 * norm`"]},
+    "chain_kernels:rotation_log:boundary: `a0 * v0 + a1 * v1 + a2 * v2 < 0.0` -> `a0 * v0 + a1 * v1 + a2 * v2 <= 0.0`":
+        "the sign is free where the antisymmetric part vanishes (an angle of exactly pi): axis * pi and -axis * pi "
+        "are the same rotation",
+}
 
 _BINOPS = {ast.Add: ast.Sub, ast.Sub: ast.Add, ast.Mult: ast.Div, ast.Div: ast.Mult, ast.FloorDiv: ast.Div,
            ast.Mod: ast.FloorDiv, ast.Pow: ast.Mult, ast.BitAnd: ast.BitOr, ast.BitOr: ast.BitAnd,
@@ -217,6 +345,10 @@ class _Sites(ast.NodeVisitor):
             self._drop(node, "the write")
         self.assigned |= names
         self.generic_visit(node)
+
+    def visit_AnnAssign(self, node: ast.AnnAssign) -> None:
+        if node.value is not None:   # the annotation is not behaviour
+            self.visit(node.value)
 
     def visit_AugAssign(self, node: ast.AugAssign) -> None:
         if self._active(node) and type(node.op) in _BINOPS:

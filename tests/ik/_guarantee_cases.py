@@ -114,7 +114,7 @@ def _puma() -> list[Case]:
         Case("1e-6 above an upper limit", "puma", at(j2=hi[1] + 1e-6), LIMITS),
         Case("1e-6 below a lower limit", "puma", at(j3=lo[2] - 1e-6), LIMITS),
         Case("1e-6 above the upper limit of the last joint", "puma", at(j6=hi[5] + 1e-6), LIMITS),
-        Case("1.5e-9 beyond a limit is beyond", "puma", at(j2=hi[1] + 1.5e-9), LIMITS),
+        Case("5e-10 beyond a limit is beyond (the slack is for rounding)", "puma", at(j2=hi[1] + 5e-10), LIMITS),
         Case("exactly on an upper limit", "puma", at(j2=hi[1]), KEPT),
         Case("exactly on a lower limit", "puma", at(j3=lo[2]), KEPT),
         Case("on bounds of three joints", "puma", at(j1=lo[0], j5=hi[4], j6=lo[5]), KEPT),

@@ -32,6 +32,7 @@ class ProposingBackend(Backend):
 
     def __init__(self) -> None:
         self.proposals: np.ndarray | None = None
+        self.notes: list[str | None] | None = None   # per target: the backend's own word on a failure
         self.problems: list = []
 
     def solve(self, problem) -> Candidates:  # type: ignore[no-untyped-def]
@@ -43,7 +44,7 @@ class ProposingBackend(Backend):
             X = np.broadcast_to(X, (problem.n_targets, *X.shape))
         assert X.shape[0] == problem.n_targets and X.shape[2] == problem.chain.n, (X.shape, problem.chain.n)
         N = X.shape[0]
-        return Candidates(np.array(X), np.zeros(N, dtype=np.int64), np.zeros(N, dtype=np.int64))
+        return Candidates(np.array(X), np.zeros(N, dtype=np.int64), np.zeros(N, dtype=np.int64), notes=self.notes)
 
 
 def offset_target(T: np.ndarray, d_pos=(0.0, 0.0, 0.0), d_rot=(0.0, 0.0, 0.0)) -> np.ndarray:  # type: ignore[no-untyped-def]

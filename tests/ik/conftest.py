@@ -59,3 +59,17 @@ def solver(request):  # type: ignore[no-untyped-def]
     entry = next(e for e in robokin.available_solvers() if e.name == request.param)
     assert entry.available, f"solver {request.param} is unavailable: {entry.error or entry.missing()}"
     return request.param
+
+
+@pytest.fixture
+def propose():  # type: ignore[no-untyped-def]
+    """The guarantee tests' proposing backend (tests/ik/_proposing.py), registered through
+    robokin.ik.register, the path built-ins and plugins take, for one test."""
+    from robokin.ik import registry
+
+    from ._proposing import NAME, ProposingBackend
+
+    backend = ProposingBackend()
+    robokin.ik.register(backend)
+    yield backend
+    registry.unregister(NAME)

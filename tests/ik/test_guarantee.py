@@ -14,19 +14,9 @@ import numpy as np
 import pytest
 
 import robokin
-from robokin.ik import registry
 
 from ._guarantee_cases import ALL, CASES, KEPT, LIMITS, REACH, TOL, Case, robot
-from ._proposing import NAME, ProposingBackend, assert_reported_are_solutions, newton, offset_target
-
-
-@pytest.fixture
-def propose():  # type: ignore[no-untyped-def]
-    """The proposing backend, registered through robokin.ik.register (the plugins' path) for one test."""
-    backend = ProposingBackend()
-    robokin.ik.register(backend)
-    yield backend
-    registry.unregister(NAME)
+from ._proposing import NAME, assert_reported_are_solutions, newton, offset_target
 
 
 def _spy(monkeypatch, module, names):  # type: ignore[no-untyped-def]
@@ -271,21 +261,25 @@ def test_position_only_ignores_the_rotation_only(propose) -> None:  # type: igno
     assert robokin.ik(r, p, tip="flange", solver=NAME).reason == LIMITS
 
 
+@pytest.mark.parametrize("base", ["link1", "link2"])
 @pytest.mark.parametrize("d_pos, d_rot, kept", [((0, 0, 0), (0, 0, 0), True), ((0, 0, 2 * TOL), (0, 0, 0), False),
                                                 ((0, 0, 0), (2 * TOL, 0, 0), False), ((0, 0.5 * TOL, 0), (0, 0, 0), True)])
-def test_a_base_that_is_not_the_root(d_pos, d_rot, kept, propose, verify_kernel) -> None:  # type: ignore[no-untyped-def]
-    """The chain link2 -> flange: the target is in link2's frame, the errors too, and joints 1 and 2 keep
-    the seed's values."""
+def test_a_base_that_is_not_the_root(base, d_pos, d_rot, kept, propose, verify_kernel) -> None:  # type: ignore[no-untyped-def]
+    """The chain from link1 or link2 to the flange: the target is in the base's frame, the errors too, and
+    the joints above the base keep the seed's values."""
     r = robot("puma")
+    variables = r.compiled.chain(base, "flange").variables
     q0 = np.array(CASES["puma"][0].x)
     seed = np.array([1.0, -1.0, 0, 0, 0, 0])
-    q = np.concatenate([seed[:2], q0[2:]])
-    T = offset_target(np.asarray(r.fk(q, link="flange", base="link2")), d_pos, d_rot)
-    propose.proposals = [q0[2:]]
-    res = robokin.ik(r, np.array([T, T]), tip="flange", base="link2", solver=NAME, seed=seed)[1]
-    assert res.success is kept and res.base == "link2"
-    np.testing.assert_array_equal(res.q[:2], seed[:2])
-    assert_reported_are_solutions(r, res, T, "flange", base="link2")
+    q = seed.copy()
+    q[variables] = q0[variables]
+    T = offset_target(np.asarray(r.fk(q, link="flange", base=base)), d_pos, d_rot)
+    propose.proposals = [q0[variables]]
+    res = robokin.ik(r, np.array([T, T]), tip="flange", base=base, solver=NAME, seed=seed)[1]
+    assert res.success is kept and res.base == base
+    off = np.setdiff1d(np.arange(6), variables)
+    assert len(off) and np.array_equal(res.q[off], seed[off])
+    assert_reported_are_solutions(r, res, T, "flange", base=base)
     if not kept:
         np.testing.assert_allclose([res.position_error, res.rotation_error], [np.linalg.norm(d_pos),
                                                                               np.linalg.norm(d_rot)], rtol=1e-5,

@@ -10,22 +10,11 @@ import json
 import numpy as np
 import pytest
 
-import robokin
-from robokin.ik import registry
-
 from ._guarantee_cases import ALL, CASES, KEPT, LIMITS, MIMIC_URDF, REACH, ROBOTS, Case, robot
-from ._proposing import NAME, ProposingBackend, pose_errors
+from ._proposing import NAME, pose_errors
 from .test_guarantee import _by_distance, _mixed_set
 
 FILES = {"puma": ROBOTS / "puma560.urdf", "gripper": ROBOTS / "gripper_arm.urdf"}
-
-
-@pytest.fixture
-def propose():  # type: ignore[no-untyped-def]
-    backend = ProposingBackend()
-    robokin.ik.register(backend)
-    yield backend
-    registry.unregister(NAME)
 
 
 @pytest.fixture

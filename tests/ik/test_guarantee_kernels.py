@@ -55,6 +55,7 @@ def test_rotation_vectors_in_every_branch_and_any_batch_shape() -> None:
     assert grid.shape == (len(_AXES), len(_ANGLES), 3)
     _same_rotation_vector(grid.reshape(-1, 3), ROTVECS, 1e-9)
     _same_rotation_vector(rotation_vectors(Ms[7]), ROTVECS[7], 1e-9)
+    _same_rotation_vector(rotation_vectors(Ms[40].tolist()), ROTVECS[40], 1e-9)   # any array-like
 
 
 @pytest.mark.parametrize("weights", [np.ones(6), [1, 0, 1, 1, 1, 1], [0, 0, 1, 1, 0, 1], [1, 1, 1, 0, 0, 0],

@@ -125,4 +125,5 @@ def test_angles_beyond_the_block_sin_cos_range_take_libm() -> None:
     Q[7, cr.joint_names.index("j0")] = 1e9 + 0.25
     Q[9, cr.joint_names.index("j1")] = -3e8
     out = kernel_poses(cr, Q, None)
-    np.testing.assert_allclose(out[:, [7, 9, 20]], _reference(Q[[7, 9, 20]]), rtol=0, atol=1e-11)
+    rows = [0, 7, 9, 20, 63]                                  # the block's first and last rows too
+    np.testing.assert_allclose(out[:, rows], _reference(Q[rows]), rtol=0, atol=1e-11)
