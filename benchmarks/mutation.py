@@ -109,6 +109,16 @@ _PIVOT = ("the largest diagonal entry picks the component the axis is solved fro
           "either gives the same axis")
 _UNIT = ("the axis solved from the symmetric part is a unit vector already (its squared components are the "
          "d's, which sum to 1): the normalisation only removes rounding")
+_ROOTS = ("the repeated-root test compares configurations both moved to the copy nearest the same seed: a "
+          "double root differs by rounding (1e-15 to 1e-12), distinct roots by far more than 1e-8 in some "
+          "variable, so the threshold, the scaling by the period and the rounding to whole periods do not "
+          "change which are duplicates")
+_SENTINEL = "a sentinel for an unbounded range of k: any huge number"
+_FINITE = ("a candidate is picked only for a score below the starting inf, so its errors are finite; and success "
+           "implies errors within the tolerances")
+_ONE_ROW = "the one-target path has one seed row and one target: a longer slice or index array reads the same"
+_PADDING = ("the width of the NaN padding of a batch's solutions and valid mask (at least 2 instead of 1), which "
+            "the contract leaves open")
 _CLIP = ("clip only removes rounding beyond [-1, 1] from cos(theta); theta comes from arctan2(sin, cos), which "
          "does not need it")
 
@@ -221,6 +231,46 @@ EQUIVALENT: dict[str, str] = {
     "chain_kernels:rotation_log:boundary: `a0 * v0 + a1 * v1 + a2 * v2 < 0.0` -> `a0 * v0 + a1 * v1 + a2 * v2 <= 0.0`":
         "the sign is free where the antisymmetric part vanishes (an angle of exactly pi): axis * pi and -axis * pi "
         "are the same rotation",
+    # robokin/ik/assemble.py
+    "assemble:_reason:boundary: `distance > reach` -> `distance >= reach`":
+        "a target exactly at the reach bound, to the last bit, gets the note too",
+    "assemble:_assemble_single:drop a term: `pick >= 0 and (success or np.isfinite(pos[pick]))` -> `pick >= 0`":
+        _FINITE,
+    "assemble:_assemble_single:drop a term: `success or np.isfinite(pos[pick])` -> `np.isfinite(pos[pick])`":
+        _FINITE,
+    "assemble:_assemble_single:constant: `1` -> `2` #2": _ONE_ROW,
+    "assemble:_assemble_single:constant: `1` -> `2` #4": _ONE_ROW,
+    "assemble:assemble:constant: `1` -> `2` #6": _ONE_ROW,
+    "assemble:assemble:drop a term: `N == 1 and (not problem.batched) and (not np.isnan(candidates.x).an...` -> "
+    "`not problem.batched and (not np.isnan(candidates.x).any())`": "a target that is not a batch is one target",
+    "assemble:assemble:negate: `N == 1` -> `N != 1`": _ROUTE,
+    "assemble:assemble:constant: `1` -> `2`": _ROUTE,
+    "assemble:assemble:constant: `1` -> `2` #4": _PADDING,
+    "assemble:assemble:constant: `1` -> `2` #5": _PADDING,
+    # robokin/ik/backends/analytic/_kernel.py: the writer and the duplicate bookkeeping
+    "analytic_writer:<module>:constant: `1e-09` -> `1e-08`": _ROOTS,
+    "analytic_writer:_copies:constant: `1e+300` -> `1e+301`": _SENTINEL,
+    "analytic_writer:_copies:constant: `1e+300` -> `1e+301` #2": _SENTINEL,
+    "analytic_writer:_copies:boundary: `abs(k_lo - k_near) < abs(k_hi - k_near)` -> `abs(k_lo - k_near) <= "
+    "abs(k_hi - k_near)`": "of two copies equally near the seed the other is taken; the rule names the nearest",
+    "analytic_writer:_one_target:off by one: `range(n)` -> `range(n - 1)` #2":
+        "two base solutions of one target that agree in every variable but the last agree in the last too: given "
+        "the others the target fixes it (or, position only, the seed does)",
+    "analytic_writer:_one_target:operator: `(x[v] - base_x[i, q, v]) / period[v]` -> "
+    "`(x[v] - base_x[i, q, v]) * period[v]`": _ROOTS,
+    "analytic_writer:_one_target:boundary: `abs(d - round(d)) * period[v] > SAME` -> "
+    "`abs(d - round(d)) * period[v] >= SAME`": _ROOTS,
+    "analytic_writer:_one_target:operator: `abs(d - round(d)) * period[v]` -> `abs(d - round(d)) / period[v]`": _ROOTS,
+    "analytic_writer:_one_target:operator: `d - round(d)` -> `d + round(d)`": _ROOTS,
+    "analytic_writer:_one_target:`break` -> `continue`": "the loop goes on after the answer is known: the same answer",
+    "analytic_writer:_one_target:`break` -> `continue` #2":
+        "the loop goes on after the answer is known: the same answer",
+    "analytic_writer:_one_target:operator: `code[s_] + 8 * f` -> `code[s_] - 8 * f`":
+        "the writer keeps the branch bits only (code & 7), which a multiple of 8 does not change",
+    "analytic_writer:rows_of:boundary: `base_count[i, q] > 0` -> `base_count[i, q] >= 0`":
+        "adds the counts of zero-row base solutions: zero",
+    "analytic_writer:_write_target:drop a term: `cnt < 0 or (any_good and cnt == 0)` -> `cnt < 0`":
+        "a base solution standing for zero rows then reaches the copy loop, which writes zero rows",
 }
 
 _BINOPS = {ast.Add: ast.Sub, ast.Sub: ast.Add, ast.Mult: ast.Div, ast.Div: ast.Mult, ast.FloorDiv: ast.Div,

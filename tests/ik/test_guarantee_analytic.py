@@ -31,7 +31,9 @@ _COPIES = [  # x, lo, hi, period, seed
     (7.5, -1.0, 1.0, TWO_PI, 0.0), (3.0, -1.0, 1.0, TWO_PI, 0.0), (3.0, -1.0, 1.0, TWO_PI, -50.0),
     (3.0, -1.0, 1.0, TWO_PI, 50.0), (0.3, 0.0, 2 * math.pi, math.pi, 2.0),               # a period of pi (mult 2)
     (0.3, -0.5, INF, TWO_PI, 20.0), (0.3, -0.5, INF, TWO_PI, -20.0), (0.3, -INF, 0.5, TWO_PI, -20.0),
-    (0.3, -INF, 0.5, TWO_PI, 20.0), (40.0, -INF, INF, TWO_PI, 0.0),
+    (0.3, -INF, 0.5, TWO_PI, 20.0), (40.0, -INF, INF, TWO_PI, 0.0), (1.0 + 5e-10, -1.0, 1.0, TWO_PI, 0.0),
+    (-3.0, 3.5, 3.6, TWO_PI, 3.3), (-3.0, 3.5, 3.6, TWO_PI, 100.0), (-3.0, 3.5, 3.6, TWO_PI, -100.0),
+    (3.0, 3.5, 3.6, TWO_PI, 9.0),
 ]
 
 
@@ -43,8 +45,10 @@ def test_copies_counts_the_admissible_copies_and_picks_the_one_nearest_the_seed(
         return
     ks = _admissible(x, lo, hi, period)
     near = round((seed - x) / period)
-    if not ks:
-        assert count == 0
+    if not ks:   # none: the nearer to the seed of the copies just outside either end
+        below = max(k for k in range(-40, 41) if x + k * period <= hi + SLACK)
+        above = min(k for k in range(-40, 41) if x + k * period >= lo - SLACK)
+        assert count == 0 and k == (above if abs(above - near) < abs(below - near) else below)
         return
     bounded = math.isfinite(lo) and math.isfinite(hi)
     assert count == (len(ks) if bounded else 1)
@@ -93,14 +97,14 @@ def _expected_rows(x, count, code, lower, upper, period):  # type: ignore[no-unt
 
 
 # joints: unbounded (period pi: a multiplier of 2), +-4.6, [-1, 1], +-4 pi, [0.5 - 2 pi, 0.5] (both ends copies
-# of 0.5), and bounded below only
-_LOWER = np.array([-INF, -4.6, -1.0, -2 * TWO_PI, 0.5 - TWO_PI, -0.5])
-_UPPER = np.array([INF, 4.6, 1.0, 2 * TWO_PI, 0.5, INF])
-_PERIOD = np.array([math.pi, TWO_PI, TWO_PI, TWO_PI, TWO_PI, TWO_PI])
-_BASE = np.array([[[3.0, 2.0, 0.5, 0.5, 0.5, 1.0], [-9.0, -3.0, 0.2, 7.0, 0.1, 0.0], [0.1] * 6,
-                   [0.0, 1.0, -1.0, 12.0, -1.0, 9.0]],
-                  [[1.0, 0.3, 0.9, -0.5, 0.0, 0.0], [9.0] * 6, [0.0] * 6, [0.0, 5.0, 0.0, 0.0, 0.0, 0.0]],
-                  [[1.0, 0.3, 0.9, -0.5, 0.0, 0.0], [2.0, 0.4, 0.8, -0.6, 0.0, 0.0], [0.0] * 6, [0.0] * 6]])
+# of 0.5), bounded below only, bounded above only
+_LOWER = np.array([-INF, -4.6, -1.0, -2 * TWO_PI, 0.5 - TWO_PI, -0.5, -INF])
+_UPPER = np.array([INF, 4.6, 1.0, 2 * TWO_PI, 0.5, INF, 0.5])
+_PERIOD = np.array([math.pi, TWO_PI, TWO_PI, TWO_PI, TWO_PI, TWO_PI, TWO_PI])
+_BASE = np.array([[[3.0, 2.0, 0.5, 0.5, 0.5, 1.0, -2.0], [-9.0, -3.0, 0.2, 7.0, 0.1, 0.0, 0.0], [0.1] * 7,
+                   [0.0, 1.0, -1.0, 12.0, -1.0, 9.0, -9.0]],
+                  [[1.0, 0.3, 0.9, -0.5, 0.0, 0.0, 0.0], [9.0] * 7, [0.0] * 7, [0.0, 5.0, 0.0, 0.0, 0.0, 0.0, 0.0]],
+                  [[1.0, 0.3, 0.9, -0.5, 0.0, 0.0, 0.0], [2.0, 0.4, 0.8, -0.6, 0.0, 0.0, 0.0], [0.0] * 7, [0.0] * 7]])
 _CODE = np.array([[3, 13, 6, 9], [0, 1, 2, 7], [4, 12, 0, 0]])
 
 
@@ -123,7 +127,7 @@ def test_the_claims_are_the_copies_the_rule_admits() -> None:
 def _written(write, n_targets):  # type: ignore[no-untyped-def]
     rows = AK.rows_of(_COUNT[:n_targets])
     width = int(rows.max())
-    out_x = np.full((n_targets, width, 6), np.nan)
+    out_x = np.full((n_targets, width, 7), np.nan)
     out_code = np.full((n_targets, width), 8, dtype=np.int64)
     write(_LOWER, _UPPER, _PERIOD, _BASE[:n_targets].copy(), _CODE[:n_targets].copy(), _COUNT[:n_targets].copy(),
           out_x, out_code)
