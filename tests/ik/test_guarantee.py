@@ -221,7 +221,7 @@ def test_the_closest_in_limits_is_reported_on_failure(propose) -> None:  # type:
     assert not res.success
     np.testing.assert_allclose(res.q, two, atol=1e-12)
     np.testing.assert_allclose([res.position_error, res.rotation_error], [1.5 * TOL, 0.5 * TOL], rtol=1e-5)
-    assert res.reason == f"{REACH} to 1e-06 m and 1e-06 rad (1 attempts; closest: 1.5e-06 m, 5e-07 rad)"
+    assert res.reason == f"{REACH} to 1e-06 m and 1e-06 rad (1 attempt; closest: 1.5e-06 m, 5e-07 rad)"
 
 
 # -- weights, position only, a base that is not the root -------------------------------------------------------
@@ -256,7 +256,7 @@ def test_position_only_ignores_the_rotation_only(propose) -> None:  # type: igno
         res = robokin.ik(r, p + [0, d, 0], tip="flange", solver=NAME)
         assert res.success is kept and res.position_only
         if not kept:
-            assert res.reason.startswith(REACH + " to 1e-06 m (1 attempts; closest: 2e-06 m)"), res.reason
+            assert res.reason.startswith(REACH + " to 1e-06 m (1 attempt; closest: 2e-06 m)"), res.reason
     propose.proposals = [np.where(np.arange(6) == 2, r.compiled.lower[2] - 1e-6, q0)]
     assert robokin.ik(r, p, tip="flange", solver=NAME).reason == LIMITS
 
