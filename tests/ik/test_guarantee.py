@@ -14,39 +14,18 @@ import numpy as np
 import pytest
 
 import robokin
+from tests._kernel_paths import VERIFY_PATHS, force_verify_path
 
 from ._guarantee_cases import ALL, CASES, KEPT, LIMITS, REACH, TOL, Case, robot
 from ._proposing import NAME, assert_reported_are_solutions, newton, offset_target
 
 
-def _spy(monkeypatch, module, names):  # type: ignore[no-untyped-def]
-    calls: list[str] = []
-    for name in names:
-        real = getattr(module, name)
-
-        def wrapped(*args, _real=real, _name=name):  # type: ignore[no-untyped-def]
-            calls.append(_name)
-            return _real(*args)
-
-        monkeypatch.setattr(module, name, wrapped)
-    return calls
-
-
-#: how each verification kernel of a batch is forced; add a path here when one is added to robokin/ik/verify.py
-KERNELS = {"serial": (10**9, "check_serial"), "parallel": (0, "check_parallel")}
-
-
-@pytest.fixture(params=sorted(KERNELS))
+@pytest.fixture(params=sorted(VERIFY_PATHS))
 def verify_kernel(request, monkeypatch):  # type: ignore[no-untyped-def]
-    """Force one verification kernel for every batch of the test, and check it is the one that ran."""
-    from robokin.ik import _verify_kernel as VK
-    from robokin.ik import verify
-
-    threshold, name = KERNELS[request.param]
-    monkeypatch.setattr(verify, "_SERIAL_UP_TO", threshold)
-    calls = _spy(monkeypatch, VK, ["check_serial", "check_parallel"])
+    """Force one verification path for every batch of the test, and check it is the one that ran."""
+    ran_it = force_verify_path(monkeypatch, request.param)
     yield request.param
-    assert calls and set(calls) == {name}, f"forced {name}, ran {calls}"
+    ran_it()
 
 
 def _check_one(case: Case, res) -> None:  # type: ignore[no-untyped-def]

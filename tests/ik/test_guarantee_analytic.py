@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from robokin.ik.backends.analytic import _kernel as AK
+from tests._kernel_paths import analytic_writer
 from tests.ik.conftest import ROBOTS
 
 TWO_PI = 2 * math.pi
@@ -135,7 +136,7 @@ def _written(write, n_targets):  # type: ignore[no-untyped-def]
 
 
 def test_write_solutions_writes_every_in_limit_copy_or_else_the_raw_candidates() -> None:
-    rows, out_x, out_code = _written(AK.write_solutions, 3)
+    rows, out_x, out_code = _written(analytic_writer(batch=True), 3)
     for i in range(3):
         expected = _expected_rows(_BASE[i], _COUNT[i], _CODE[i], _LOWER, _UPPER, _PERIOD)
         assert rows[i] == len(expected)
@@ -148,8 +149,8 @@ def test_write_solutions_writes_every_in_limit_copy_or_else_the_raw_candidates()
 
 
 def test_write_solutions_one_is_the_batch_for_one_target() -> None:
-    _, batch_x, batch_code = _written(AK.write_solutions, 1)
-    _, one_x, one_code = _written(AK.write_solutions_one, 1)
+    _, batch_x, batch_code = _written(analytic_writer(batch=True), 1)
+    _, one_x, one_code = _written(analytic_writer(batch=False), 1)
     np.testing.assert_array_equal(one_x, batch_x)
     np.testing.assert_array_equal(one_code, batch_code)
 

@@ -13,9 +13,9 @@ from functools import lru_cache
 import numpy as np
 import pytest
 
-from robokin.kinematics import _tree_kernels as TK
 from robokin.kinematics.fk import kernel_plan, kernel_poses
 from robokin.model import Joint, JointLimit, Link, Mimic, Pose, Robot
+from tests._kernel_paths import tree_fk_parallel, tree_fk_serial
 from tests.kinematics._random_robots import reference_fk
 
 HALF = np.pi / 2
@@ -85,7 +85,7 @@ def test_a_serial_batch_over_blocks(n: int) -> None:
     Q = configurations(n, seed=n)
     index, needed = kernel_plan(cr, None)
     out = np.full((len(index), n, 4, 4), np.nan)
-    TK.tree_fk_serial(Q, *cr.arrays().kernel_args(), index, needed, out)
+    tree_fk_serial(Q, cr.arrays().kernel_args(), index, needed, out)
     rows = sorted({0, n // 2, n - 1, min(64, n - 1)})
     np.testing.assert_allclose(out[:, rows], _reference(Q[rows]), rtol=0, atol=1e-12)
 
@@ -96,8 +96,8 @@ def test_the_parallel_batch_equals_the_serial_one() -> None:
     index, needed = kernel_plan(cr, None)
     args = cr.arrays().kernel_args()
     serial, parallel = (np.full((len(index), 300, 4, 4), np.nan) for _ in range(2))
-    TK.tree_fk_serial(Q, *args, index, needed, serial)
-    TK.tree_fk_batch(Q, *args, index, needed, parallel)
+    tree_fk_serial(Q, args, index, needed, serial)
+    tree_fk_parallel(Q, args, index, needed, parallel)
     np.testing.assert_array_equal(parallel, serial)
     np.testing.assert_allclose(kernel_poses(cr, Q, None)[:, [0, 150, 299]], _reference(Q[[0, 150, 299]]),
                                rtol=0, atol=1e-12)
