@@ -586,10 +586,21 @@ def _child(module: Module, source: bytes | None, tests: tuple[str, ...], report:
             def create_module(self, spec):  # type: ignore[no-untyped-def]
                 return None
 
+            def get_source(self, fullname):  # type: ignore[no-untyped-def]
+                return source.decode()
+
+            def get_code(self, fullname):  # type: ignore[no-untyped-def]
+                return compile(source, path, "exec")
+
             def exec_module(self, mod) -> None:  # type: ignore[no-untyped-def]
-                exec(compile(source, path, "exec"), mod.__dict__)
+                exec(self.get_code(mod.__name__), mod.__dict__)
 
         sys.meta_path.insert(0, Mutated())
+        # robokin/_jit.py runs a kernel module interpreted from a copy it executes itself (the loader's
+        # get_code): it meets the mutant too; a copy made before the fork would not
+        jit = sys.modules.get("robokin._jit")
+        if jit is not None:
+            jit._interpreted.clear()  # type: ignore[attr-defined]
     settings.register_profile("mutation", derandomize=True, database=None, deadline=None,
                               print_blob=False)
     settings.load_profile("mutation")
