@@ -89,7 +89,7 @@ MODULES = {
     "analytic_writer": Module(
         "analytic_writer", "robokin/ik/backends/analytic/_kernel.py",
         (("tests/ik/test_guarantee_analytic.py",), (*_ANALYTIC, "tests/ik/test_guarantee_backends.py")),
-        functions=("_copies", "rows_of", "_write_target", "write_solutions", "write_solutions_one"),
+        functions=("_copies", "rows_of", "_write_target", "write_solutions"),
         spans=(("_one_target", "cv, kv = _copies(", "base_count[i, nb] = count"),),
         constants=("LIMIT_SLACK", "SAME")),
 }
@@ -125,25 +125,21 @@ _CLIP = ("clip only removes rounding beyond [-1, 1] from cos(theta); theta comes
 #: mutants that change nothing a caller can observe: "module:function:description" -> why
 EQUIVALENT: dict[str, str] = {
     # robokin/ik/_verify_kernel.py
-    "verify_kernel:<module>:constant: `256` -> `257`": "the size of the parallel kernel's blocks",
-    **{f"verify_kernel:_check_range:constant: `{a}` -> `{b}`{n}": _SCRATCH
+    **{f"verify_kernel:check_range:constant: `{a}` -> `{b}`{n}": _SCRATCH
        for a, b, n in [(12, 13, ""), (3, 4, ""), (3, 4, " #2"), (3, 4, " #3"), (3, 4, " #4"), (3, 4, " #5"),
                        (3, 4, " #6")]},
-    "verify_kernel:_check_range:off by one: `range(q.shape[0])` -> `range(q.shape[0] - 1)`":
+    "verify_kernel:check_range:off by one: `range(q.shape[0])` -> `range(q.shape[0] - 1)`":
         "joints off the chain (filled from the seed) move the base and the tip alike: the tip's pose relative to "
         "the base, which is all that is measured, depends on the chain variables only",
-    "verify_kernel:_check_range:drop the write: `q[j] = q_seed[t, j]`":
+    "verify_kernel:check_range:drop the write: `q[j] = q_seed[t, j]`":
         "joints off the chain (filled from the seed) move the base and the tip alike: the tip's pose relative to "
         "the base, which is all that is measured, depends on the chain variables only (the buffer's initial "
         "content would matter only if it held NaN or inf)",
-    "verify_kernel:_check_range:operator: `x - ref + math.pi` -> `x - ref - math.pi`": _PERIOD,
-    "verify_kernel:_check_range:boundary: `x < lower[j] - slack` -> `x <= lower[j] - slack`": _BOUNDARY_TOL,
-    "verify_kernel:_check_range:boundary: `x > upper[j] + slack` -> `x >= upper[j] + slack`": _BOUNDARY_TOL,
-    "verify_kernel:_check_range:boundary: `e_pos <= tol_pos` -> `e_pos < tol_pos`": _BOUNDARY_TOL,
-    "verify_kernel:_check_range:boundary: `e_rot <= tol_rot` -> `e_rot < tol_rot`": _BOUNDARY_TOL,
-    "verify_kernel:check_parallel:operator: `M + _CHECK_BLOCK - 1` -> `M + _CHECK_BLOCK + 1`": _BLOCKS,
-    "verify_kernel:check_parallel:constant: `1` -> `2`": _BLOCKS,
-    "verify_kernel:check_parallel:constant: `1` -> `2` #2": _BLOCKS,
+    "verify_kernel:check_range:operator: `x - ref + math.pi` -> `x - ref - math.pi`": _PERIOD,
+    "verify_kernel:check_range:boundary: `x < lower[j] - slack` -> `x <= lower[j] - slack`": _BOUNDARY_TOL,
+    "verify_kernel:check_range:boundary: `x > upper[j] + slack` -> `x >= upper[j] + slack`": _BOUNDARY_TOL,
+    "verify_kernel:check_range:boundary: `e_pos <= tol_pos` -> `e_pos < tol_pos`": _BOUNDARY_TOL,
+    "verify_kernel:check_range:boundary: `e_rot <= tol_rot` -> `e_rot < tol_rot`": _BOUNDARY_TOL,
     "verify_kernel:choose_one:constant: `0.0` -> `1.0`":
         "every squared distance to the seed grows by the same 1.0: the order is the same",
     "verify_kernel:choose_one:constant: `0` -> `1` #5":
@@ -204,9 +200,7 @@ EQUIVALENT: dict[str, str] = {
         "the codes that reach this test are 0, 1, 2 (after the -3 of a negative axis) and 6",
     "tree_kernels:_block:constant: `3` -> `4` #11":
         "the codes that reach this test are 0, 1, 2 (after the -3 of a negative axis) and 6",
-    "tree_kernels:tree_fk_batch:operator: `Q.shape[0] + _BLOCK - 1` -> `Q.shape[0] + _BLOCK + 1`": _BLOCKS,
-    "tree_kernels:tree_fk_serial:operator: `Q.shape[0] + _BLOCK - 1` -> `Q.shape[0] + _BLOCK + 1`": _BLOCKS,
-    # robokin/kinematics/_chain_kernels.py
+        # robokin/kinematics/_chain_kernels.py
     "chain_kernels:chain_fk:constant: `1` -> `2`":
         "the loop leaves at e == E by its break: a longer range is never reached",
     "chain_kernels:chain_fk:`break` -> `continue`":

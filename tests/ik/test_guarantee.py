@@ -4,7 +4,7 @@ backend claims; anything else is rejected with the reason that fits.
 
 A test-only backend registered like a plugin (tests/ik/_proposing.py) proposes the chosen candidates of
 tests/ik/_guarantee_cases.py, and each path the verification has is run over them: one target, a batch
-(with each verification kernel forced), every solution with the deduplication, and the CLI's JSON. The
+(with each way the verification runs forced: one range, chunks on threads), every solution with the deduplication, and the CLI's JSON. The
 analytic and bio backends' own assembly is in test_guarantee_backends.py.
 """
 
@@ -22,7 +22,7 @@ from ._proposing import NAME, assert_reported_are_solutions, newton, offset_targ
 
 @pytest.fixture(params=sorted(VERIFY_PATHS))
 def verify_kernel(request, monkeypatch):  # type: ignore[no-untyped-def]
-    """Force one verification path for every batch of the test, and check it is the one that ran."""
+    """Force one way of running the verification for every batch of the test, and check it is the one that ran."""
     ran_it = force_verify_path(monkeypatch, request.param)
     yield request.param
     ran_it()
@@ -75,7 +75,7 @@ def test_one_target(case: Case, propose) -> None:  # type: ignore[no-untyped-def
 @pytest.mark.parametrize("key", sorted(CASES))
 def test_a_batch(key: str, propose, verify_kernel) -> None:  # type: ignore[no-untyped-def]
     """Every case of a robot as one target of a batch, each with its own seed, through the forced kernel;
-    twice over with the order reversed, so that the parallel kernel's blocks split the batch."""
+    twice over with the order reversed, so that the ranges on threads split the batch."""
     cases = CASES[key] + CASES[key][::-1]
     propose.proposals = np.array([[c.x] for c in cases])
     targets = np.array([c.target() for c in cases])
@@ -85,9 +85,9 @@ def test_a_batch(key: str, propose, verify_kernel) -> None:  # type: ignore[no-u
         _check_one(case, res[i])
 
 
-def test_a_batch_larger_than_a_parallel_block(propose, verify_kernel) -> None:  # type: ignore[no-untyped-def]
-    """600 targets (the parallel kernel checks blocks of 256): rejected candidates on both sides of every block
-    boundary are rejected, kept ones kept."""
+def test_a_batch_of_600_targets(propose, verify_kernel) -> None:  # type: ignore[no-untyped-def]
+    """600 targets (in ranges on three threads on the threads path): every row's verdict, with rejected and kept
+    candidates side by side around 256 and 512."""
     cases = CASES["puma"]
     pick = [cases[i % len(cases)] for i in range(600)]
     for i in (255, 256, 511, 512, 599):

@@ -148,9 +148,10 @@ def test_write_solutions_writes_every_in_limit_copy_or_else_the_raw_candidates()
         assert np.all(np.isnan(out_x[i, rows[i]:])) and np.all(out_code[i, rows[i]:] == 8)
 
 
-def test_write_solutions_one_is_the_batch_for_one_target() -> None:
-    _, batch_x, batch_code = _written(analytic_writer(batch=True), 1)
-    _, one_x, one_code = _written(analytic_writer(batch=False), 1)
+@pytest.mark.parametrize("n_targets", [1, 3])
+def test_write_solutions_as_one_range_is_the_batch_in_ranges(n_targets: int) -> None:
+    _, batch_x, batch_code = _written(analytic_writer(batch=True), n_targets)
+    _, one_x, one_code = _written(analytic_writer(batch=False), n_targets)
     np.testing.assert_array_equal(one_x, batch_x)
     np.testing.assert_array_equal(one_code, batch_code)
 

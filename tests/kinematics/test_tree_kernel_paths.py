@@ -2,8 +2,8 @@
 that holds every motion the kernels branch on: rotations about +-x, +-y, +-z and slanted axes,
 translations, planar and floating joints (several motions on one link), mimic joints with a multiplier
 and an offset, origins of each kind (none, a translation, a signed permutation, a general rotation), and
-a side branch. One configuration, a serial batch over several blocks and a partial block, the parallel
-batch, one target link, and angles beyond the block sin/cos's range (issue 23: the kernels verification
+a side branch. One configuration, a serial batch over several blocks and a partial block, the batch in
+ranges on threads, one target link, and angles beyond the block sin/cos's range (issue 23: the kernels verification
 trusts, each checked on its own)."""
 
 from __future__ import annotations
@@ -90,7 +90,7 @@ def test_a_serial_batch_over_blocks(n: int) -> None:
     np.testing.assert_allclose(out[:, rows], _reference(Q[rows]), rtol=0, atol=1e-12)
 
 
-def test_the_parallel_batch_equals_the_serial_one() -> None:
+def test_the_batch_in_ranges_on_threads_equals_one_range() -> None:
     cr = every_motion_robot().compiled
     Q = configurations(300, seed=3)
     index, needed = kernel_plan(cr, None)
