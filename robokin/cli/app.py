@@ -17,7 +17,7 @@ import typer
 from ..errors import RobokinError
 from ..text import printable
 
-app = typer.Typer(
+_SETTINGS: dict[str, Any] = dict(
     name="robokin",
     help="Read, check and convert robot descriptions (URDF, xacro, DH); forward and inverse kinematics.",
     no_args_is_help=True,
@@ -26,6 +26,7 @@ app = typer.Typer(
     rich_markup_mode=None,   # plain click help: rich's help formatter costs 0.2 s of start-up
     context_settings={"help_option_names": ["-h", "--help"]},
 )
+app = typer.Typer(**_SETTINGS)
 
 #: Command modules under robokin.cli, each with ``register(app)``; order is the --help order.
 COMMAND_MODULES = [
@@ -66,19 +67,35 @@ def _wrap_commands(t: typer.Typer) -> None:
             _wrap_commands(group.typer_instance)
 
 
-def _register_all() -> None:
-    for name in COMMAND_MODULES:
+def _register(target: typer.Typer, names: list[str]) -> None:
+    for name in names:
         try:
             module = importlib.import_module(f"{__package__}.{name}")
         except ModuleNotFoundError as exc:
             if exc.name == f"{__package__}.{name}":
                 continue  # a command that is not built yet
             raise
-        module.register(app)
-    _wrap_commands(app)
+        module.register(target)
+    _wrap_commands(target)
 
 
-_register_all()
+_register(app, COMMAND_MODULES)
+
+
+def _app_for(args: list[str]) -> typer.Typer:
+    """The application a command line needs: for ``robokin COMMAND ...``, one holding that command
+    alone (typer turns every registered command's signature into click parameters on each run: 90 ms
+    for all sixteen), else the whole one (``robokin --help``, a mistyped command)."""
+    if not args or args[0] not in COMMAND_MODULES:
+        return app
+    single = typer.Typer(**_SETTINGS)
+
+    @single.callback()
+    def _group() -> None:   # keeps `robokin COMMAND` a subcommand of a group, as in the whole app
+        pass
+
+    _register(single, [args[0]])
+    return single
 
 
 def _compile_notice(text: str) -> None:
@@ -91,7 +108,8 @@ def main(argv: list[str] | None = None) -> None:
 
     set_compile_notice(_compile_notice)
     try:
-        code = app(args=argv, prog_name="robokin", standalone_mode=False)
+        args = sys.argv[1:] if argv is None else list(argv)
+        code = _app_for(args)(args=args, prog_name="robokin", standalone_mode=False)
     except typer.TyperException as exc:  # typer's (vendored click's) usage errors
         ctx = getattr(exc, "ctx", None)
         if type(exc).__name__ == "NoArgsIsHelpError" and ctx is not None:
