@@ -103,8 +103,10 @@ class GoalModel:
             # a chain variable the problem does not solve for (above a goal's base) keeps q_fixed's value
             self._chains[index] = (ch, np.array([where.get(int(v), -1) for v in ch.variables], dtype=np.int64))
         bounded = np.isfinite(lower) & np.isfinite(upper) & (upper > lower)
-        self.centre = np.where(bounded, 0.5 * (lower + upper), 0.0)
-        self.half = np.where(bounded, 0.5 * (upper - lower), np.inf)
+        self.centre = np.zeros(len(lower))
+        self.half = np.full(len(lower), np.inf)
+        self.centre[bounded] = 0.5 * (lower[bounded] + upper[bounded])   # (-inf + inf would warn)
+        self.half[bounded] = 0.5 * (upper[bounded] - lower[bounded])
         self.reference = [self._reference(g) for g in self.goals]
         self.sizes = [self._size(g) for g in self.goals]
         self.rows = int(sum(self.sizes))
