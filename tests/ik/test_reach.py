@@ -50,11 +50,11 @@ def test_an_unreachable_target_quotes_a_tight_reach() -> None:
 def test_a_batch_of_failures_computes_the_reach_once(monkeypatch: pytest.MonkeyPatch) -> None:
     """Each failed target's reason quotes the reach; it is one minimisation per chain and limits
     (once per target, a batch of 400 failures took 80 s)."""
-    import robokin.ik.problem as problem
+    import robokin.ik.reach as reach
 
     calls = []
-    real = problem._reach_bound
-    monkeypatch.setattr(problem, "_reach_bound", lambda *a: calls.append(1) or real(*a))
+    real = reach._bound
+    monkeypatch.setattr(reach, "_bound", lambda *a: calls.append(1) or real(*a))
     robot = robokin.load(ROOT / "robots" / "ur5.urdf")
     far = np.tile(np.eye(4), (30, 1, 1))
     far[:, 0, 3] = np.linspace(3.0, 4.0, 30)   # beyond the UR5's ~1 m
