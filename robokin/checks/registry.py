@@ -55,8 +55,20 @@ def group_of(code: str) -> str:
 
 
 def rule_doc(rule_cls: type[Rule]) -> str:
-    """The rule's documentation: its docstring, dedented, with RST's ``code`` shown as `code`."""
-    return inspect.cleandoc(rule_cls.__doc__ or "").replace("``", "`")
+    """The rule's documentation: its docstring, dedented, with the shared passages it names put in
+    (see :mod:`robokin.checks.rules._docs`) and RST's ``code`` shown as `code`."""
+    import textwrap
+
+    from .rules._docs import SHARED
+
+    paragraphs = inspect.cleandoc(rule_cls.__doc__ or "").split("\n\n")
+    for k, paragraph in enumerate(paragraphs):
+        filled = paragraph
+        for name, passage in SHARED.items():
+            filled = filled.replace("{" + name + "}", passage)
+        if filled != paragraph:   # reflowed as the docstrings are, to 100 columns
+            paragraphs[k] = textwrap.fill(" ".join(filled.split()), 100)
+    return "\n\n".join(paragraphs).replace("``", "`")
 
 
 def rule_summary(rule_cls: type[Rule]) -> str:

@@ -33,12 +33,7 @@ class InertiaTriangleInequality(Rule):
     Fix: when the tensor breaks the rule only by rounding (no principal moment moves by more than
     ``fix_tolerance`` of the largest), the nearest valid tensor, safe: the principal moments
     projected onto the valid set (the smallest change, in the Euclidean norm of the moments), the
-    principal axes kept. Otherwise, unsafe, inertia from the link's collision geometry (its visual
-    geometry when it has no collision geometry) at the link's mass: box, cylinder, sphere and
-    capsule in closed form, meshes through trimesh (the exact volume integral of a watertight mesh,
-    else its convex hull; the message says which), several shapes summed with the parallel-axis
-    theorem, the ``<inertial><origin>`` moved to their centre of mass (an existing rotation kept,
-    the full tensor written in that frame). Unsafe: it assumes a uniform density. When a shape has
+    principal axes kept. Otherwise, unsafe, {inertia from geometry} When a shape has
     no volume (a mesh that is not found or cannot be read): the nearest valid tensor, unsafe.
 
     Options: fix_tolerance (float, 1e-3): the largest relative change of a principal moment that

@@ -44,12 +44,7 @@ class InertiaImplausibleForGeometry(Rule):
             <inertia ixx="0.008" ixy="0" ixz="0" iyy="0.008" iyz="0" izz="0.0017"/></inertial>
           <collision><geometry><box size="0.1 0.1 0.3"/></geometry></collision></link>
 
-    Fix (unsafe): inertia from the link's collision geometry (its visual geometry when it has no
-    collision geometry) at the link's mass: box, cylinder, sphere and capsule in closed form, meshes
-    through trimesh (the exact volume integral of a watertight mesh, else its convex hull; the
-    message says which), several shapes summed with the parallel-axis theorem, the
-    ``<inertial><origin>`` moved to their centre of mass (an existing rotation kept, the full tensor
-    written in that frame). Unsafe: it assumes a uniform density. None when a shape has no volume (a
+    Fix (unsafe): {inertia from geometry} None when a shape has no volume (a
     mesh that is not found or cannot be read).
 
     Options: factor (float, 10.0): ratio (either way) from which a moment is implausible;

@@ -33,12 +33,7 @@ class InertialIncomplete(Rule):
 
     Fix: an ``<inertia>`` that lacks only products of inertia (ixy, ixz, iyz) gets them as 0, safe:
     that is what every lenient reader assumes. No ``<inertia>``, or a missing moment: unsafe,
-    inertia from the link's collision geometry (its visual geometry when it has no collision
-    geometry) at the link's mass: box, cylinder, sphere and capsule in closed form, meshes through
-    trimesh (the exact volume integral of a watertight mesh, else its convex hull; the message says
-    which), several shapes summed with the parallel-axis theorem, the ``<inertial><origin>`` moved
-    to their centre of mass (an existing rotation kept, the full tensor written in that frame).
-    Unsafe: it assumes a uniform density. None when a shape has no volume (a mesh that is not found
+    {inertia from geometry} None when a shape has no volume (a mesh that is not found
     or cannot be read). No fix for a missing mass (see MS02 and ``--density``).
 
     Options: none
