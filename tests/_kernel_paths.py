@@ -33,10 +33,13 @@ def force_verify_path(monkeypatch, path: str) -> Callable[[], None]:  # type: ig
     monkeypatch.setattr(verify, "_SERIAL_UP_TO", grain)
     monkeypatch.setattr(_threads, "kernel_threads", lambda: _THREADS)
     ranges: dict[int, list[tuple[int, int, int]]] = {}
+    alive: list = []   # the batches seen, kept so that no later array takes a freed one's id
     for module in (_jit.kernel_module(_VERIFY, True), _jit.kernel_module(_VERIFY, False)):
         real = getattr(module, _CHECK)
 
         def wrapped(lo, hi, X, *args, _real=real):  # type: ignore[no-untyped-def]
+            if id(X) not in ranges:
+                alive.append(X)
             ranges.setdefault(id(X), []).append((lo, hi, X.shape[0]))
             return _real(lo, hi, X, *args)
 

@@ -196,8 +196,12 @@ def nearest_valid_moments(moments: np.ndarray, margin: float) -> np.ndarray:
     """The principal moments nearest (Euclidean) to ``moments`` with each >= ``margin`` and each
     pair's sum >= the third + ``margin``: the projection onto a polyhedral cone, found exactly by
     projecting onto each face (every set of at most three active constraints) and keeping the
-    nearest feasible point."""
+    nearest feasible point. Computed at the scale of the largest moment (the projection scales with
+    it): moments of 1e306 kg m^2 would overflow the sums otherwise."""
     lam = np.asarray(moments, dtype=float)
+    scale = max(float(np.abs(lam).max()), abs(float(margin)), 1e-300)
+    if scale != 1.0:
+        return scale * nearest_valid_moments(lam / scale, float(margin) / scale)
     b = np.full(6, float(margin))
     if np.all(_A @ lam >= b):
         return lam.copy()
