@@ -82,12 +82,21 @@ def check_folder(folder: Path) -> None:
     if check_urdf is None:
         print(f"check of {len(files)} URDFs: robokin {robokin_s:.2f} s; check_urdf not installed")
         return
-    start = time.perf_counter()
-    for f in files:
-        subprocess.run([check_urdf, str(f)], capture_output=True)
-    peer = time.perf_counter() - start
-    print(f"check of {len(files)} URDFs ({folder.relative_to(ROOT)}): robokin {robokin_s:.2f} s, check_urdf "
-          f"once per file {peer:.2f} s: {robokin_s / peer:.2f}x its time")
+    # the cmeel wheel's check_urdf is a Python script that starts the native program; both are timed
+    sys.path.insert(0, str(ROOT))
+    from tests.references import _native_check_urdf
+
+    peers = [("check_urdf (the wheel's Python launcher)", check_urdf)]
+    native = _native_check_urdf(check_urdf)
+    if native:
+        peers.append(("the native check_urdf program", native))
+    for what, exe in peers:
+        start = time.perf_counter()
+        for f in files:
+            subprocess.run([exe, str(f)], capture_output=True)
+        peer = time.perf_counter() - start
+        print(f"check of {len(files)} URDFs ({folder.relative_to(ROOT)}): robokin {robokin_s:.2f} s, {what} "
+              f"once per file {peer:.2f} s: {robokin_s / peer:.2f}x its time")
 
 
 def sustained_fk(repeats: int = 5) -> None:

@@ -637,9 +637,10 @@ def _start(module: Module, source: bytes | None, tests: tuple[str, ...], report:
 
 
 def run(module: Module, mutants: list[Mutant], original: bytes, jobs: int, limit: float | None,
-        log=print) -> tuple[float, list[Outcome]]:  # type: ignore[no-untyped-def]
+        log=print, journal: str | None = None) -> tuple[float, list[Outcome]]:  # type: ignore[no-untyped-def]
     """In a per-module parent (forked, with the robokin modules that are safe to share imported): the unmutated
-    run (it must pass), then every mutant. Returns (the unmutated run's seconds, outcomes)."""
+    run (it must pass), then every mutant. Returns (the unmutated run's seconds, outcomes). Each outcome is
+    appended to ``journal`` (JSON lines) as it is known, so that a run cut short keeps what it found."""
     import json
 
     work = tempfile.mkdtemp(prefix="robokin-mutation-")
@@ -649,7 +650,7 @@ def run(module: Module, mutants: list[Mutant], original: bytes, jobs: int, limit
         code = 0
         try:
             _preload_robokin(module)
-            baseline, outcomes = _run_all(module, mutants, original, jobs, limit, work, log)
+            baseline, outcomes = _run_all(module, mutants, original, jobs, limit, work, log, journal)
             with open(results, "w") as fh:
                 json.dump({"baseline": baseline, "outcomes": [
                     [None if o.mutant is None else mutants.index(o.mutant), o.status, o.how, o.seconds]
@@ -670,8 +671,10 @@ def run(module: Module, mutants: list[Mutant], original: bytes, jobs: int, limit
 
 
 def _run_all(module: Module, mutants: list[Mutant], original: bytes, jobs: int, limit: float | None, work: str,
-             log) -> tuple[float, list[Outcome]]:  # type: ignore[no-untyped-def]
+             log, journal: str | None = None) -> tuple[float, list[Outcome]]:  # type: ignore[no-untyped-def]
     """Every stage of the tests unmutated, then each mutant stage by stage until one fails."""
+    import json
+
     t0 = time.perf_counter()
     for k, stage in enumerate(module.stages):
         report = os.path.join(work, f"baseline{k}")
@@ -686,6 +689,7 @@ def _run_all(module: Module, mutants: list[Mutant], original: bytes, jobs: int, 
     running: dict[int, tuple[int, int, float, str]] = {}
     todo = [(i, 0) for i in range(len(mutants))]
     done = 0
+    logged: set[str] = set()
     while todo or running:
         while todo and len(running) < jobs:
             i, k = todo.pop(0)
@@ -714,6 +718,14 @@ def _run_all(module: Module, mutants: list[Mutant], original: bytes, jobs: int, 
             else:
                 outcomes[i] = Outcome(mutants[i], "survived", "", elapsed)
         finished = sum(o is not None for o in outcomes)
+        if finished != done and journal:
+            with open(journal, "a") as fh:
+                for o in outcomes:
+                    if o is not None and o.mutant.key not in logged:
+                        logged.add(o.mutant.key)
+                        fh.write(json.dumps({"module": module.name, "key": o.mutant.key, "line": o.mutant.line,
+                                             "status": o.status, "how": o.how, "seconds": round(o.seconds, 1)})
+                                 + "\n")
         if finished != done:
             done = finished
             if done % 25 == 0 or done == len(mutants):
@@ -744,6 +756,22 @@ def summarize(module: Module, baseline: float, outcomes: list[Outcome], log=prin
     return rate
 
 
+def _journal_outcomes(journal: str | None, name: str, mutants: list[Mutant]) -> list[Outcome]:
+    """The outcomes a journal holds for this module's mutants (the last line of each key wins)."""
+    import json
+
+    if not journal or not os.path.exists(journal):
+        return []
+    by_key = {m.key: m for m in mutants}
+    found: dict[str, Outcome] = {}
+    with open(journal) as fh:
+        for line in fh:
+            row = json.loads(line)
+            if row["module"] == name and row["key"] in by_key:
+                found[row["key"]] = Outcome(by_key[row["key"]], row["status"], row["how"], row["seconds"])
+    return list(found.values())
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("modules", nargs="*", help=f"modules to mutate: {', '.join(MODULES)} (default: all)")
@@ -753,6 +781,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--limit", type=float, default=None, help="seconds per mutant (default 5x the unmutated run)")
     parser.add_argument("--only", default=None, help="run only mutants whose key contains this text")
     parser.add_argument("--verbose", action="store_true", help="print every mutant's outcome")
+    parser.add_argument("--journal", default=None,
+                        help="append each outcome to this file (JSON lines) as it is known")
+    parser.add_argument("--resume", action="store_true",
+                        help="with --journal: run only the mutants the journal does not hold, and count those it does")
     args = parser.parse_args(argv)
     unknown = [n for n in args.modules if n not in MODULES]
     if unknown:
@@ -775,10 +807,15 @@ def main(argv: list[str] | None = None) -> int:
         original, mutants = mutants_of(module)
         if args.only:
             mutants = [m for m in mutants if args.only in m.key]
+        known = _journal_outcomes(args.journal, name, mutants) if args.resume else []
+        done = {o.mutant.key for o in known}
         started = time.perf_counter()
-        print(f"{name}: {len(mutants)} mutants ...", flush=True)
-        baseline, outcomes = run(module, mutants, original, args.jobs, args.limit,
-                                 log=lambda s: print(s, flush=True))
+        print(f"{name}: {len(mutants)} mutants, {len(done)} from the journal ...", flush=True)
+        todo = [m for m in mutants if m.key not in done]
+        baseline, outcomes = run(module, todo, original, args.jobs, args.limit,
+                                 log=lambda s: print(s, flush=True), journal=args.journal)
+        if outcomes and outcomes[0].status != "baseline-failed":
+            outcomes = sorted(known + outcomes, key=lambda o: mutants.index(o.mutant))
         lines: list[str] = []
         rate = summarize(module, baseline, outcomes, log=lines.append)
         if args.verbose:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import ast
+import shutil
 import sys
 from pathlib import Path
 
@@ -39,6 +40,23 @@ def test_check_urdf_is_found_beside_the_interpreter_or_fails(monkeypatch, tmp_pa
     fake.unlink()
     with pytest.raises(pytest.fail.Exception, match="cmeel-urdfdom"):
         references.require_check_urdf()
+
+
+def test_the_check_urdf_launcher_runs_what_the_wheels_script_runs(tmp_path):
+    """The fast launcher (tests/references.py) prints what cmeel's own script prints, file for file."""
+    import subprocess
+
+    launcher = references.require_check_urdf()
+    script = shutil.which("check_urdf") or str(Path(sys.executable).parent / "check_urdf")
+    bad = tmp_path / "bad.urdf"
+    bad.write_text('<robot name="r"><link name="a"/><joint name="j" type="fixed"><parent link="a"/>'
+                   '<child link="missing"/></joint></robot>')
+    root = Path(__file__).resolve().parents[1]
+    for path in (root / "robots" / "ur5.urdf", bad):
+        a = subprocess.run([launcher, str(path)], capture_output=True, text=True, timeout=60)
+        b = subprocess.run([script, str(path)], capture_output=True, text=True, timeout=60)
+        assert (a.returncode, a.stdout, a.stderr) == (b.returncode, b.stdout, b.stderr)
+    assert a.returncode != 0  # the broken file fails in both
 
 
 #: the independent references of the test extra (and robokin's own dependencies): never skipped

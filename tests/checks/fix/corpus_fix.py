@@ -97,7 +97,6 @@ def verify_corpus(work: Path, check_urdf: str | None, pinocchio=None) -> list[Fi
         for e in d.fix.edits:
             edits.setdefault(os.path.realpath(e.path), []).append(e.offsets)
         fixed.setdefault(os.path.realpath(d.path), []).append(d)
-    urdfdom_ok = {real: _parses(check_urdf, real) for real in originals} if check_urdf else {}
     pinocchio_ok = {real: _pinocchio_reads(pinocchio, real) for real in originals} if pinocchio else {}
     old_robots = {real: robokin.load(real, problems=[]) for real in originals}
     written, refused = write_fixes(plan)
@@ -106,11 +105,16 @@ def verify_corpus(work: Path, check_urdf: str | None, pinocchio=None) -> list[Fi
     rng = np.random.default_rng(0)
     after_report = check_paths(sorted(originals), target="mujoco")
     remaining = {(os.path.realpath(d.path), d.code, d.element) for d in after_report.diagnostics}
+    count_before = Counter(os.path.realpath(d.path) for d in report.diagnostics)
+    count_after = Counter(os.path.realpath(d.path) for d in after_report.diagnostics)
+    # a fix breaks urdfdom's parse when the fixed file fails and the original (kept in memory) parsed
+    urdfdom_after = _parse_all(check_urdf, originals) if check_urdf else {}
+    urdfdom_broken = _parse_all_texts(check_urdf, {real: originals[real] for real, ok in urdfdom_after.items()
+                                                   if not ok}) if check_urdf else {}
     for real, before in sorted(originals.items()):
         v = FileVerdict(os.path.relpath(real, dst))
         v.fixed.update(d.code for d in fixed.get(real, ()))
-        v.findings_before = sum(os.path.realpath(d.path) == real for d in report.diagnostics)
-        v.findings_after = sum(os.path.realpath(d.path) == real for d in after_report.diagnostics)
+        v.findings_before, v.findings_after = count_before[real], count_after[real]
         after = Path(real).read_text(encoding="utf-8")
         if not only_spans_changed(before, after, edits.get(real, [])):
             v.problems.append("changed outside the fixed spans")
@@ -126,7 +130,7 @@ def verify_corpus(work: Path, check_urdf: str | None, pinocchio=None) -> list[Fi
         again = [d.code for d in fixed.get(real, ()) if (real, d.code, d.element) in remaining]
         if again:
             v.problems.append(f"still has fixed findings {sorted(set(again))}")
-        if urdfdom_ok.get(real) and not _parses(check_urdf, real):
+        if urdfdom_broken.get(real):
             v.problems.append("check_urdf no longer parses it")
         if pinocchio_ok.get(real) and not _pinocchio_reads(pinocchio, real):
             v.problems.append("Pinocchio no longer reads it")
@@ -144,6 +148,28 @@ def _pinocchio_reads(pinocchio, path: str) -> bool:  # type: ignore[no-untyped-d
 
 def _parses(check_urdf: str, path: str) -> bool:
     return subprocess.run([check_urdf, path], capture_output=True, timeout=60).returncode == 0
+
+
+def _parse_all(check_urdf: str, paths) -> dict[str, bool]:  # type: ignore[no-untyped-def]
+    """``_parses`` of every path, the ``check_urdf`` processes run four at a time (each one mostly
+    waits on its own start-up)."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    paths = list(paths)
+    with ThreadPoolExecutor(4) as pool:
+        return dict(zip(paths, pool.map(lambda p: _parses(check_urdf, p), paths)))
+
+
+def _parse_all_texts(check_urdf: str, texts: dict[str, str]) -> dict[str, bool]:
+    """For each file, whether its original text (written next to it, so that its relative paths
+    resolve alike) parses with ``check_urdf``."""
+    copies = {}
+    for real, text in texts.items():
+        copy = Path(real).with_name("original-" + Path(real).name)
+        copy.write_text(text, encoding="utf-8")
+        copies[real] = str(copy)
+    parsed = _parse_all(check_urdf, copies.values())
+    return {real: parsed[copy] for real, copy in copies.items()}
 
 
 if __name__ == "__main__":
