@@ -69,20 +69,26 @@ def test_the_corpus_has_real_files_from_six_publishers():
 def test_every_command_loads_what_urdfdom_loads(path, tmp_path, report):
     loads = urdfdom(path).returncode == 0
     out = tmp_path / "out.urdf"
-    for args in (["tree", str(path)], ["tree", "--format", "urdfdom", str(path)],
-                 ["fk", str(path), "--format", "json"], ["info", str(path), "--format", "json"],
-                 ["convert", str(path), "-o", str(out)]):
+    commands = [["tree", str(path)], ["fk", str(path), "--format", "json"], ["info", str(path), "--format", "json"],
+                ["convert", str(path), "-o", str(out)]]
+    if not loads:  # where urdfdom parses it, test_urdfdom_tree_is_byte_identical runs this one
+        commands.insert(1, ["tree", "--format", "urdfdom", str(path)])
+    for args in commands:
         r = _invoke(args)
         if loads:
             assert r.exit_code == 0, (args, r.stderr)
-        lines = [ln for ln in r.stderr.splitlines() if ln and not ln.startswith("wrote ")]
-        if r.exit_code != 0:  # one error line, last
-            assert lines and lines.pop().startswith("robokin: error: "), r.stderr
-        # what it tolerated: one warning line each, nothing else
-        assert all(_WARNING_LINE.match(ln) for ln in lines), lines
-        assert len(lines) == len(set(lines))
+        _assert_stderr_is_findings(r)
     if not loads:
         assert report[path.resolve()].count("error") > 0, urdfdom(path).stderr[-400:]
+
+
+def _assert_stderr_is_findings(r) -> None:  # type: ignore[no-untyped-def]
+    lines = [ln for ln in r.stderr.splitlines() if ln and not ln.startswith("wrote ")]
+    if r.exit_code != 0:  # one error line, last
+        assert lines and lines.pop().startswith("robokin: error: "), r.stderr
+    # what it tolerated: one warning line each, nothing else
+    assert all(_WARNING_LINE.match(ln) for ln in lines), lines
+    assert len(lines) == len(set(lines))
 
 
 URDFDOM_PARSES = [p for p in FILES if urdfdom(p).returncode == 0]
@@ -92,6 +98,7 @@ URDFDOM_PARSES = [p for p in FILES if urdfdom(p).returncode == 0]
 def test_urdfdom_tree_is_byte_identical(path):
     r = _invoke(["tree", "--format", "urdfdom", str(path)])
     assert r.exit_code == 0 and r.stdout == urdfdom(path).stdout
+    _assert_stderr_is_findings(r)
 
 
 def _pinocchio_model(path: Path):
