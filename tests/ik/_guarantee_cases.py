@@ -67,13 +67,14 @@ class Case:
     d_rot: tuple[float, float, float] = (0.0, 0.0, 0.0)
     seed: tuple[float, ...] | None = None
     reported: tuple[float, ...] | None = None
+    base: str | None = None   # the target is relative to this link (None: the root)
 
     @property
     def tip(self) -> str:
         return TIPS[self.robot]
 
     def chain(self):  # type: ignore[no-untyped-def]
-        return robot(self.robot).compiled.chain(None, self.tip)
+        return robot(self.robot).compiled.chain(self.base, self.tip)
 
     def full(self, x) -> np.ndarray:  # type: ignore[no-untyped-def]
         """The robot vector with the chain variables at x (the seed's values elsewhere)."""
@@ -84,12 +85,14 @@ class Case:
     def seed_vector(self) -> np.ndarray:
         r = robot(self.robot)
         q = np.zeros(r.dof)
+        if self.base is not None:   # the joints below the base turn it away from the root's frame
+            q[:] = np.linspace(0.7, -0.4, r.dof)
         if self.seed is not None:
             q[self.chain().variables] = self.seed
         return q
 
     def target(self) -> np.ndarray:
-        T = np.asarray(robot(self.robot).fk(self.full(self.x), link=self.tip))
+        T = np.asarray(robot(self.robot).fk(self.full(self.x), link=self.tip, base=self.base))
         return offset_target(T, self.d_pos, self.d_rot)
 
     @property
@@ -176,6 +179,26 @@ def _mimic() -> list[Case]:
     ]
 
 
+def _puma_from_link2() -> list[Case]:
+    """The PUMA's chain link2 -> flange (joints 3 to 6), the target relative to link2, which joints 1 and 2
+    (from the seed: 0.7 and 0.48) have turned and moved away from the root."""
+    r = robot("puma")
+    lo, hi = r.compiled.lower, r.compiled.upper
+    x = (1.0, 0.2, 0.6, 2.0)
+    u = np.array([3.0, -1.0, 2.0]) / math.sqrt(14.0)
+    return [Case(i, "puma", xs, expect, d_pos=dp, d_rot=dr, base="link2") for i, xs, expect, dp, dr in [
+        ("from link2: exact", x, KEPT, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)),
+        ("from link2: 1e-6 above an upper limit", (hi[2] + 1e-6, *x[1:]), LIMITS, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)),
+        ("from link2: 1e-6 below a lower limit", (*x[:3], lo[5] - 1e-6), LIMITS, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)),
+        ("from link2: position 2x off", x, REACH, tuple(2 * TOL * u), (0.0, 0.0, 0.0)),
+        ("from link2: position 0.9x off", x, KEPT, tuple(0.9 * TOL * u), (0.0, 0.0, 0.0)),
+        ("from link2: rotation 2x off", x, REACH, (0.0, 0.0, 0.0), tuple(2 * TOL * u)),
+        ("from link2: rotation 0.9x off", x, KEPT, (0.0, 0.0, 0.0), tuple(0.9 * TOL * u)),
+    ]]
+
+
 CASES = {"puma": _puma(), "gripper": _gripper(), "mimic": _mimic()}
 ALL = [c for cases in CASES.values() for c in cases]
-__all__ = ["Case", "CASES", "ALL", "KEPT", "LIMITS", "REACH", "TOL", "robot", "TIPS", "MIMIC_URDF"]
+#: targets relative to a link that is not the root (kept apart: the other files' cases are from the root)
+BASED = _puma_from_link2()
+__all__ = ["Case", "CASES", "ALL", "BASED", "KEPT", "LIMITS", "REACH", "TOL", "robot", "TIPS", "MIMIC_URDF"]

@@ -16,7 +16,7 @@ import pytest
 import robokin
 from tests._kernel_paths import VERIFY_PATHS, force_verify_path
 
-from ._guarantee_cases import ALL, CASES, KEPT, LIMITS, REACH, TOL, Case, robot
+from ._guarantee_cases import ALL, BASED, CASES, KEPT, LIMITS, REACH, TOL, Case, robot
 from ._proposing import NAME, assert_reported_are_solutions, newton, offset_target
 
 
@@ -31,7 +31,7 @@ def verify_kernel(request, monkeypatch):  # type: ignore[no-untyped-def]
 def _check_one(case: Case, res) -> None:  # type: ignore[no-untyped-def]
     """What robokin must report for the case: kept (with the reported values) or rejected with its reason."""
     r = robot(case.robot)
-    assert_reported_are_solutions(r, res, case.target(), case.tip)
+    assert_reported_are_solutions(r, res, case.target(), case.tip, base=case.base)
     chain = case.chain()
     variables = chain.variables
     x = res.q[variables]
@@ -70,6 +70,25 @@ def test_one_target(case: Case, propose) -> None:  # type: ignore[no-untyped-def
     res = robokin.ik(robot(case.robot), case.target(), tip=case.tip, solver=NAME, seed=case.seed_vector())
     assert res.solver == NAME
     _check_one(case, res)
+
+
+@pytest.mark.parametrize("case", BASED, ids=[c.id for c in BASED])
+def test_one_target_relative_to_a_base_link(case: Case, propose) -> None:  # type: ignore[no-untyped-def]
+    propose.proposals = [case.x]
+    res = robokin.ik(robot(case.robot), case.target(), tip=case.tip, base=case.base, solver=NAME,
+                     seed=case.seed_vector())
+    assert res.base == case.base
+    _check_one(case, res)
+
+
+def test_a_batch_relative_to_a_base_link(propose, verify_kernel) -> None:  # type: ignore[no-untyped-def]
+    cases = BASED + BASED[::-1]
+    propose.proposals = np.array([[c.x] for c in cases])
+    targets = np.array([c.target() for c in cases])
+    res = robokin.ik(robot("puma"), targets, tip="flange", base="link2", solver=NAME,
+                     seed=np.array([c.seed_vector() for c in cases]))
+    for i, case in enumerate(cases):
+        _check_one(case, res[i])
 
 
 @pytest.mark.parametrize("key", sorted(CASES))
