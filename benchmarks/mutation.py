@@ -66,6 +66,9 @@ class Module:
 
 
 _TABLE = ("tests/ik/test_guarantee.py",)
+#: the single-target cases of the table, from the root and from a base link: most mutants fail here first
+_ONE = ("tests/ik/test_guarantee.py::test_one_target",
+        "tests/ik/test_guarantee.py::test_one_target_relative_to_a_base_link")
 _PATHS = ("tests/ik/test_guarantee_backends.py", "tests/ik/test_guarantee_cli.py")
 _KERNELS = ("tests/ik/test_guarantee_kernels.py",)
 _ANALYTIC = tuple(f"tests/ik/test_analytic.py::test_{name}" for name in (
@@ -77,7 +80,7 @@ _ANALYTIC = tuple(f"tests/ik/test_analytic.py::test_{name}" for name in (
 MODULES = {
     "verify": Module("verify", "robokin/ik/verify.py", (_KERNELS, _TABLE, (*_PATHS, "tests/ik/test_kernels.py"))),
     "verify_kernel": Module("verify_kernel", "robokin/ik/_verify_kernel.py",
-                            (_TABLE, (*_PATHS, "tests/ik/test_kernels.py"))),
+                            (_ONE, _TABLE, (*_PATHS, "tests/ik/test_kernels.py"))),
     "assemble": Module("assemble", "robokin/ik/assemble.py",
                        (_TABLE, ("tests/ik/test_guarantee_assembly.py", *_PATHS, "tests/ik/test_behaviour.py",
                                  _ANALYTIC[2]))),
@@ -613,8 +616,11 @@ def _child(module: Module, source: bytes | None, tests: tuple[str, ...], report:
     devnull = os.open(os.devnull, os.O_WRONLY)
     os.dup2(devnull, 1)
     os.dup2(devnull, 2)
-    return int(pytest.main(["-x", "-q", "--assert=plain", "-p", "no:randomly", "-p", "no:cacheprovider", "-p",
-                            "no:anyio", "-p", "no:platformdirs", "-W", "ignore", *tests], plugins=[First()]))
+    # in this process only: pyproject's addopts start xdist workers, fresh interpreters that would import
+    # the unmutated module from disk (every mutant would survive)
+    return int(pytest.main(["-o", "addopts=", "-p", "no:xdist", "-x", "-q", "--assert=plain", "-p", "no:randomly",
+                            "-p", "no:cacheprovider", "-p", "no:anyio", "-p", "no:platformdirs", "-W", "ignore",
+                            *tests], plugins=[First()]))
 
 
 @dataclass
@@ -683,6 +689,13 @@ def _run_all(module: Module, mutants: list[Mutant], original: bytes, jobs: int, 
             how = open(report).read() if os.path.exists(report) else f"exit {os.waitstatus_to_exitcode(status)}"
             return time.perf_counter() - t0, [Outcome(None, "baseline-failed", how, time.perf_counter() - t0)]
     baseline = time.perf_counter() - t0
+    # a canary: the module raising on import must fail the first stage, or the mutants do not reach the tests
+    report = os.path.join(work, "canary")
+    canary = original + b"\nraise RuntimeError('mutation canary')\n"
+    _, status = os.waitpid(_start(module, canary, module.stages[0], report), 0)
+    if os.waitstatus_to_exitcode(status) == 0:
+        return baseline, [Outcome(None, "baseline-failed", "the canary mutant (the module raising on import) "
+                                  "passed the tests: the mutants do not reach them", baseline)]
     limit = limit or max(60.0, 5.0 * baseline)
     outcomes: list[Outcome | None] = [None] * len(mutants)
     spent = [0.0] * len(mutants)
