@@ -78,7 +78,8 @@ _ANALYTIC = tuple(f"tests/ik/test_analytic.py::test_{name}" for name in (
     "the_wrist_singularity_keeps_the_seeds_wrist_angle", "the_shoulder_singularity_keeps_the_seeds_first_angle",
     "an_unreachable_target_fails_with_a_reason_and_no_nan", "the_free_joint_takes_the_seeds_value_then_the_sweep"))
 MODULES = {
-    "verify": Module("verify", "robokin/ik/verify.py", (_KERNELS, _TABLE, (*_PATHS, "tests/ik/test_kernels.py"))),
+    "verify": Module("verify", "robokin/ik/verify.py", (_KERNELS, _TABLE, (*_PATHS, "tests/ik/test_kernels.py",
+                                                                          "tests/ik/test_verify_route.py"))),
     "verify_kernel": Module("verify_kernel", "robokin/ik/_verify_kernel.py",
                             (_ONE, _TABLE, (*_PATHS, "tests/ik/test_kernels.py"))),
     "assemble": Module("assemble", "robokin/ik/assemble.py",
@@ -158,7 +159,6 @@ EQUIVALENT: dict[str, str] = {
         "names the least, not which of equals",
     # robokin/ik/verify.py
     "verify:<module>:constant: `512` -> `513`": _ROUTE,
-    "verify:verify:boundary: `M > _SERIAL_UP_TO` -> `M >= _SERIAL_UP_TO`": _ROUTE,
     "verify:verify:negate: `base != 0` -> `base == 0`":
         "the links the kernel computes for (tip, base) and for (tip,) are the same: the base is an ancestor of the tip",
     "verify:verify:constant: `0` -> `1`":
