@@ -111,24 +111,28 @@ def sustained_fk(repeats: int = 5) -> None:
         lo, hi = robot.compiled.lower, robot.compiled.upper
         Q = np.random.default_rng(0).uniform(np.maximum(lo, -3), np.minimum(hi, 3), (10_000, robot.dof))
         robot.fk(Q)   # the first call loads (or compiles) the kernel
-        times = []
-        for _ in range(repeats):
-            start = time.perf_counter()
-            robot.fk(Q)
-            times.append(time.perf_counter() - start)
-        ours = min(times)
-        line = f"  {name:6} robot.fk(Q) of every link, 10,000 configurations: {Q.shape[0] / ours / 1e6:.2f} M/s"
+        step = None
         if pin is not None:
             model = pin.buildModelFromUrdf(str(path))
             data = model.createData()
-            qs = [pin.neutral(model) for _ in range(len(Q))]
-            if model.nq == robot.dof:
-                qs = list(Q)
+            qs = list(Q) if model.nq == robot.dof else [pin.neutral(model) for _ in range(len(Q))]
+
+            def step(model=model, data=data, qs=qs) -> None:  # type: ignore[no-untyped-def]
+                for q in qs:
+                    pin.framesForwardKinematics(model, data, q)
+        # the two alternate, best of ``repeats`` each, so that a busy spell of the machine hits both
+        ours, theirs = [], []
+        for _ in range(repeats):
             start = time.perf_counter()
-            for q in qs:
-                pin.framesForwardKinematics(model, data, q)
-            theirs = time.perf_counter() - start
-            line += f", Pinocchio loop {Q.shape[0] / theirs / 1e6:.2f} M/s: {theirs / ours:.2f}x"
+            robot.fk(Q)
+            ours.append(time.perf_counter() - start)
+            if step is not None:
+                start = time.perf_counter()
+                step()
+                theirs.append(time.perf_counter() - start)
+        line = f"  {name:6} robot.fk(Q) of every link, 10,000 configurations: {Q.shape[0] / min(ours) / 1e6:.2f} M/s"
+        if theirs:
+            line += f", Pinocchio loop {Q.shape[0] / min(theirs) / 1e6:.2f} M/s: {min(theirs) / min(ours):.2f}x"
         print(line)
 
 
