@@ -84,7 +84,10 @@ MODULES = {
                             (_ONE, _TABLE, (*_PATHS, "tests/ik/test_kernels.py"))),
     "assemble": Module("assemble", "robokin/ik/assemble.py",
                        (_TABLE, ("tests/ik/test_guarantee_assembly.py", *_PATHS, "tests/ik/test_behaviour.py",
-                                 _ANALYTIC[2]))),
+                                 _ANALYTIC[2], "tests/ik/test_kernel_forms.py::test_the_result_time_leaves_out_loading",
+                                 *(f"tests/collision/test_cli.py::test_{name}" for name in (
+                                     "ik_collision_free_rejects_and_restarts", "ik_reason_names_the_pair",
+                                     "ik_batch_collision_free"))))),
     "tree_kernels": Module("tree_kernels", "robokin/kinematics/_tree_kernels.py",
                            (("tests/kinematics/test_tree_kernel_paths.py",),
                             (*_TABLE, "tests/kinematics/test_tree_kernel.py", *_PATHS))),
@@ -159,6 +162,10 @@ EQUIVALENT: dict[str, str] = {
         "names the least, not which of equals",
     # robokin/ik/verify.py
     "verify:<module>:constant: `512` -> `513`": _ROUTE,
+    # robokin/ik/assemble.py
+    "assemble:_assemble_single:drop a term: `success or not explain` -> `success`":
+        "explain is False only in the first assembly of a collision-free search (robokin/ik/solve.py), which is "
+        "assembled again whenever a target has no solution: the reason it would compute is never returned",
     "verify:verify:negate: `base != 0` -> `base == 0`":
         "the links the kernel computes for (tip, base) and for (tip,) are the same: the base is an ancestor of the tip",
     "verify:verify:constant: `0` -> `1`":
