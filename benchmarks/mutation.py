@@ -198,6 +198,9 @@ EQUIVALENT: dict[str, str] = {
     "verify:wrap_near:operator: `d + np.pi` -> `d - np.pi`": _PERIOD,
     # robokin/kinematics/_tree_kernels.py
     "tree_kernels:<module>:constant: `64` -> `65`": "the number of configurations per block",
+    "tree_kernels:block_count:operator: `configurations + _BLOCK - 1` -> `configurations + _BLOCK + 1`":
+        _BLOCKS + " (at most one block past the end, where _block's nb = min(_BLOCK, N - n0) <= 0 empties every "
+        "loop)",
     "tree_kernels:_block:constant: `12` -> `13`": _SCRATCH,
     "tree_kernels:tree_fk_one:constant: `12` -> `13`": _SCRATCH,
     "tree_kernels:_block:constant: `0.0` -> `1.0` #2":
