@@ -95,7 +95,8 @@ MODULES = {
                             (_KERNELS, ("tests/ik/test_kernels.py", *_TABLE, *_PATHS))),
     "analytic_writer": Module(
         "analytic_writer", "robokin/ik/backends/analytic/_kernel.py",
-        (("tests/ik/test_guarantee_analytic.py",), (*_ANALYTIC, "tests/ik/test_guarantee_backends.py")),
+        (("tests/ik/test_guarantee_analytic.py",), (*_ANALYTIC, "tests/ik/test_guarantee_backends.py",
+         "tests/ik/test_analytic_free_sweep.py::test_the_copy_budget_goes_joint_by_joint_nearest_the_seed")),
         functions=("_copies", "rows_of", "_write_target", "write_solutions"),
         spans=(("_one_target", "cv, kv = _copies(", "base_count[i, nb] = count"),),
         constants=("LIMIT_SLACK", "SAME")),

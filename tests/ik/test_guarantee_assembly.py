@@ -183,3 +183,31 @@ def test_a_chain_without_joint_variables(propose) -> None:  # type: ignore[no-un
     res = robokin.ik(r, np.array([T, far, T]), tip="flange", base="link6", solver=NAME)
     assert res.success.tolist() == [True, False, True]
     assert res.reason[1].startswith(REACH)
+
+
+def test_a_target_whose_every_answer_collides_names_the_pair(propose) -> None:  # type: ignore[no-untyped-def]
+    """Collision-free IK keeps a proposal only when it is free; a target left with none says which links
+    collide, alone and in a batch beside a target whose proposal is free."""
+    from pathlib import Path
+
+    from robokin.ik.collision_step import collision_step
+
+    panda = robokin.load(Path(__file__).resolve().parents[2] / "robots" / "panda.urdf")
+    step = collision_step(panda)
+    variables = panda.compiled.chain(None, "panda_link8").variables
+    folded, free = np.zeros(panda.dof), np.zeros(panda.dof)
+    folded[[1, 3, 5]] = [1.7, -3.0, 3.7]          # folded down onto the base
+    free[[1, 3, 5]] = [-0.3, -2.0, 1.8]
+    pair = step.first_pair(folded[None])[0]
+    assert pair is not None and step.first_pair(free[None])[0] is None
+    a, b = pair
+    T = panda.fk(np.array([folded, free]), link="panda_link8")
+    # both proposed for every target (the restart of the colliding target asks again): each reaches its own
+    propose.proposals = np.array([folded[variables], free[variables]])
+    batch = robokin.ik(panda, T, tip="panda_link8", solver=NAME, collision_free=step)
+    assert batch.success.tolist() == [False, True]
+    np.testing.assert_array_equal(batch.q[1][variables], free[variables])
+    one = robokin.ik(panda, T[0], tip="panda_link8", solver=NAME, collision_free=step)
+    assert not one.success
+    for reason in (batch.reason[0], one.reason):
+        assert " with the robot itself: link " in reason and f"{a!r} with link {b!r}" in reason, reason
