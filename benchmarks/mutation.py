@@ -257,6 +257,13 @@ EQUIVALENT: dict[str, str] = {
     "assemble:assemble:constant: `1` -> `2` #5": _PADDING,
     # robokin/ik/backends/analytic/_kernel.py: the writer and the duplicate bookkeeping
     "analytic_writer:<module>:constant: `1e-09` -> `1e-08`": _ROOTS,
+    "analytic_writer:_one_target:constant: `0` -> `1`":
+        "a joint with one copy (cv == 1) skips the window, which would list that one copy and leave the budget "
+        "as it was",
+    "analytic_writer:_one_target:operator: `budget // cv` -> `budget / cv`":
+        "pass 1 uses only the window's count, int(total) or int(budget), and floor(floor(a / b) / c) = "
+        "floor(a / (b c)): the float budget gives the same counts joint after joint (pass 2's start of the "
+        "window, which a fraction would move, is killed by the copy-budget test)",
     "analytic_writer:_copies:constant: `1e+300` -> `1e+301`": _SENTINEL,
     "analytic_writer:_copies:constant: `1e+300` -> `1e+301` #2": _SENTINEL,
     "analytic_writer:_copies:boundary: `abs(k_lo - k_near) < abs(k_hi - k_near)` -> `abs(k_lo - k_near) <= "

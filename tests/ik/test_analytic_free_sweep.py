@@ -76,14 +76,16 @@ def test_huge_limits_list_at_most_max_copies_nearest_the_seed(tmp_path: Path, li
     assert np.min(np.abs(res.solutions[:, 0] - 100.0)) < math.pi
 
 
-@pytest.mark.parametrize("first", [(-130.0, 270.0), (-100.0, 300.0), (-700.0, 700.0)])
-def test_the_copy_budget_goes_joint_by_joint_nearest_the_seed(tmp_path: Path, first: tuple) -> None:
+@pytest.mark.parametrize("first, second", [((-130.0, 270.0), (-1e3, 1e3)), ((-100.0, 300.0), (-1e3, 1e3)),
+                                           ((-700.0, 700.0), (-1e3, 1e3)), ((-7.0, 12.0), (-1e3, -48.0))])
+def test_the_copy_budget_goes_joint_by_joint_nearest_the_seed(tmp_path: Path, first: tuple, second: tuple) -> None:
     """Each solution lists its copies joint by joint, around the copy nearest the seed (the ones nearest
     that copy; of two as near, the lower): the first joint's copies within its limits, at most
     MAX_COPIES of them; each later joint as many as the budget left (MAX_COPIES
     divided by the product of the counts listed before it, at least one). The rule written out here
     independently of the kernel; the first joint's limits give about 64 and 223 copies (a budget left
-    of 4 or 3, and of 1)."""
+    of 4 or 3, and of 1). The last case leaves a budget of 85 (256 // 3 copies) to a second joint whose
+    upper limit sits 2 rad above the seed's -50: its window is the 85 copies below the limit."""
     import numpy as np
 
     import robokin
@@ -92,13 +94,13 @@ def test_the_copy_budget_goes_joint_by_joint_nearest_the_seed(tmp_path: Path, fi
     robot = robokin.load(_planar4(tmp_path, 1e3, joints=3))
     T = robot.fk([0.3, -0.4, 0.5], link="tool")
     seed = np.array([70.0, -50.0, 3.0])
-    limits = {"j0": first, "j1": (-1e3, 1e3), "j2": (-1e3, 1e3)}
+    limits = {"j0": first, "j1": second, "j2": (-1e3, 1e3)}
     res = robokin.ik(robot, T, tip="tool", solver="analytic", all_solutions=True, seed=seed, limits=limits)
     two_pi = 2 * math.pi
     base = np.round(np.mod(res.solutions, two_pi), 6)
     postures = np.unique(base, axis=0)
     assert len(postures) == 2   # elbow up and down
-    bounds = [first, (-1e3, 1e3), (-1e3, 1e3)]
+    bounds = [first, second, (-1e3, 1e3)]
     for posture in postures:
         rows = res.solutions[(base == posture).all(axis=1)]
         budget, expected_rows = MAX_COPIES, 1
