@@ -16,7 +16,8 @@ from ._proposing import NAME
 
 
 def _escalations(monkeypatch, propose, count: int) -> tuple[list, robokin.IKResult]:  # type: ignore[no-untyped-def]
-    """The form each escalation found (None: not yet decided), verifying ``count`` copies of one candidate."""
+    """The form each escalation found (None: not yet decided; True once the process has spent enough time in
+    interpreted kernels), verifying ``count`` copies of one candidate."""
     calls: list = []
     real = _jit.KernelRun.escalate
 
@@ -39,4 +40,4 @@ def test_a_few_candidates_are_verified_without_compiled_code(monkeypatch, propos
 
 def test_many_candidates_are_verified_by_the_compiled_kernel(monkeypatch, propose) -> None:  # type: ignore[no-untyped-def]
     calls, res = _escalations(monkeypatch, propose, _SERIAL_UP_TO + 1)
-    assert res.success and calls == [None]
+    assert res.success and len(calls) == 1
