@@ -35,6 +35,7 @@ from __future__ import annotations
 import argparse
 import ast
 import copy
+import json
 import os
 import signal
 import sys
@@ -665,8 +666,6 @@ def run(module: Module, mutants: list[Mutant], original: bytes, jobs: int, limit
     """In a per-module parent (forked, with the robokin modules that are safe to share imported): the unmutated
     run (it must pass), then every mutant. Returns (the unmutated run's seconds, outcomes). Each outcome is
     appended to ``journal`` (JSON lines) as it is known, so that a run cut short keeps what it found."""
-    import json
-
     work = tempfile.mkdtemp(prefix="robokin-mutation-")
     results = os.path.join(work, "results.json")
     pid = os.fork()
@@ -697,8 +696,6 @@ def run(module: Module, mutants: list[Mutant], original: bytes, jobs: int, limit
 def _run_all(module: Module, mutants: list[Mutant], original: bytes, jobs: int, limit: float | None, work: str,
              log, journal: str | None = None) -> tuple[float, list[Outcome]]:  # type: ignore[no-untyped-def]
     """Every stage of the tests unmutated, then each mutant stage by stage until one fails."""
-    import json
-
     t0 = time.perf_counter()
     for k, stage in enumerate(module.stages):
         report = os.path.join(work, f"baseline{k}")
@@ -789,8 +786,6 @@ def summarize(module: Module, baseline: float, outcomes: list[Outcome], log=prin
 
 def _journal_outcomes(journal: str | None, name: str, mutants: list[Mutant]) -> list[Outcome]:
     """The outcomes a journal holds for this module's mutants (the last line of each key wins)."""
-    import json
-
     if not journal or not os.path.exists(journal):
         return []
     by_key = {m.key: m for m in mutants}

@@ -29,7 +29,6 @@ def _escalations(monkeypatch, propose, count: int) -> tuple[list, robokin.IKResu
     case = CASES["puma"][0]
     propose.proposals = np.array([case.x] * count)
     res = robokin.ik(robot("puma"), case.target(), tip=case.tip, solver=NAME)
-    monkeypatch.setattr(_jit.KernelRun, "escalate", real)
     return calls, res
 
 
