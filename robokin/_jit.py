@@ -27,13 +27,15 @@ and that this happens once per installation.
 from __future__ import annotations
 
 import builtins
+import contextlib
 import importlib
 import importlib.util
+import os
 import sys
 import threading
 import time
 import types
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from typing import Any
 
 __all__ = ["KERNEL_MODULES", "KernelRun", "kernel_module", "compiled_module", "announce_compile", "set_compile_notice",
@@ -123,15 +125,52 @@ def kernel_module(name: str, compiled: bool) -> types.ModuleType:
     return _load(name)
 
 
-def _cached(dispatcher: Any) -> bool:
-    """Whether numba's on-disk cache holds machine code of ``dispatcher`` for this CPU (then the
-    first call loads it in milliseconds instead of compiling). False where numba's internals differ."""
+def _cached(dispatcher: Any, sig: tuple | None = None) -> bool:
+    """Whether numba's on-disk cache holds machine code of ``dispatcher`` (of signature ``sig``, or
+    of any) for this CPU: then the first call loads it in milliseconds instead of compiling. It reads
+    the index from disk each time, so it sees what another process has just written. False where
+    numba's internals differ."""
     try:
         index = dispatcher._cache._cache_file._load_index()
         magic = dispatcher.targetctx.codegen().magic_tuple()
-        return any(key[1] == magic for key in index)
+        return any(key[1] == magic and (sig is None or key[0] == sig) for key in index)
     except Exception:  # noqa: BLE001 - a private API of numba: when in doubt, say it compiles
         return False
+
+
+#: how long a process waits for another one compiling the same kernel before it compiles too [s]
+COMPILE_WAIT_S = 300.0
+
+
+@contextlib.contextmanager
+def _compile_lock(dispatcher: Any) -> Iterator[None]:
+    """Hold the cache directory's lock on ``dispatcher`` (an advisory ``flock`` of a file beside
+    numba's index), so that processes started together on an empty cache (xdist or Dask workers,
+    parallel CI jobs) compile a kernel once: the others wait, then load what the first one wrote.
+    Where there is no lock to take (no ``fcntl``, a read-only cache, numba's internals differ) or
+    the wait passes :data:`COMPILE_WAIT_S`, the caller compiles on its own: the cost is time, never
+    a wrong answer (numba writes each cache file whole)."""
+    try:
+        import fcntl
+
+        path = os.path.join(dispatcher._cache._cache_path, f"{dispatcher._cache._cache_file._index_name}.lock")
+        fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+    except Exception:  # noqa: BLE001 - no lock: compile unlocked
+        yield
+        return
+    try:
+        deadline = time.monotonic() + COMPILE_WAIT_S
+        while True:
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                break
+            except OSError:
+                if time.monotonic() > deadline:
+                    break
+                time.sleep(0.05)
+        yield   # flock is released when fd closes, and by the kernel if the process dies
+    finally:
+        os.close(fd)
 
 
 def compiled_module(name: str, entries: tuple[str, ...], what: str) -> types.ModuleType:
@@ -269,9 +308,12 @@ class KernelRun:
         try:
             sig = tuple(fn.typeof_pyval(a) for a in args)
             if sig not in fn.overloads:
-                if not _cached(fn):
+                if _cached(fn, sig):
+                    fn.compile(sig)   # from the cache
+                else:
                     announce_compile(_GROUPS.get(module, module))
-                fn.compile(sig)
+                    with _compile_lock(fn):
+                        fn.compile(sig)   # from the cache if another process wrote it meanwhile
         except Exception:  # noqa: BLE001 - numba internals: the call itself will load what it needs
             pass
         _ready.add(id(fn))

@@ -112,8 +112,9 @@ class IKProblem:
 
     @cached_property
     def seed_chain(self) -> np.ndarray:
-        """The seeds' chain variables, shape (N, n)."""
-        return self.seed[:, self.chain.variables]
+        """The seeds' chain variables, shape (N, n), C-ordered (one layout: one compiled signature
+        of each kernel that takes it)."""
+        return np.ascontiguousarray(self.seed[:, self.chain.variables])
 
     @cached_property
     def target_keys(self) -> np.ndarray:

@@ -180,3 +180,31 @@ def test_the_library_says_it_compiles_through_logging(tmp_path: Path) -> None:
     again = subprocess.run([sys.executable, "-c", _LIBRARY_COMPILE], env=env, capture_output=True, text=True,
                            timeout=300)
     assert again.returncode == 0 and "compiling" not in again.stderr, again.stderr
+
+
+_FK_BATCH_AFTER_BARRIER = """
+import os, sys, time, numpy as np, robokin
+from robokin.kinematics import _tree_kernels
+robot = robokin.load(sys.argv[1])
+Q = np.zeros((4096, robot.dof))   # a batch: the compiled tree kernel (KERNEL_BATCH)
+open(sys.argv[2] + "." + str(os.getpid()), "w").close()
+while len(os.listdir(os.path.dirname(sys.argv[2]))) < 2:   # released together
+    time.sleep(0.005)
+robot.fk(Q)
+print(sum(_tree_kernels.tree_fk_blocks.stats.cache_misses.values()))
+"""
+
+
+def test_processes_started_together_on_an_empty_cache_compile_a_kernel_once(tmp_path: Path) -> None:
+    """Two processes released at the same moment need the same kernel: one compiles it, the other
+    waits for the cache and loads it (a miss is a compile, see numba's dispatcher stats)."""
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
+    (tmp_path / "barrier").mkdir()
+    args = [sys.executable, "-c", _FK_BATCH_AFTER_BARRIER, str(ARMS["panda"][0]), str(tmp_path / "barrier" / "ready")]
+    procs = [subprocess.Popen(args, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+             for _ in range(2)]
+    outs = [p.communicate(timeout=240) for p in procs]
+    assert all(p.returncode == 0 for p in procs), [o[1] for o in outs]
+    assert sorted(int(o[0]) for o in outs) == [0, 1], outs
+    notices = [o[1].count("compiling the FK kernels") for o in outs]
+    assert notices == [1, 1], "each says once that it compiles, the waiting one too"

@@ -417,7 +417,7 @@ def solve(case, h, c, Tz, R, p, fb, arm, sol, code, margin):
     checks each); fb and arm are unused (the signature of the other closed forms). Returns how many."""
     first = (case - 1) % 13
     second = (case - 1) // 13 - 1
-    n = 0
+    n = 0 * sol.shape[0]   # an int64, not the literal 0: one compiled signature of _one_form
     for f in range(2):
         form = first if f == 0 else second
         if form >= 0:

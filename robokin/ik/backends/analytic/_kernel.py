@@ -65,16 +65,21 @@ def _pose_errors(h, c, Tz, v, Rt, pt):
 
 
 @njit(**_OPTS)
-def _family(family, case, h, c, Tz, R, p, fb, arm, sol, code, margin):
-    if family == PIEPER:
-        return _pieper.solve(case, h, c, Tz, R, p, fb, arm, sol, code, margin)
-    if family == PARALLEL:
-        return _parallel.solve(case, h, c, Tz, R, p, fb, arm, sol, code, margin)
-    if family == GENERAL6R:
+def _family(arms, general, case, h, c, Tz, R, p, fb, arm, sol, code, margin):
+    """The closed form of the family: ``general`` (GENERAL6R) or ``arms`` (the other codes) is the family, the
+    other one None (see the backend's ``_groups``). numba prunes the branch of an argument that is None before it
+    types the function, so a chain compiles only its group's closed forms."""
+    if general is not None:
         return _general.solve(case, h, c, Tz, R, p, fb, arm, sol, code, margin)
-    if family == LEG3:
+    if arms is None:
+        return 0
+    if arms == PIEPER:
+        return _pieper.solve(case, h, c, Tz, R, p, fb, arm, sol, code, margin)
+    if arms == PARALLEL:
+        return _parallel.solve(case, h, c, Tz, R, p, fb, arm, sol, code, margin)
+    if arms == LEG3:
         return _leg.solve(case, h, c, Tz, R, p, fb, arm, sol, code, margin)
-    return _planar.solve(family == PLANAR3, h, c, Tz, R, p, fb, arm, sol, code, margin)
+    return _planar.solve(arms == PLANAR3, h, c, Tz, R, p, fb, arm, sol, code, margin)
 
 
 @njit(**_OPTS)
@@ -111,8 +116,8 @@ def _window(x, lo, hi, period, budget):
 
 
 @njit(**_OPTS)
-def _one_target(i, family, case, rev, free, exact, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt, seed_x,
-                free_x, seed_first, tol_pos, tol_rot, all_solutions, base_x, base_code, base_count):
+def _one_target(i, arms, general, case, rev, free, exact, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt,
+                seed_x, free_x, seed_first, tol_pos, tol_rot, all_solutions, base_x, base_code, base_count):
     """Pass 1 for target i: base solutions into base_x[i] (B, n), their codes into base_code[i] (-1: none) and
     the number of output rows each stands for into base_count[i] (0: not a solution; -1: a duplicate)."""
     E = h.shape[0]
@@ -183,7 +188,7 @@ def _one_target(i, family, case, rev, free, exact, h, c, Tz, var, mult, off, low
                 for col in range(3):
                     TT[r, col] = Rz[col][r]
                 TT[r, 3] = pi_[r]
-        cnt = _family(family, case, hh, cc, TT, Rc, pc, fb, arm, sol, code, margin)
+        cnt = _family(arms, general, case, hh, cc, TT, Rc, pc, fb, arm, sol, code, margin)
         for s_ in range(cnt):
             if nb >= B:
                 break
@@ -237,13 +242,13 @@ def _one_target(i, family, case, rev, free, exact, h, c, Tz, var, mult, off, low
 
 
 @njit(**_OPTS)
-def solve_base(lo, hi, family, case, rev, free, exact, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt, seed_x,
-               free_x, seed_first, tol_pos, tol_rot, all_solutions, base_x, base_code, base_count):
+def solve_base(lo, hi, arms, general, case, rev, free, exact, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt,
+               seed_x, free_x, seed_first, tol_pos, tol_rot, all_solutions, base_x, base_code, base_count):
     """Pass 1 for targets lo .. hi-1 of the batch (see :func:`_one_target`; targets are independent,
     robokin._threads runs ranges of them on several threads)."""
     for i in range(lo, hi):
-        _one_target(i, family, case, rev, free, exact, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt, seed_x,
-                    free_x, seed_first, tol_pos, tol_rot, all_solutions, base_x, base_code, base_count)
+        _one_target(i, arms, general, case, rev, free, exact, h, c, Tz, var, mult, off, lower, upper, period, Rt, pt,
+                    seed_x, free_x, seed_first, tol_pos, tol_rot, all_solutions, base_x, base_code, base_count)
 
 
 @njit(**_OPTS)

@@ -120,7 +120,7 @@ class AnalyticBackend(Backend):
         if family.free >= 0 and not problem.all_solutions:
             missing = np.flatnonzero(~np.any(base_count > 0, axis=1))
             if missing.size:  # the seed's value of the free joint has no solution: sweep it
-                sub = (*geometry[:14], np.ascontiguousarray(problem.R_target[missing]),
+                sub = (*geometry[:-2], np.ascontiguousarray(problem.R_target[missing]),
                        np.ascontiguousarray(problem.p_target[missing]))
                 bx, bc, bn = _pass1(K, sub, seeds[missing], sweep, tol, family, missing.size, n)
                 width = max(base_x.shape[1], bx.shape[1])
@@ -192,11 +192,18 @@ class _Prepared:
             raise ModelError(f"solver 'analytic' cannot solve this problem: {analysis.reason}")
         ch = problem.chain
         self.family = family
-        self.geometry = (family.code, family.case, family.reversed, family.free, family.exact, s.h, s.c, s.T_zero,
-                         ch.var, ch.mult, ch.off)
+        self.geometry = (*_groups(family.code), family.case, family.reversed, family.free, family.exact, s.h, s.c,
+                         s.T_zero, ch.var, ch.mult, ch.off)
         self.period = np.empty(ch.n)
         self.period[ch.var] = 2.0 * math.pi / np.abs(ch.mult)
         self.labels = np.append(branch_labels(family), "")
+
+
+def _groups(code: int) -> tuple[int | None, int | None]:
+    """(arms, general): the family code in the kernels' argument of its group, the other one None. numba types a
+    kernel per group and leaves out the other group's closed forms: the general 6R (its eigenvalue solver is
+    about two thirds of the compile time) or the rest (planar, Pieper, UR-type, legs)."""
+    return (None, code) if code == GENERAL6R else (code, None)
 
 
 _PREPARED: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
