@@ -208,3 +208,33 @@ def test_processes_started_together_on_an_empty_cache_compile_a_kernel_once(tmp_
     assert sorted(int(o[0]) for o in outs) == [0, 1], outs
     notices = [o[1].count("compiling the FK kernels") for o in outs]
     assert notices == [1, 1], "each says once that it compiles, the waiting one too"
+
+
+def _modules_after_pruning(arms: object, general: object) -> set[str]:
+    """The kernel modules _family still refers to once numba has pruned the branches of its None arguments
+    (the step before typing, which compiles every function a branch calls)."""
+    from numba.core import analysis, ir, types
+    from numba.core.compiler import run_frontend
+
+    from robokin.ik.backends.analytic import _kernel
+
+    func_ir = run_frontend(_kernel._family.py_func)
+    analysis.dead_branch_prune(func_ir, (arms, general) + (types.int64,) * 11)
+    names = {inst.value.name for block in func_ir.blocks.values() for inst in block.body
+             if isinstance(inst, ir.Assign) and isinstance(inst.value, ir.Global)}
+    return {n for n in names if n.startswith("_")}
+
+
+def test_a_chain_compiles_only_its_groups_closed_forms() -> None:
+    """A UR5 or PUMA batch must not compile the general 6R's eigenvalue solver (two thirds of the compile
+    time), nor a general 6R batch the other closed forms: each family reaches the kernel in its group's
+    argument, the other None, and numba prunes the None branch before typing."""
+    from numba.core import types
+
+    from robokin.ik.backends.analytic.backend import _groups
+    from robokin.ik.backends.analytic.detect import GENERAL6R, PARALLEL, PIEPER
+
+    assert _groups(GENERAL6R) == (None, GENERAL6R) and _groups(PIEPER) == (PIEPER, None)
+    assert _groups(PARALLEL) == (PARALLEL, None)
+    assert _modules_after_pruning(types.int64, types.none) == {"_pieper", "_parallel", "_leg", "_planar"}
+    assert _modules_after_pruning(types.none, types.int64) == {"_general"}
