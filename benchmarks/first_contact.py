@@ -99,7 +99,7 @@ def check_folder(folder: Path) -> None:
               f"once per file {peer:.2f} s: {robokin_s / peer:.2f}x its time")
 
 
-def sustained_fk(repeats: int = 5) -> None:
+def sustained_fk(repeats: int = 15) -> None:
     import robokin
 
     try:
@@ -120,7 +120,8 @@ def sustained_fk(repeats: int = 5) -> None:
             def step(model=model, data=data, qs=qs) -> None:  # type: ignore[no-untyped-def]
                 for q in qs:
                     pin.framesForwardKinematics(model, data, q)
-        # the two alternate, best of ``repeats`` each, so that a busy spell of the machine hits both
+        # the two alternate, best of ``repeats`` each (15: on a shared 2-core machine, 5 left the ratio
+        # anywhere from 2.1x to 3.6x between runs), so that a busy spell of the machine hits both
         ours, theirs = [], []
         for _ in range(repeats):
             start = time.perf_counter()
