@@ -8,7 +8,8 @@ coefficient), the size of the 6 eliminated equations (not rounding) and the gap 
 singular value at the true angle (how clearly its null space is one vector); a formulation whose Sigma is
 singular at every angle (a singular pencil: no roots to find) scores 0. The best
 formulation is used, with the best one on another eigenvalue joint as a second where the best scores
-below :data:`ALONE`. The score runs the kernel's own steps, interpreted (about 0.3 s a chain, cached).
+below :data:`ALONE`. The score runs the kernel's own steps, interpreted, and the search scores lazily, best
+first (see :class:`_Search`): about 0.3 s for a 7R chain's three probes, half the time of scoring every pair.
 """
 
 from __future__ import annotations
@@ -88,24 +89,46 @@ def _score(G, form: int, s: Screws, v: np.ndarray) -> float:  # type: ignore[no-
     return float(min(ratio, sv[10] / sv[0], sv[0] / size))
 
 
+class _Search:
+    """Each formulation's worst score over the (configuration, geometry) pairs, found lazily: best first.
+
+    A formulation's running minimum bounds its worst score from above, so the formulation with the highest
+    bound is scored on its next pair, until the one with the highest bound has been scored on every pair:
+    that is the best, exactly as if every formulation had been scored on every pair (the first of equals
+    by number, as a stable sort gives). A formulation scoring below MIN_SCORE is degenerate and out."""
+
+    def __init__(self, G, pairs: list) -> None:  # type: ignore[no-untyped-def]
+        self.G, self.pairs = G, pairs
+        self.bound = [math.inf] * 12
+        self.scored = [0] * 12
+
+    def best(self, forms: list[int]) -> tuple[int, float]:
+        """(form, worst score): the best of ``forms``, or (-1, 0) if none reaches MIN_SCORE."""
+        while True:
+            live = [f for f in forms if self.bound[f] >= MIN_SCORE]
+            if not live:
+                return -1, 0.0
+            f = max(live, key=lambda g: (self.bound[g], -g))
+            if self.scored[f] == len(self.pairs):
+                return f, self.bound[f]
+            v, s = self.pairs[self.scored[f]]
+            self.bound[f] = min(self.bound[f], _score(self.G, f, s, v))
+            self.scored[f] += 1
+
+
 def select(geometries: list[Screws]) -> Selection:
     """The formulations for chains of these geometries (a 6R chain, or the 6R remainders of a 7R chain at a
     few values of its free joint): scored on each, the worst score counting."""
     G = kernel_module("robokin.ik.backends.analytic._general", compiled=False)
     rng = np.random.default_rng(21)
     configs = rng.uniform(-math.pi, math.pi, (_SAMPLES, 6))
-    scores = np.full(12, np.inf)
-    for v in configs:   # a degenerate formulation fails on the first target: it is not tried again
-        for s in geometries:
-            for f in range(12):
-                if scores[f] >= MIN_SCORE:
-                    scores[f] = min(scores[f], _score(G, f, s, v))
-    order = [int(f) for f in np.argsort(-scores, kind="stable") if scores[f] >= MIN_SCORE]
-    if not order:
+    search = _Search(G, [(v, s) for v in configs for s in geometries])
+    first, score = search.best(list(range(12)))
+    if first < 0:
         return Selection([], [])
-    forms = [order[0]]
-    if scores[order[0]] < ALONE:
-        others = [f for f in order[1:] if eigen_joint(f) != eigen_joint(order[0])]
-        if others:
-            forms.append(others[0])
-    return Selection(forms, [float(scores[f]) for f in forms])
+    if score >= ALONE:
+        return Selection([first], [score])
+    second, other = search.best([f for f in range(12) if eigen_joint(f) != eigen_joint(first)])
+    if second < 0:
+        return Selection([first], [score])
+    return Selection([first, second], [score, other])
