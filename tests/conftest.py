@@ -34,5 +34,5 @@ def _one_click_command_per_app():
         return built[key][1]
 
     with pytest.MonkeyPatch.context() as mp:
-        mp.setattr(typer.testing, "_get_command", once)
+        mp.setattr(typer.testing, "_get_command", once, raising=False)   # a typer without it: only slower
         yield
