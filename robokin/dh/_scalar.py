@@ -6,7 +6,10 @@ that a regenerated file gives no diff in git. numpy's matrix products go through
 the last bit of a result from one machine to the next (AVX-512 against AVX2, FMA or not). Python's
 own float arithmetic is IEEE 754 double precision, one rounding per operation, in the order the
 code is written, and ``math`` calls the C library once per value; so everything here is written
-out as scalar formulas over tuples of floats, in a fixed order of summation.
+out as scalar formulas over tuples of floats, in a fixed order of summation. What is left is the C
+library's own ``sin``, ``cos`` and ``atan2``: glibc promises them to within an ulp, not correctly
+rounded, and picks an FMA variant on CPUs that have it, so another machine may differ in the last bit
+of a value that went through them (tests/dh/test_robots_up_to_date.py allows 4 ulps, no more).
 
 A transform is ``Mat``: four rows of four floats, the last row (0, 0, 0, 1). A vector is a tuple
 of three floats. Angles are [rad], lengths [m].

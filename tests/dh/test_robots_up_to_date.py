@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -16,14 +17,39 @@ ROBOTS = Path(__file__).resolve().parents[2] / "robots"
 TABLES = sorted(ROBOTS.glob("*.dh.yaml"))
 
 
+#: a number in the generated text (attribute values and the table in the comment)
+_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+#: the generated numbers go through the C library's sin, cos and atan2, whose last bit may differ from one
+#: libm (or one of glibc's FMA variants) to another: a few units in the last place, never a stale table
+ULPS = 4
+
+
+def _same_but_last_bits(committed: str, fresh: str) -> bool:
+    """The same text, and every number the same to ULPS units in the last place."""
+    if _NUMBER.sub("#", committed) != _NUMBER.sub("#", fresh):
+        return False
+    a = np.array([float(x) for x in _NUMBER.findall(committed)])
+    b = np.array([float(x) for x in _NUMBER.findall(fresh)])
+    return a.shape == b.shape and bool(np.all(np.abs(a - b) <= ULPS * np.spacing(np.maximum(abs(a), abs(b)))))
+
+
 @pytest.mark.parametrize("path", TABLES, ids=[p.name for p in TABLES])
 def test_generated_urdf_is_up_to_date(path: Path) -> None:
     urdf = path.with_name(path.name.replace(".dh.yaml", "_dh.urdf"))
     assert urdf.exists(), f"run: robokin dh2urdf {path.relative_to(ROBOTS.parent)} -o {urdf.relative_to(ROBOTS.parent)}"
     table = read_dh_table(path)
     fresh = urdf_text_from_dh(table, source_path=str(path))
-    assert urdf.read_text() == fresh, (f"{urdf.name} is stale; regenerate it with: robokin dh2urdf "
-                                       f"robots/{path.name} -o robots/{urdf.name}")
+    assert _same_but_last_bits(urdf.read_text(), fresh), (f"{urdf.name} is stale; regenerate it with: robokin "
+                                                          f"dh2urdf robots/{path.name} -o robots/{urdf.name}")
+
+
+def test_the_comparison_sees_a_changed_number_and_forgives_the_last_bits() -> None:
+    text = (ROBOTS / "panda_dh.urdf").read_text()
+    assert _same_but_last_bits(text, text)
+    nudged = text.replace("1.5707963267948966", repr(math.nextafter(math.pi / 2, 4.0)), 1)
+    assert nudged != text and _same_but_last_bits(text, nudged)
+    assert not _same_but_last_bits(text, text.replace("0.316", "0.3161", 1)), "a changed table is stale"
+    assert not _same_but_last_bits(text, text.replace("panda_joint3", "panda_jointC", 1))
 
 
 def test_ur5_carries_the_published_parameters() -> None:
