@@ -53,6 +53,7 @@ KERNEL_MODULES = frozenset({
     "robokin.ik.backends.analytic._polish", "robokin.ik.backends.analytic._kernel",
     "robokin.ik.backends.analytic._eig", "robokin.ik.backends.analytic._general",
     "robokin.ik.backends.analytic._leg", "robokin.ik.backends.analytic._general_linalg",
+    "robokin.ik.backends.analytic._general_equations",
 })
 
 _interpreted: dict[str, types.ModuleType] = {}

@@ -1,4 +1,4 @@
-"""Which of the general 6R solver's 12 formulations (see :mod:`._general`) suit a chain's geometry.
+"""Which of the general 6R solver's 12 formulations (see :mod:`._general_equations`) suit a chain's geometry.
 
 Parallel and meeting axes make some formulations degenerate (the 8 products of the right side's two
 joints become dependent, so the elimination leaves fewer than 6 equations), and others ill-conditioned
@@ -119,7 +119,7 @@ class _Search:
 def select(geometries: list[Screws]) -> Selection:
     """The formulations for chains of these geometries (a 6R chain, or the 6R remainders of a 7R chain at a
     few values of its free joint): scored on each, the worst score counting."""
-    G = kernel_module("robokin.ik.backends.analytic._general", compiled=False)
+    G = kernel_module("robokin.ik.backends.analytic._general_equations", compiled=False)
     rng = np.random.default_rng(21)
     configs = rng.uniform(-math.pi, math.pi, (_SAMPLES, 6))
     search = _Search(G, [(v, s) for v in configs for s in geometries])
