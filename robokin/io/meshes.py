@@ -18,8 +18,8 @@ Each mesh is limited, and so is the run: the meshes the worker loads in one run 
 instancing bombs cannot take minutes and gigabytes between them. Past it, a mesh gets the failure
 ``"budget"``; answers from the cache cost nothing.
 
-:func:`mesh_parts` gives the viewer the triangles themselves, through the same checks and budget
-and a worker of its own whose answers may be larger (:data:`PARTS_STDOUT_MB`).
+:func:`robokin.io.mesh_parts.mesh_parts` gives the viewer the triangles themselves, through the
+same checks and budget and a worker of its own whose answers may be larger.
 
 Nothing here raises for a bad mesh: every problem is a :class:`MeshFailure`.
 """
@@ -38,9 +38,9 @@ from typing import Any
 
 from . import mesh_cache
 
-__all__ = ["MeshInfo", "MeshFailure", "MeshPart", "mesh_info", "mesh_infos", "mesh_parts", "clear_memo", "new_run",
-           "shutdown", "MAX_MESH_BYTES", "MAX_UNZIPPED_BYTES", "LOAD_TIMEOUT_S", "WORKER_MEMORY_MB",
-           "RUN_MAX_MESHES", "RUN_MAX_BYTES", "RUN_MAX_SECONDS", "MAX_FACES", "PARTS_STDOUT_MB"]
+__all__ = ["MeshInfo", "MeshFailure", "mesh_info", "mesh_infos", "clear_memo", "new_run", "shutdown",
+           "MAX_MESH_BYTES", "MAX_UNZIPPED_BYTES", "LOAD_TIMEOUT_S", "WORKER_MEMORY_MB", "RUN_MAX_MESHES",
+           "RUN_MAX_BYTES", "RUN_MAX_SECONDS", "MAX_FACES"]
 
 #: The largest mesh file robokin loads [bytes].
 MAX_MESH_BYTES = 100 << 20
@@ -57,8 +57,6 @@ RUN_MAX_BYTES = 1 << 30
 RUN_MAX_SECONDS = 20.0
 #: The most triangles :func:`mesh_parts` returns for one file.
 MAX_FACES = 2_000_000
-#: The largest answer of the triangles' worker [MiB] (base64 of float32 vertices, uint32 faces).
-PARTS_STDOUT_MB = 256
 _WORKER = Path(__file__).with_name("_mesh_worker.py")
 
 
@@ -122,21 +120,6 @@ class MeshFailure:
 
     kind: str
     reason: str
-
-
-@dataclass(frozen=True, eq=False)
-class MeshPart:
-    """One geometry of a mesh file in one colour, in the file's units and frame.
-
-    Attributes:
-        vertices: shape (V, 3) float32.
-        faces: shape (F, 3) uint32, indices into ``vertices``.
-        color: RGBA 0-255 from the file (its material or face colours), or None.
-    """
-
-    vertices: Any
-    faces: Any
-    color: tuple[int, int, int, int] | None
 
 
 _memo: dict[tuple[str, mesh_cache.FileStamp], MeshInfo | MeshFailure] = {}
@@ -212,46 +195,6 @@ def mesh_info(path: str | os.PathLike[str]) -> MeshInfo | MeshFailure:
             if found.__class__ is not MeshFailure or found.kind != "budget":
                 _memo[key] = found  # a mesh left out for the budget may load in the next run
     return found
-
-
-def mesh_parts(path: str | os.PathLike[str], max_faces: int = MAX_FACES) -> list[MeshPart] | MeshFailure:
-    """The triangles of the mesh file ``path`` (one :class:`MeshPart` per geometry and colour), read
-    by trimesh in a limited worker like :func:`mesh_info`, within the run's budget; or why there
-    are none. Not cached."""
-    import base64
-
-    import numpy as np
-
-    checked = _regular_file(path)
-    if isinstance(checked, MeshFailure):
-        return checked
-    real, st = checked
-    budget = _budget
-    refusal = budget.refusal(st.st_size)
-    if refusal is not None:
-        return MeshFailure("budget", refusal)
-    budget.meshes += 1
-    budget.bytes += st.st_size
-    start = time.monotonic()
-    try:
-        answer = _parts_pool.ask(real, budget.seconds_left, geometry=True, max_faces=int(max_faces))
-    finally:
-        budget.seconds += time.monotonic() - start
-    if answer.get("ok") is not True:
-        return MeshFailure(str(answer.get("kind") or "unreadable"), str(answer.get("message") or "the loader failed"))
-    parts: list[MeshPart] = []
-    try:
-        for part in answer["parts"]:
-            vertices = np.frombuffer(base64.b64decode(part["vertices"]), dtype="<f4").reshape(-1, 3)
-            faces = np.frombuffer(base64.b64decode(part["faces"]), dtype="<u4").reshape(-1, 3)
-            if faces.size and int(faces.max()) >= len(vertices):
-                raise ValueError("a face names a vertex that is not there")
-            colour = part.get("color")
-            parts.append(MeshPart(vertices.astype(np.float32), faces.astype(np.uint32),
-                                  None if colour is None else tuple(int(c) for c in colour[:4])))  # type: ignore[arg-type]
-    except (KeyError, TypeError, ValueError) as exc:
-        return MeshFailure("unreadable", f"a bad answer from the loader: {exc}")
-    return parts
 
 
 def mesh_infos(paths: Iterable[str | os.PathLike[str]]) -> dict[str, MeshInfo | MeshFailure]:
@@ -391,13 +334,11 @@ def _sys_path() -> list[str]:
 
 
 _worker_pool = _WorkerPool()
-_parts_pool = _WorkerPool(stdout_cap=PARTS_STDOUT_MB << 20)
 
 
 def shutdown() -> None:
-    """Stop the mesh workers (they are started again when needed)."""
+    """Stop the mesh worker (it is started again when needed)."""
     _worker_pool.shutdown()
-    _parts_pool.shutdown()
 
 
 atexit.register(shutdown)

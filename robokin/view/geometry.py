@@ -2,7 +2,7 @@
 
 Primitives (box, cylinder, sphere, capsule) are tessellated by trimesh; mesh files are resolved as
 robokin resolves every ``package://`` and relative reference (:func:`robokin.io.packages.resolve_uri`)
-and read by trimesh in robokin's limited mesh worker (:func:`robokin.io.meshes.mesh_parts`). A mesh
+and read by trimesh in robokin's limited mesh worker (:func:`robokin.io.mesh_parts.mesh_parts`). A mesh
 that cannot be had is never a crash: it is a :class:`MeshProblem`, and the link is drawn with its
 bounding primitive where one is known (the mesh's bounding box when the file is readable but too
 large; else the link's collision geometry, for a visual), or left out.
@@ -110,8 +110,8 @@ class _MeshReader:
         return str(resolved.path), None
 
     def parts(self, path: str) -> object:
-        """:func:`robokin.io.meshes.mesh_parts` of ``path``, remembered."""
-        from ..io.meshes import mesh_parts
+        """:func:`robokin.io.mesh_parts.mesh_parts` of ``path``, remembered."""
+        from ..io.mesh_parts import mesh_parts
 
         with self._lock:
             if path not in self._parts:
