@@ -38,7 +38,7 @@ import types
 from collections.abc import Callable, Iterator
 from typing import Any
 
-__all__ = ["KERNEL_MODULES", "KernelRun", "kernel_module", "compiled_module", "announce_compile", "set_compile_notice",
+__all__ = ["KERNEL_MODULES", "KernelRun", "kernel_module", "announce_compile", "set_compile_notice",
            "interpreted_seconds"]
 
 #: modules written as numba kernels (they import only math, numpy, numba and each other)
@@ -172,16 +172,6 @@ def _compile_lock(dispatcher: Any) -> Iterator[None]:
         yield   # flock is released when fd closes, and by the kernel if the process dies
     finally:
         os.close(fd)
-
-
-def compiled_module(name: str, entries: tuple[str, ...], what: str) -> types.ModuleType:
-    """The compiled kernel module ``name``, announcing (once per process, see
-    :func:`announce_compile`) that ``what`` is compiled when one of its ``entries`` (the functions
-    the caller is about to call) has no machine code in the cache yet."""
-    module = kernel_module(name, compiled=True)
-    if what not in _announced and not all(_cached(getattr(module, e)) for e in entries):
-        announce_compile(what)
-    return module
 
 
 _notice: Callable[[str], None] | None = None

@@ -181,7 +181,6 @@ class Accumulator:
         keys = np.empty(len(x), dtype=np.int32)
         ext = np.concatenate([self.lo, self.hi, [self.r2_min, self.r2_max]])
         g = self.grid
-        x, y, z = (np.ascontiguousarray(a, dtype=float) for a in (x, y, z))   # one compiled signature
         count_points(x, y, z, np.asarray(g.origin, dtype=float), 1.0 / g.voxel, np.asarray(g.shape, dtype=np.int64),
                      self.counts, keys, ext)
         self.samples += len(keys)
