@@ -176,13 +176,15 @@ class Accumulator:
 
     def add_points(self, x: np.ndarray, y: np.ndarray, z: np.ndarray) -> np.ndarray:
         """Count tip positions [m], each shape (N,); returns their voxel keys, shape (N,) int32."""
-        from ._grid_kernel import count_points
+        from .._jit import KernelRun
 
         keys = np.empty(len(x), dtype=np.int32)
         ext = np.concatenate([self.lo, self.hi, [self.r2_min, self.r2_max]])
         g = self.grid
-        count_points(x, y, z, np.asarray(g.origin, dtype=float), 1.0 / g.voxel, np.asarray(g.shape, dtype=np.int64),
-                     self.counts, keys, ext)
+        # through KernelRun, as every kernel: a compile says so once and is shared across processes
+        KernelRun(True).call("robokin.analysis._grid_kernel", "count_points", x, y, z,
+                             np.asarray(g.origin, dtype=float), 1.0 / g.voxel, np.asarray(g.shape, dtype=np.int64),
+                             self.counts, keys, ext)
         self.samples += len(keys)
         self.lo[:], self.hi[:] = ext[:3], ext[3:6]
         self.r2_min, self.r2_max = float(ext[6]), float(ext[7])

@@ -131,3 +131,26 @@ def test_compiled_count_equals_the_numpy_keys_and_extremes(voxel, seed, flat):
     assert acc.lo.tolist() == p.min(axis=0).tolist() and acc.hi.tolist() == p.max(axis=0).tolist()
     r2 = np.sum(p * p, axis=1)
     assert acc.r2_min == pytest.approx(r2.min(), rel=1e-15) and acc.r2_max == pytest.approx(r2.max(), rel=1e-15)
+
+
+def test_counting_points_loads_its_kernel_as_every_kernel_is_loaded(monkeypatch):
+    """The grid kernel goes through robokin._jit.KernelRun, whose first load of a kernel says once that the
+    workspace kernels compile (where the cache lacks them) and takes the compile lock; it is loaded once."""
+    from robokin import _jit
+
+    loads: list[str] = []
+    real = _jit.KernelRun._load
+
+    def spy(self, module, fn, args):  # type: ignore[no-untyped-def]
+        loads.append(module)
+        real(self, module, fn, args)
+
+    monkeypatch.setattr(_jit.KernelRun, "_load", spy)
+    monkeypatch.setattr(_jit, "_ready", set())
+    acc = Accumulator(grid_for(1.0, 0.25, (False, False, False), (0.0, 0.0, 0.0)))
+    p = np.random.default_rng(0).uniform(-1, 1, (100, 3))
+    acc.add_points(p[:, 0], p[:, 1], p[:, 2])
+    acc.add_points(p[:, 0], p[:, 1], p[:, 2])
+    assert loads == ["robokin.analysis._grid_kernel"]
+    assert _jit._GROUPS[loads[0]] == "the workspace kernels"
+    assert acc.counts.sum() == 200
