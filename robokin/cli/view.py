@@ -55,12 +55,12 @@ def view(
                           watch=watch, tip=tip, deg=deg, xacro_args=parse_xacro_args(arg))
     viewer = Viewer(str(file), lambda p: load_robot(Path(p), package_path, arg, allow_eval), options)
     url = viewer.start(host, port)
-    if viewer.port != port:
-        typer.echo(f"robokin view: port {port} is busy; serving on {viewer.port}", err=True)
-    typer.echo(url)
-    sys.stdout.flush()
-    typer.echo("robokin view: serving until Ctrl-C", err=True)
-    try:
+    try:   # from here on: a Ctrl-C right after the URL appears must stop the server's threads too
+        if viewer.port != port:
+            typer.echo(f"robokin view: port {port} is busy; serving on {viewer.port}", err=True)
+        typer.echo(url)
+        sys.stdout.flush()
+        typer.echo("robokin view: serving until Ctrl-C", err=True)
         while True:
             time.sleep(3600)
     except KeyboardInterrupt:

@@ -55,6 +55,30 @@ def test_it_prints_the_url_serves_the_page_on_localhost_and_stops_on_ctrl_c():  
         assert not any("Traceback" in line for line in served.stderr)
 
 
+_CTRL_C_AFTER_THE_URL = """
+import sys, typer
+from robokin.cli.app import main
+echo = typer.echo
+
+def interrupting_echo(message=None, *args, **kwargs):
+    echo(message, *args, **kwargs)
+    if str(message).startswith("http://"):
+        raise KeyboardInterrupt   # the user's Ctrl-C, the moment the URL is on the screen
+
+typer.echo = interrupting_echo
+main(["view", "robots/planar3r.urdf", "--port", sys.argv[1]])
+"""
+
+
+def test_a_ctrl_c_the_moment_the_url_appears_stops_the_server():  # type: ignore[no-untyped-def]
+    """The server's threads were left running (the process never ended) when Ctrl-C came between the
+    URL and the wait for it."""
+    out = subprocess.run([sys.executable, "-c", _CTRL_C_AFTER_THE_URL, str(free_port())], capture_output=True,
+                         text=True, timeout=60, cwd=REPO)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.startswith("http://127.0.0.1:") and "Traceback" not in out.stderr
+
+
 def test_a_busy_port_gives_the_next_free_one_and_says_so():  # type: ignore[no-untyped-def]
     port = free_port()
     with socket.socket() as busy:
